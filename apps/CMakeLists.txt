@@ -1,0 +1,5 @@
+add_subdirectory(common)
+# One folder per tool; each holds only main.cpp (options -> one library call).
+foreach(tool map-build map-project info render)
+  add_subdirectory(${tool})
+endforeach()

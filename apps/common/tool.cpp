@@ -1,0 +1,80 @@
+#include "common/tool.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "core/version.h"
+
+namespace ts::app {
+
+Tool::Tool(std::string name, std::string description)
+    : name_(std::move(name)), app_(std::move(description), name_) {
+  app_.set_version_flag("--version", name_ + " (tensorscan) " + version());
+  app_.add_flag("-v,--verbose", verbose_, "More log output on stderr");
+  app_.add_flag("-q,--quiet", quiet_, "Only errors on stderr");
+  app_.add_flag("--print-config", print_config_,
+                "Print the parameters this run would use (TOML) and exit");
+  app_.get_formatter()->column_width(36);
+}
+
+std::string Tool::provenance() const {
+  std::istringstream lines(app_.config_to_str(true, false));
+  std::string out = name_ + " " + version();
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == '[') continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    std::string key = line.substr(0, eq);
+    while (!key.empty() && key.back() == ' ') key.pop_back();
+    if (key == "print-config" || key == "verbose" || key == "quiet") continue;
+    std::string value = line.substr(eq + 1);
+    while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+    out += " " + key + "=" + value;
+  }
+  return out;
+}
+
+int Tool::main(int argc, char** argv, const std::function<void()>& validate,
+               const std::function<void()>& run) {
+  set_log_prefix(name_);
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app_.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << name_ << ": error: " << e.what() << '\n'
+              << "Run with --help for more information.\n";
+    return 2;
+  }
+  set_log_level(quiet_ ? LogLevel::kError
+                       : (verbose_ > 0 ? LogLevel::kDebug : LogLevel::kInfo));
+  try {
+    validate();
+  } catch (const Error& e) {
+    std::cerr << name_ << ": error: " << e.message() << '\n';
+    return 2;
+  }
+  if (print_config_) {
+    std::cout << "# " << name_ << " (tensorscan) " << version() << '\n'
+              << app_.config_to_str(true, true);
+    return 0;
+  }
+  try {
+    run();
+  } catch (const Error& e) {
+    std::cerr << name_ << ": error: " << e.message() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n') c = ' ';
+    std::cerr << name_ << ": error: " << what << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace ts::app

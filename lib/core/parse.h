@@ -1,0 +1,38 @@
+#pragma once
+// Small, strict parsers for text fields shared by the readers and the tools.
+// Each throws ts::Error(source, ...) naming what was expected.
+
+#include <string>
+#include <vector>
+
+namespace ts {
+
+// A whole string as a finite double / int ("1.5x" and "" are errors).
+double parse_double(const std::string& text, const std::string& source,
+                    const std::string& what);
+long parse_int(const std::string& text, const std::string& source,
+               const std::string& what);
+
+// "a,b,c" -> {a, b, c}; `count` values exactly (0: any number >= 1).
+std::vector<double> parse_double_list(const std::string& text,
+                                      const std::string& source,
+                                      const std::string& what,
+                                      std::size_t count = 0);
+
+// Splits on runs of spaces and tabs.
+std::vector<std::string> split_whitespace(const std::string& line);
+
+// Removes leading and trailing spaces, tabs, CR and LF.
+std::string trim(const std::string& text);
+
+// Lower-cased extension including the dot (".yaml"), or "" if none.
+std::string file_extension(const std::string& path);
+
+// Folder part of a path ("." when there is none).
+std::string parent_path(const std::string& path);
+
+// `relative` resolved against the folder of `base_file` (absolute stays).
+std::string resolve_beside(const std::string& base_file,
+                           const std::string& relative);
+
+}  // namespace ts

@@ -1,0 +1,71 @@
+#pragma once
+// 2D floor occupancy maps in the ROS map_server convention: a YAML file
+// (image, resolution, origin, negate, occupied_thresh, free_thresh, mode)
+// beside an 8-bit image. Values follow nav_msgs/OccupancyGrid: 0 free,
+// 100 occupied, -1 unknown (1..99 in "scale" mode); row 0 is the lowest image
+// row (the image is flipped vertically on reading, as map_server does).
+
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/grid2d.h"
+
+namespace ts {
+
+constexpr std::int8_t kCellFree = 0;
+constexpr std::int8_t kCellOccupied = 100;
+constexpr std::int8_t kCellUnknown = -1;
+
+enum class MapMode { kTrinary, kScale, kRaw };
+
+// The keys of a map_server YAML file.
+struct MapYaml {
+  std::string image;               // as written in the YAML (may be relative)
+  double resolution = 0.05;        // metres per pixel
+  double origin_x = 0.0;           // metres, lower-left pixel corner
+  double origin_y = 0.0;
+  double origin_yaw = 0.0;         // radians (kept, but grids are axis-aligned)
+  bool negate = false;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  MapMode mode = MapMode::kTrinary;
+  std::string provenance;          // "# provenance:" comment, if any
+};
+
+struct FloorMap {
+  MapYaml meta;                    // thresholds and origin as read/written
+  Grid2D<std::int8_t> cells;       // occupancy values, row 0 = lowest row
+};
+
+// Parses a map_server YAML document. Missing or invalid required keys
+// (image, resolution, origin, negate, occupied_thresh, free_thresh) throw
+// ts::Error(source, ...). `mode` defaults to trinary.
+MapYaml read_map_yaml(std::istream& in, const std::string& source);
+
+// Decodes the encoded image bytes (PGM, PNG, ... as OpenCV reads) with the
+// thresholds of `meta`, exactly as map_server's loader does.
+Grid2D<std::int8_t> decode_map_image(const std::vector<std::uint8_t>& bytes,
+                                     const MapYaml& meta,
+                                     const std::string& source);
+
+// Reads YAML + image (the image path is resolved beside the YAML file).
+FloorMap read_floor_map(const std::string& yaml_path);
+
+// Writes the YAML document (negate 0, trinary thresholds of `map.meta`,
+// `image_name` as the image key, provenance as a comment).
+void write_map_yaml(std::ostream& out, const FloorMap& map,
+                    const std::string& image_name);
+// Writes a binary P5 PGM as map_saver does: 254 free (0 <= v <= 19.6),
+// 0 occupied (v >= 65), 205 otherwise; top image row = highest grid row.
+void write_map_pgm(std::ostream& out, const FloorMap& map);
+// Writes <stem>.yaml and <stem>.pgm beside it, both atomically. The PGM is
+// written first so that a YAML on disk always has its image.
+void write_floor_map(const std::string& yaml_path, const FloorMap& map);
+
+// A map with the default trinary thresholds and every cell `fill`.
+FloorMap make_floor_map(const GridGeometry& grid, std::int8_t fill);
+
+}  // namespace ts

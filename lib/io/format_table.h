@@ -1,0 +1,36 @@
+#pragma once
+// The one table that maps file extensions (and folders) to formats. Tools
+// that accept "any artifact" (info, render) dispatch through it.
+
+#include <string>
+#include <vector>
+
+namespace ts {
+
+enum class FileFormat {
+  kUnknown,
+  kTensorField,     // .tfield
+  kFloorMap,        // .yaml / .yml (map_server)
+  kOctree,          // .ot / .bt
+  kTrajectory,      // .tum / .txt (TUM)
+  kJson,            // .json (camera intrinsics; later topology, routes ...)
+  kPointCloud,      // .pcd / .ply
+  kDepthImage,      // .png (16-bit depth)
+  kScanFolder,      // a folder of logged scans
+};
+
+struct FormatEntry {
+  const char* extension;  // lower case, with the dot
+  FileFormat format;
+  const char* description;
+};
+
+// Every known extension, for --help texts and docs.
+const std::vector<FormatEntry>& format_table();
+
+// Folder -> kScanFolder; otherwise by extension; kUnknown if none matches.
+FileFormat format_for_path(const std::string& path);
+
+const char* format_name(FileFormat format);
+
+}  // namespace ts

@@ -1,0 +1,67 @@
+#pragma once
+// Logged scans (docs/formats.md "Logged scans"): three folder layouts.
+//  1. TUM RGB-D: depth.txt ("timestamp depth/<name>.png"), groundtruth.txt
+//     (TUM trajectory of the camera), depth/*.png, optional intrinsics.json.
+//     Poses are associated to depth frames by nearest timestamp within a
+//     tolerance; frames without a pose are reported and skipped.
+//  2. Simple: depth/<n>.png (n = 1, 2, ...) and pose.txt with one
+//     "tx ty tz qx qy qz qw" line per frame (camera-to-world); the frame
+//     number is its timestamp.
+//  3. Point clouds: clouds.txt ("timestamp clouds/<name>.pcd|ply", points in
+//     the sensor frame) and groundtruth.txt, associated as in layout 1.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/pose.h"
+
+namespace ts {
+
+enum class ScanLayout { kTumRgbd, kSimple, kPointClouds };
+
+struct ScanEntry {
+  double time = 0.0;         // seconds (frame number for the simple layout)
+  std::string file;          // path of the depth image or cloud
+  bool has_pose = false;
+  Pose3D camera_to_world;    // valid when has_pose
+  std::string skip_reason;   // why a frame has no pose
+};
+
+struct ScanLogOptions {
+  std::optional<CameraIntrinsics> intrinsics;  // overrides intrinsics.json
+  double association_tolerance = 0.02;         // seconds
+};
+
+class ScanLog {
+ public:
+  // Reads the index of `folder` (not the images). Throws ts::Error on a
+  // folder that matches no layout or has malformed index files.
+  static ScanLog open(const std::string& folder,
+                      const ScanLogOptions& options = {});
+
+  ScanLayout layout() const { return layout_; }
+  const std::string& folder() const { return folder_; }
+  const std::vector<ScanEntry>& entries() const { return entries_; }
+  // Required for the depth layouts; throws when unknown.
+  const CameraIntrinsics& intrinsics() const;
+  bool has_intrinsics() const { return intrinsics_.has_value(); }
+
+  // Points of entry `index` in the camera frame, metres. Depth pixels are
+  // taken every `stride` pixels in u and v (starting at pixel 0, 0); invalid
+  // pixels (0) and depths below min_range are dropped. Depths beyond
+  // max_range are kept: the map builder truncates those rays (OctoMap's
+  // maxrange) so they clear free space without marking an obstacle.
+  std::vector<Eigen::Vector3f> load_points(std::size_t index,
+                                           int stride = 1) const;
+
+ private:
+  ScanLayout layout_ = ScanLayout::kTumRgbd;
+  std::string folder_;
+  std::vector<ScanEntry> entries_;
+  std::optional<CameraIntrinsics> intrinsics_;
+};
+
+}  // namespace ts

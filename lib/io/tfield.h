@@ -1,0 +1,25 @@
+#pragma once
+// The .tfield tensor-field format (docs/formats.md): a versioned text header,
+// then the frames as little-endian float32, frame-major, channels t11 then
+// t12, each channel row-major with the lowest grid row first.
+
+#include <istream>
+#include <ostream>
+#include <string>
+
+#include "core/tensor_field.h"
+
+namespace ts {
+
+// Writes `field` (validated first). Throws ts::Error on invalid fields.
+void write_tfield(std::ostream& out, const TensorField& field);
+// Atomic write to `path` (temporary file + rename).
+void write_tfield(const std::string& path, const TensorField& field);
+
+// Reads a field; `source` names the stream in error messages. Checks the
+// magic, the version, every header key, and that the payload holds exactly
+// the bytes the header announces (no more, no less).
+TensorField read_tfield(std::istream& in, const std::string& source);
+TensorField read_tfield(const std::string& path);
+
+}  // namespace ts

@@ -1,0 +1,5 @@
+# OctoMap building, floor projection (later: boundary, entropy, info gain).
+ts_module(map
+  SOURCES map_build.cpp floor_projection.cpp
+  PUBLIC ts_core ts_io ${OCTOMAP_LIBRARIES}
+  PRIVATE OpenMP::OpenMP_CXX)
