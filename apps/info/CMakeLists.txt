@@ -1,0 +1,1 @@
+ts_tool(info ts_map ts_io)

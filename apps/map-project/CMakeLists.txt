@@ -1,0 +1,1 @@
+ts_tool(map-project ts_map ts_io)

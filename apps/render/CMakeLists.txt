@@ -1,0 +1,1 @@
+ts_tool(render ts_map ts_io)

@@ -1,0 +1,1 @@
+#include "io/depth_image.h"

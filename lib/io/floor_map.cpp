@@ -1,0 +1,1 @@
+#include "io/floor_map.h"

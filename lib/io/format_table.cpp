@@ -1,0 +1,1 @@
+#include "io/format_table.h"

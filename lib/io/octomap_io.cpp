@@ -1,0 +1,1 @@
+#include "io/octomap_io.h"

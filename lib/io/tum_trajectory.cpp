@@ -1,0 +1,1 @@
+#include "io/tum_trajectory.h"

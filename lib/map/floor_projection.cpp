@@ -1,0 +1,1 @@
+#include "map/floor_projection.h"

@@ -1,0 +1,27 @@
+# Shared helpers for the shell end-to-end tests (sourced via $TS_LIB_SH).
+# Environment from CMake: TS_BIN (build/bin), TS_DATA (shared data),
+# TS_SOURCE (source tree). Each test gets a private $WORK folder.
+set -u
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/tensorscan_e2e.XXXXXX")
+trap 'chmod -R u+w "$WORK" 2>/dev/null; rm -rf "$WORK"' EXIT
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+# expect_error <tool> <expected-exit> <output-file-that-must-not-exist> -- args...
+# Runs the tool, checks the exit status, that stderr is exactly one line of
+# the form "<tool>: error: ..." and that the output file was not created.
+expect_error() {
+  local tool=$1 code=$2 out=$3; shift 4
+  local err="$WORK/stderr.txt" status
+  "$TS_BIN/$tool" "$@" >/dev/null 2>"$err"; status=$?
+  [ "$status" -eq "$code" ] || fail "$tool $*: exit $status, expected $code"
+  [ "$(wc -l <"$err")" -eq 1 ] || fail "$tool $*: stderr has $(wc -l <"$err") lines: $(cat "$err")"
+  grep -q "^$tool: error: " "$err" || fail "$tool $*: stderr is '$(cat "$err")'"
+  [ -z "$out" ] || [ ! -e "$out" ] || fail "$tool $*: left output $out"
+  ls -a "$(dirname "${out:-$WORK/x}")" | grep -q '\.tmp\.' && fail "$tool $*: left a temporary file"
+  pass "$tool $* -> $code: $(cat "$err")"
+}
+finish() {
+  if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
+  echo "all checks passed"; exit 0
+}
