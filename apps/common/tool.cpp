@@ -45,8 +45,9 @@ int Tool::main(int argc, char** argv, const std::function<void()>& validate,
   } catch (const CLI::Success& e) {  // --help, --version
     return app_.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << name_ << ": error: " << e.what() << '\n'
-              << "Run with --help for more information.\n";
+    // One line, like every other error (the hint stays on it).
+    std::cerr << name_ << ": error: " << e.what()
+              << " (run with --help for more information)\n";
     return 2;
   }
   set_log_level(quiet_ ? LogLevel::kError

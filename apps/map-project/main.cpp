@@ -1,2 +1,74 @@
-// placeholder: being written
-int main() { return 1; }
+// map-project: projects an OctoMap onto the floor as a 2D occupancy map
+// (ROS map_server YAML + PGM), DESIGN.md §5. Prints the map's JSON summary.
+//
+//   map-project map.ot -o floor.yaml
+
+#include <iostream>
+
+#include "common/tool.h"
+#include "core/parse.h"
+#include "map/floor_projection.h"
+
+namespace {
+
+struct Options {
+  std::string input;   // .ot / .bt in the floor frame (z up, floor at floor_z)
+  std::string output;  // .yaml; the .pgm goes beside it
+  std::string bounds;  // "min_x,min_y,max_x,max_y" metres; empty: tree bbox
+  ts::ProjectionOptions projection;
+
+  void validate() {
+    if (!bounds.empty()) {
+      const auto b = ts::parse_double_list(bounds, "--bounds",
+                                           "min_x,min_y,max_x,max_y", 4);
+      projection.bounds = Eigen::Vector4d(b[0], b[1], b[2], b[3]);
+    }
+    projection.validate();
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ts::app::Tool tool("map-project",
+                     "Project an OctoMap (floor frame) onto the floor: a cell "
+                     "is occupied if an occupied voxel overlaps the band "
+                     "(floor-z + epsilon, robot-height], free if the band of "
+                     "its column was observed free, unknown otherwise. Writes "
+                     "a ROS map_server map (YAML + PGM) and prints its JSON "
+                     "summary.");
+  Options o;
+  CLI::App& cli = tool.cli();
+  cli.option_defaults()->always_capture_default();
+  cli.add_option("input", o.input, "OctoMap .ot or .bt (floor frame, metres)")
+      ->required();
+  cli.add_option("-o,--output", o.output,
+                 "Floor map .yaml (the .pgm is written beside it)")
+      ->required();
+  cli.add_option("--floor-z", o.projection.floor_z,
+                 "Height of the floor in the map frame (m)");
+  cli.add_option("--epsilon", o.projection.epsilon,
+                 "Paper's floor tolerance epsilon: voxels up to floor-z + "
+                 "epsilon are floor, not obstacles (m; default one voxel of "
+                 "the default 0.05 m octree)");
+  cli.add_option("--robot-height", o.projection.robot_height,
+                 "Top of the height band (m); voxels above it are ignored. "
+                 "1.5 = the Fetch robot with its torso raised (about 1.1 m "
+                 "lowered), so table and counter tops (0.7-1.0 m) and shelves "
+                 "the robot could hit are obstacles");
+  cli.add_option("--resolution", o.projection.resolution,
+                 "2D cell size (m), the paper's grid resolution");
+  cli.add_option("--bounds", o.bounds,
+                 "min_x,min_y,max_x,max_y of the map (m); default: the "
+                 "octree's bounding box grown by --margin. Snapped outwards "
+                 "to multiples of the resolution");
+  cli.add_option("--margin", o.projection.margin,
+                 "Added around the default bounds (m)");
+  return tool.main(
+      argc, argv, [&] { o.validate(); },
+      [&] {
+        std::cout << ts::project_floor_file(o.input, o.output, o.projection,
+                                            tool.provenance())
+                  << '\n';
+      });
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -52,6 +53,13 @@ std::vector<double> parse_double_list(const std::string& text,
                             " comma-separated values for " + what + ", got " +
                             std::to_string(values.size()));
   return values;
+}
+
+std::string format_double(double value) {
+  // std::to_chars without a precision gives the shortest exact round trip.
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, res.ptr);
 }
 
 std::vector<std::string> split_whitespace(const std::string& line) {

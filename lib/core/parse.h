@@ -19,6 +19,11 @@ std::vector<double> parse_double_list(const std::string& text,
                                       const std::string& what,
                                       std::size_t count = 0);
 
+// The shortest decimal text that parses back (strtod) to exactly `value`
+// ("0.05", "1e-300", "-0"); "nan"/"inf" for non-finite values. Writers use it
+// so that doubles in text headers round-trip bit for bit.
+std::string format_double(double value);
+
 // Splits on runs of spaces and tabs.
 std::vector<std::string> split_whitespace(const std::string& line);
 

@@ -1,1 +1,62 @@
 #include "io/format_table.h"
+
+#include <sys/stat.h>
+
+#include "core/parse.h"
+
+namespace ts {
+
+const std::vector<FormatEntry>& format_table() {
+  static const std::vector<FormatEntry> table = {
+      {".tfield", FileFormat::kTensorField, "tensor field, 1..N frames"},
+      {".yaml", FileFormat::kFloorMap, "2D floor map (ROS map_server YAML)"},
+      {".yml", FileFormat::kFloorMap, "2D floor map (ROS map_server YAML)"},
+      {".ot", FileFormat::kOctree, "OctoMap occupancy tree (full log-odds)"},
+      {".bt", FileFormat::kOctree, "OctoMap occupancy tree (binary)"},
+      {".tum", FileFormat::kTrajectory, "TUM trajectory"},
+      {".txt", FileFormat::kTrajectory, "TUM trajectory"},
+      {".json", FileFormat::kJson, "JSON (camera intrinsics)"},
+      {".pcd", FileFormat::kPointCloud, "point cloud (PCD)"},
+      {".ply", FileFormat::kPointCloud, "point cloud (PLY)"},
+      {".png", FileFormat::kDepthImage, "16-bit depth image (PNG)"},
+  };
+  return table;
+}
+
+FileFormat format_for_path(const std::string& path) {
+  // A folder is a scan log whatever its name (a folder "scans.json" too).
+  struct stat st {};
+  if (!path.empty() && stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    return FileFormat::kScanFolder;
+  const std::string ext = file_extension(path);
+  for (const FormatEntry& e : format_table())
+    if (ext == e.extension) return e.format;
+  return FileFormat::kUnknown;
+}
+
+const char* format_name(FileFormat format) {
+  // Stable names: they appear as "format" in the JSON summaries.
+  switch (format) {
+    case FileFormat::kTensorField:
+      return "tensor_field";
+    case FileFormat::kFloorMap:
+      return "floor_map";
+    case FileFormat::kOctree:
+      return "octree";
+    case FileFormat::kTrajectory:
+      return "trajectory";
+    case FileFormat::kJson:
+      return "json";
+    case FileFormat::kPointCloud:
+      return "point_cloud";
+    case FileFormat::kDepthImage:
+      return "depth_image";
+    case FileFormat::kScanFolder:
+      return "scan_folder";
+    case FileFormat::kUnknown:
+      break;
+  }
+  return "unknown";
+}
+
+}  // namespace ts

@@ -9,14 +9,14 @@ namespace ts {
 
 enum class FileFormat {
   kUnknown,
-  kTensorField,     // .tfield
-  kFloorMap,        // .yaml / .yml (map_server)
-  kOctree,          // .ot / .bt
-  kTrajectory,      // .tum / .txt (TUM)
-  kJson,            // .json (camera intrinsics; later topology, routes ...)
-  kPointCloud,      // .pcd / .ply
-  kDepthImage,      // .png (16-bit depth)
-  kScanFolder,      // a folder of logged scans
+  kTensorField,  // .tfield
+  kFloorMap,     // .yaml / .yml (map_server)
+  kOctree,       // .ot / .bt
+  kTrajectory,   // .tum / .txt (TUM)
+  kJson,         // .json (camera intrinsics; later topology, routes ...)
+  kPointCloud,   // .pcd / .ply
+  kDepthImage,   // .png (16-bit depth)
+  kScanFolder,   // a folder of logged scans
 };
 
 struct FormatEntry {
@@ -31,6 +31,9 @@ const std::vector<FormatEntry>& format_table();
 // Folder -> kScanFolder; otherwise by extension; kUnknown if none matches.
 FileFormat format_for_path(const std::string& path);
 
+// A stable snake_case name ("tensor_field", "floor_map", "octree",
+// "trajectory", "json", "point_cloud", "depth_image", "scan_folder",
+// "unknown"): the "format" key of the JSON summaries.
 const char* format_name(FileFormat format);
 
 }  // namespace ts

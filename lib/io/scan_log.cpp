@@ -1,1 +1,298 @@
 #include "io/scan_log.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+#include <tuple>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "core/parse.h"
+#include "io/camera_intrinsics.h"
+#include "io/depth_image.h"
+#include "io/open_input.h"
+#include "io/point_cloud.h"
+#include "io/tum_trajectory.h"
+
+namespace ts {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_file(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+bool is_folder(const std::string& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec);
+}
+
+struct IndexLine {
+  double time = 0.0;
+  std::string file;  // relative to the folder, as written
+};
+
+// depth.txt / clouds.txt: "timestamp file" per line, '#' comments.
+std::vector<IndexLine> read_index(const std::string& path) {
+  std::ifstream in = open_input(path);
+  std::vector<IndexLine> lines;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string text = trim(line);
+    if (text.empty() || text[0] == '#') continue;
+    const std::vector<std::string> tok = split_whitespace(text);
+    const std::string where = "line " + std::to_string(number);
+    if (tok.size() != 2)
+      throw Error(path, where + ": expected 2 columns (timestamp file), got " +
+                            std::to_string(tok.size()));
+    lines.push_back({parse_double(tok[0], path, where + " timestamp"), tok[1]});
+  }
+  if (in.bad()) throw Error(path, "read error");
+  return lines;
+}
+
+// The association of TUM's associate.py: every pair of a frame and a pose
+// whose timestamps differ by less than `tolerance` is a candidate; candidates
+// are taken in order of increasing difference, each frame and each pose at
+// most once. Returns, per frame, the index of its pose or -1.
+std::vector<long> associate(const std::vector<double>& frames,
+                            const std::vector<double>& poses,
+                            double tolerance) {
+  std::vector<std::size_t> order(poses.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(
+      order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return poses[a] < poses[b]; });
+  std::vector<double> sorted(poses.size());
+  for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = poses[order[k]];
+
+  std::vector<std::tuple<double, std::size_t, std::size_t>> candidates;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    auto it =
+        std::lower_bound(sorted.begin(), sorted.end(), frames[f] - tolerance);
+    for (; it != sorted.end() && *it < frames[f] + tolerance; ++it) {
+      const double d = std::abs(*it - frames[f]);
+      if (d < tolerance)
+        candidates.emplace_back(
+            d, f, order[static_cast<std::size_t>(it - sorted.begin())]);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<long> match(frames.size(), -1);
+  std::vector<bool> pose_used(poses.size(), false);
+  for (const auto& [d, f, p] : candidates) {
+    if (match[f] >= 0 || pose_used[p]) continue;
+    match[f] = static_cast<long>(p);
+    pose_used[p] = true;
+  }
+  return match;
+}
+
+// Entries of an index file associated with groundtruth.txt.
+std::vector<ScanEntry> associated_entries(const std::string& folder,
+                                          const std::string& index_name,
+                                          double tolerance) {
+  const std::vector<IndexLine> index = read_index(folder + "/" + index_name);
+  const std::vector<StampedPose> truth = read_tum(folder + "/groundtruth.txt");
+  std::vector<double> frame_times, pose_times;
+  for (const IndexLine& l : index) frame_times.push_back(l.time);
+  for (const StampedPose& p : truth) pose_times.push_back(p.time);
+  const std::vector<long> match = associate(frame_times, pose_times, tolerance);
+  std::vector<ScanEntry> entries;
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    ScanEntry e;
+    e.time = index[k].time;
+    e.file = resolve_beside(folder + "/" + index_name, index[k].file);
+    if (match[k] >= 0) {
+      e.has_pose = true;
+      e.camera_to_world = truth[static_cast<std::size_t>(match[k])].pose;
+    } else {
+      std::ostringstream why;
+      why << "no pose in groundtruth.txt within " << format_double(tolerance)
+          << " s";
+      e.skip_reason = why.str();
+    }
+    entries.push_back(e);
+  }
+  return entries;
+}
+
+// Layout 2: depth/<n>.png and pose.txt (line n = frame n, 7 columns).
+std::vector<ScanEntry> simple_entries(const std::string& folder) {
+  const std::string pose_path = folder + "/pose.txt";
+  std::vector<Pose3D> poses;
+  {
+    std::ifstream in = open_input(pose_path);
+    std::string line;
+    std::size_t number = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      const std::string text = trim(line);
+      if (text.empty() || text[0] == '#') continue;
+      const std::vector<std::string> tok = split_whitespace(text);
+      const std::string where = "line " + std::to_string(number);
+      if (tok.size() != 7)
+        throw Error(pose_path, where +
+                                   ": expected 7 columns (tx ty tz qx qy qz "
+                                   "qw), got " +
+                                   std::to_string(tok.size()));
+      std::array<double, 7> v;
+      for (int k = 0; k < 7; ++k) v[k] = parse_double(tok[k], pose_path, where);
+      poses.push_back(pose_from_tum_values(v, pose_path, where));
+    }
+  }
+  std::vector<std::pair<long, std::string>> frames;
+  for (const auto& item : fs::directory_iterator(folder + "/depth")) {
+    const std::string name = item.path().filename().string();
+    const std::string stem = name.substr(0, name.find('.'));
+    char* end = nullptr;
+    const long n = std::strtol(stem.c_str(), &end, 10);
+    if (name != stem + ".png" || stem.empty() || *end != '\0' || n < 1) {
+      log_warning(folder + "/depth/" + name + ": not named <n>.png, ignored");
+      continue;
+    }
+    frames.emplace_back(n, folder + "/depth/" + name);
+  }
+  std::sort(frames.begin(), frames.end());
+  std::vector<ScanEntry> entries;
+  for (const auto& [n, file] : frames) {
+    ScanEntry e;
+    e.time = static_cast<double>(n);
+    e.file = file;
+    if (static_cast<std::size_t>(n) <= poses.size()) {
+      e.has_pose = true;
+      e.camera_to_world = poses[static_cast<std::size_t>(n - 1)];
+    } else {
+      e.skip_reason = "pose.txt has no pose for frame " + std::to_string(n);
+    }
+    entries.push_back(e);
+  }
+  if (poses.size() > frames.size())
+    log_warning(pose_path + ": " + std::to_string(poses.size()) +
+                " poses for " + std::to_string(frames.size()) +
+                " depth frames");
+  return entries;
+}
+
+}  // namespace
+
+ScanLog ScanLog::open(const std::string& folder_in,
+                      const ScanLogOptions& options) {
+  std::string folder = folder_in;
+  while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
+  if (!is_folder(folder)) {
+    std::error_code ec;
+    throw Error(folder, fs::exists(folder, ec)
+                            ? "is not a folder (expected a scan folder)"
+                            : "scan folder does not exist");
+  }
+  if (!(options.association_tolerance >= 0.0))
+    throw Error(folder, "the association tolerance must be >= 0 seconds");
+  const bool depth_txt = is_file(folder + "/depth.txt");
+  const bool clouds_txt = is_file(folder + "/clouds.txt");
+  const bool truth = is_file(folder + "/groundtruth.txt");
+  const bool simple =
+      is_file(folder + "/pose.txt") && is_folder(folder + "/depth");
+
+  ScanLog log;
+  log.folder_ = folder;
+  if (depth_txt && clouds_txt)
+    throw Error(folder,
+                "holds both depth.txt and clouds.txt; keep one layout "
+                "per folder");
+  if (depth_txt && truth) {
+    log.layout_ = ScanLayout::kTumRgbd;
+  } else if (clouds_txt && truth) {
+    log.layout_ = ScanLayout::kPointClouds;
+  } else if (simple) {
+    log.layout_ = ScanLayout::kSimple;
+  } else {
+    throw Error(folder,
+                "matches no scan layout: expected depth.txt + "
+                "groundtruth.txt + depth/ (TUM RGB-D), depth/ + pose.txt, or "
+                "clouds.txt + groundtruth.txt");
+  }
+
+  const std::string json = folder + "/intrinsics.json";
+  if (options.intrinsics)
+    log.intrinsics_ = options.intrinsics;
+  else if (is_file(json))
+    log.intrinsics_ = read_intrinsics(json);
+  if (log.layout_ != ScanLayout::kPointClouds && !log.intrinsics_)
+    throw Error(folder,
+                "no camera intrinsics for the depth images: the "
+                "folder has no intrinsics.json and none were given");
+
+  switch (log.layout_) {
+    case ScanLayout::kTumRgbd:
+      log.entries_ = associated_entries(folder, "depth.txt",
+                                        options.association_tolerance);
+      break;
+    case ScanLayout::kPointClouds:
+      log.entries_ = associated_entries(folder, "clouds.txt",
+                                        options.association_tolerance);
+      break;
+    case ScanLayout::kSimple:
+      log.entries_ = simple_entries(folder);
+      break;
+  }
+  std::stable_sort(
+      log.entries_.begin(), log.entries_.end(),
+      [](const ScanEntry& a, const ScanEntry& b) { return a.time < b.time; });
+  return log;
+}
+
+const CameraIntrinsics& ScanLog::intrinsics() const {
+  if (!intrinsics_)
+    throw Error(folder_,
+                "no camera intrinsics (no intrinsics.json and none "
+                "were given)");
+  return *intrinsics_;
+}
+
+std::vector<Eigen::Vector3f> ScanLog::load_points(std::size_t index,
+                                                  int stride) const {
+  if (index >= entries_.size())
+    throw Error(folder_, "frame index " + std::to_string(index) +
+                             " out of range (" +
+                             std::to_string(entries_.size()) + " frames)");
+  if (stride < 1) throw Error(folder_, "the pixel stride must be >= 1");
+  const ScanEntry& entry = entries_[index];
+  std::vector<Eigen::Vector3f> points;
+  if (layout_ == ScanLayout::kPointClouds) {
+    const PointList cloud = read_point_cloud(entry.file);
+    for (std::size_t k = 0; k < cloud.size();
+         k += static_cast<std::size_t>(stride))
+      points.push_back(cloud[k]);
+    return points;
+  }
+  const CameraIntrinsics& cam = intrinsics();
+  const DepthImage image = read_depth_png(entry.file);
+  if (image.width != cam.width || image.height != cam.height)
+    throw Error(entry.file, "is " + std::to_string(image.width) + "x" +
+                                std::to_string(image.height) +
+                                " pixels, the camera intrinsics say " +
+                                std::to_string(cam.width) + "x" +
+                                std::to_string(cam.height));
+  points.reserve(image.raw.size() / (static_cast<std::size_t>(stride) *
+                                     static_cast<std::size_t>(stride)));
+  for (int v = 0; v < image.height; v += stride) {
+    const std::uint16_t* row =
+        &image.raw[static_cast<std::size_t>(v) * image.width];
+    for (int u = 0; u < image.width; u += stride) {
+      if (row[u] == 0) continue;                  // no measurement
+      const double z = row[u] / cam.depth_scale;  // metres
+      if (z < cam.min_range) continue;
+      points.push_back(cam.backproject(u, v, z).cast<float>());
+    }
+  }
+  return points;
+}
+
+}  // namespace ts

@@ -2,8 +2,10 @@
 // Logged scans (docs/formats.md "Logged scans"): three folder layouts.
 //  1. TUM RGB-D: depth.txt ("timestamp depth/<name>.png"), groundtruth.txt
 //     (TUM trajectory of the camera), depth/*.png, optional intrinsics.json.
-//     Poses are associated to depth frames by nearest timestamp within a
-//     tolerance; frames without a pose are reported and skipped.
+//     Poses are associated to depth frames as TUM's associate.py does:
+//     pairs closer than the tolerance, closest first, each frame and each
+//     pose used once; frames without a pose keep a skip_reason (reported and
+//     skipped by map-build, not an error).
 //  2. Simple: depth/<n>.png (n = 1, 2, ...) and pose.txt with one
 //     "tx ty tz qx qy qz qw" line per frame (camera-to-world); the frame
 //     number is its timestamp.
@@ -23,11 +25,11 @@ namespace ts {
 enum class ScanLayout { kTumRgbd, kSimple, kPointClouds };
 
 struct ScanEntry {
-  double time = 0.0;         // seconds (frame number for the simple layout)
-  std::string file;          // path of the depth image or cloud
+  double time = 0.0;  // seconds (frame number for the simple layout)
+  std::string file;   // path of the depth image or cloud
   bool has_pose = false;
-  Pose3D camera_to_world;    // valid when has_pose
-  std::string skip_reason;   // why a frame has no pose
+  Pose3D camera_to_world;   // valid when has_pose
+  std::string skip_reason;  // why a frame has no pose
 };
 
 struct ScanLogOptions {
@@ -37,8 +39,10 @@ struct ScanLogOptions {
 
 class ScanLog {
  public:
-  // Reads the index of `folder` (not the images). Throws ts::Error on a
-  // folder that matches no layout or has malformed index files.
+  // Reads the index of `folder` (not the images); entries are sorted by
+  // time. The option's intrinsics win over <folder>/intrinsics.json. Throws
+  // ts::Error on a folder that matches no layout, has malformed index files,
+  // or is a depth layout without intrinsics.
   static ScanLog open(const std::string& folder,
                       const ScanLogOptions& options = {});
 
@@ -53,7 +57,10 @@ class ScanLog {
   // taken every `stride` pixels in u and v (starting at pixel 0, 0); invalid
   // pixels (0) and depths below min_range are dropped. Depths beyond
   // max_range are kept: the map builder truncates those rays (OctoMap's
-  // maxrange) so they clear free space without marking an obstacle.
+  // maxrange) so they clear free space without marking an obstacle. For
+  // the point-cloud layout every `stride`-th point of the file is returned.
+  // Throws ts::Error naming the file when it cannot be read or a depth
+  // image's size differs from the intrinsics.
   std::vector<Eigen::Vector3f> load_points(std::size_t index,
                                            int stride = 1) const;
 

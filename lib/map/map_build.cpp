@@ -1,1 +1,255 @@
 #include "map/map_build.h"
+
+#include <octomap/OcTree.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "core/parse.h"
+#include "io/camera_intrinsics.h"
+#include "io/octomap_io.h"
+
+namespace ts {
+
+namespace {
+
+void require(bool ok, const std::string& option, const std::string& what) {
+  if (!ok) throw Error(option, what);
+}
+
+bool is_probability(double p) { return p > 0.0 && p < 1.0; }
+
+// Leaf counts and the bounding box of the occupied leaves of `tree`.
+void fill_tree_stats(const octomap::OcTree& tree, MapBuildSummary& s) {
+  s.resolution = tree.getResolution();
+  s.leaves = 0;
+  s.occupied_leaves = 0;
+  Eigen::Vector3d lo =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    ++s.leaves;
+    if (!tree.isNodeOccupied(*it)) continue;
+    ++s.occupied_leaves;
+    const double half = 0.5 * it.getSize();
+    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+    lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(half));
+    hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(half));
+  }
+  if (s.occupied_leaves > 0) {
+    s.bbox_min = lo;
+    s.bbox_max = hi;
+  } else {
+    s.bbox_min = s.bbox_max = Eigen::Vector3d::Zero();
+  }
+}
+
+}  // namespace
+
+void MapBuildOptions::validate() const {
+  require(!scans.empty(), "SCANS_DIR", "no scan folder given");
+  const OctreeParams& p = octree;
+  require(std::isfinite(p.resolution) && p.resolution > 0.0, "--resolution",
+          "the voxel size must be > 0 metres");
+  require(is_probability(p.prob_hit) && p.prob_hit > 0.5, "--prob-hit",
+          "P(occupied | hit) must lie in (0.5, 1)");
+  require(is_probability(p.prob_miss) && p.prob_miss < 0.5, "--prob-miss",
+          "P(occupied | miss) must lie in (0, 0.5)");
+  // The occupancy threshold is 0.5: a clamp on the wrong side of it would
+  // make voxels unable to become free (or occupied).
+  require(is_probability(p.clamp_min) && p.clamp_min < 0.5, "--clamp-min",
+          "the lower clamping threshold must lie in (0, 0.5)");
+  require(is_probability(p.clamp_max) && p.clamp_max > 0.5, "--clamp-max",
+          "the upper clamping threshold must lie in (0.5, 1)");
+  require(std::isfinite(p.max_range), "--max-range", "must be finite");
+  require(stride >= 1, "--stride", "the pixel stride must be >= 1");
+  require(std::isfinite(association_tolerance) && association_tolerance > 0.0,
+          "--association-tolerance", "must be > 0 seconds");
+  require(!std::isnan(from) && !std::isnan(until) && from < until, "--from",
+          "the time window needs --from < --until");
+  up_axis_rotation(up_axis);  // throws on an unknown axis
+  require(!has_world_to_floor || up_axis == "+z", "--world-to-floor",
+          "give either --up-axis or --world-to-floor, not both");
+  const std::string ext = file_extension(output);
+  require(ext == ".ot" || ext == ".bt", output.empty() ? "--output" : output,
+          "the output map must end in .ot (full log-odds) or .bt (binary)");
+}
+
+Eigen::Matrix3d up_axis_rotation(const std::string& axis) {
+  // Written out instead of AngleAxis so that the entries are exactly 0/±1.
+  Eigen::Matrix3d r;
+  if (axis == "+z") {
+    r.setIdentity();
+  } else if (axis == "-z") {
+    r << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // 180 degrees about x
+  } else if (axis == "+y") {
+    r << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // +90 degrees about x
+  } else if (axis == "-y") {
+    r << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // -90 degrees about x
+  } else if (axis == "+x") {
+    r << 0, 0, -1, 0, 1, 0, 1, 0, 0;  // -90 degrees about y
+  } else if (axis == "-x") {
+    r << 0, 0, 1, 0, 1, 0, -1, 0, 0;  // +90 degrees about y
+  } else {
+    throw Error("--up-axis", "unknown up axis '" + axis +
+                                 "' (expected +x, -x, +y, -y, +z or -z)");
+  }
+  return r;
+}
+
+Eigen::Isometry3d world_to_floor_transform(const MapBuildOptions& options) {
+  if (options.has_world_to_floor) return options.world_to_floor.isometry();
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = up_axis_rotation(options.up_axis);
+  return t;
+}
+
+MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
+                             octomap::OcTree& tree) {
+  const OctreeParams& p = options.octree;
+  if (tree.getResolution() != p.resolution)
+    throw Error("--resolution", "the map has a resolution of " +
+                                    format_double(tree.getResolution()) +
+                                    " m, the options " +
+                                    format_double(p.resolution) + " m");
+  if (options.stride < 1) throw Error("--stride", "must be >= 1");
+  tree.setProbHit(p.prob_hit);
+  tree.setProbMiss(p.prob_miss);
+  tree.setClampingThresMin(p.clamp_min);
+  tree.setClampingThresMax(p.clamp_max);
+
+  // OctoMap's convention: a negative maxrange means unlimited.
+  double max_range = p.max_range;
+  if (max_range < 0.0)
+    max_range = log.has_intrinsics() ? log.intrinsics().max_range : 0.0;
+  const double octomap_max_range = max_range > 0.0 ? max_range : -1.0;
+  const Eigen::Isometry3d world_to_floor = world_to_floor_transform(options);
+
+  MapBuildSummary summary;
+  const auto& entries = log.entries();
+  std::size_t in_window = 0;
+  for (const ScanEntry& e : entries)
+    if (e.time >= options.from && e.time < options.until) ++in_window;
+  Progress progress("inserting frames", in_window);
+  const auto start = std::chrono::steady_clock::now();
+  octomap::Pointcloud cloud;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const ScanEntry& e = entries[i];
+    if (!(e.time >= options.from && e.time < options.until)) {
+      ++summary.frames_out_of_window;
+      continue;
+    }
+    if (!e.has_pose) {
+      summary.skipped.push_back({e.time, e.file, e.skip_reason});
+      log_warning(e.file + ": skipped: " + e.skip_reason);
+      progress.step();
+      continue;
+    }
+    const std::vector<Eigen::Vector3f> points =
+        log.load_points(i, options.stride);
+    const Eigen::Isometry3d camera_to_floor =
+        world_to_floor * e.camera_to_world.isometry();
+    cloud.clear();
+    cloud.reserve(points.size());
+    for (const Eigen::Vector3f& q : points) {
+      const Eigen::Vector3d w = camera_to_floor * q.cast<double>();
+      cloud.push_back(static_cast<float>(w.x()), static_cast<float>(w.y()),
+                      static_cast<float>(w.z()));
+    }
+    const Eigen::Vector3d o = camera_to_floor.translation();
+    // lazy_eval: inner nodes are updated once after the last frame (below)
+    // instead of after every voxel update; the leaves are the same.
+    tree.insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()),
+                          octomap_max_range, /*lazy_eval=*/true,
+                          /*discretize=*/false);
+    ++summary.frames_used;
+    summary.points_inserted += points.size();
+    log_debug(e.file + ": " + std::to_string(points.size()) + " points");
+    progress.step();
+  }
+  tree.updateInnerOccupancy();
+  tree.prune();
+  progress.finish();
+  summary.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  fill_tree_stats(tree, summary);
+  return summary;
+}
+
+MapBuildSummary build_map(const MapBuildOptions& options) {
+  options.validate();
+  check_not_input(options.output, {options.map_in, options.intrinsics});
+  // Opened first so that a missing output folder fails before the work.
+  AtomicFile out(options.output);
+
+  ScanLogOptions log_options;
+  log_options.association_tolerance = options.association_tolerance;
+  if (!options.intrinsics.empty())
+    log_options.intrinsics = read_intrinsics(options.intrinsics);
+  const ScanLog log = ScanLog::open(options.scans, log_options);
+
+  std::unique_ptr<octomap::OcTree> tree;
+  if (!options.map_in.empty()) {
+    OctreeFile previous = read_octree(options.map_in);
+    if (previous.tree->getResolution() != options.octree.resolution)
+      throw Error(options.map_in,
+                  "has a resolution of " +
+                      format_double(previous.tree->getResolution()) +
+                      " m but --resolution is " +
+                      format_double(options.octree.resolution) +
+                      " m; pass the map's resolution");
+    tree = std::move(previous.tree);
+  } else {
+    tree = std::make_unique<octomap::OcTree>(options.octree.resolution);
+  }
+
+  MapBuildSummary summary = insert_scans(log, options, *tree);
+  summary.output = options.output;
+  {
+    std::ostringstream msg;
+    msg << summary.frames_used << " frames, " << summary.points_inserted
+        << " points in " << summary.seconds << " s";
+    if (summary.seconds > 0)
+      msg << " (" << summary.frames_used / summary.seconds << " frames/s)";
+    log_info(msg.str());
+  }
+  if (file_extension(options.output) == ".bt")
+    write_octree_binary(out.stream(), *tree, options.provenance);
+  else
+    write_octree(out.stream(), *tree, options.provenance);
+  out.commit();
+  return summary;
+}
+
+std::string MapBuildSummary::to_json() const {
+  nlohmann::ordered_json j;
+  j["output"] = output;
+  j["frames_used"] = frames_used;
+  j["frames_skipped"] = skipped.size();
+  j["frames_out_of_window"] = frames_out_of_window;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const SkippedFrame& s : skipped)
+    list.push_back({{"time", s.time}, {"file", s.file}, {"reason", s.reason}});
+  j["skipped"] = list;
+  j["points_inserted"] = points_inserted;
+  j["leaves"] = leaves;
+  j["occupied_leaves"] = occupied_leaves;
+  j["resolution"] = resolution;
+  if (occupied_leaves > 0) {
+    j["bbox"] = {{"frame", "floor"},
+                 {"min", {bbox_min.x(), bbox_min.y(), bbox_min.z()}},
+                 {"max", {bbox_max.x(), bbox_max.y(), bbox_max.z()}}};
+  } else {
+    j["bbox"] = nullptr;
+  }
+  return j.dump(2);
+}
+
+}  // namespace ts

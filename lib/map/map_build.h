@@ -6,6 +6,10 @@
 // and inserted into the OcTree by OctoMap's own ray casting
 // (OcTree::insertPointCloud): voxels along each ray are updated as misses,
 // the end voxel as a hit; rays longer than max_range only clear free space.
+// Every voxel gets at most one update per frame (OctoMap merges the rays of
+// one cloud into key sets first), so the result does not depend on the order
+// in which OctoMap's OpenMP threads trace the rays: the same scans and
+// options give a bit-identical tree.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -28,16 +32,18 @@ struct OctreeParams {
   double prob_miss = 0.4;     // P(occupied | miss)
   double clamp_min = 0.1192;  // clamping thresholds (probabilities)
   double clamp_max = 0.971;
-  double max_range = -1.0;    // metres; < 0: the camera's max_range or none
+  // Metres. < 0: the camera's max_range (unlimited when the camera has none
+  // or there are no intrinsics); 0: unlimited; > 0: rays are cut there.
+  double max_range = -1.0;
 };
 
 struct MapBuildOptions {
-  std::string scans;                 // scan folder
-  std::string intrinsics;            // optional intrinsics.json override
-  std::string map_in;                // optional previous map (.ot/.bt)
-  std::string output;                // .ot or .bt
+  std::string scans;       // scan folder
+  std::string intrinsics;  // optional intrinsics.json override
+  std::string map_in;      // optional previous map (.ot/.bt)
+  std::string output;      // .ot or .bt
   OctreeParams octree;
-  int stride = 1;                    // depth pixel stride in u and v
+  int stride = 1;                       // depth pixel stride in u and v
   double association_tolerance = 0.02;  // seconds
   // Frames with from <= time < until are inserted (half-open, so successive
   // time steps chain without inserting a frame twice).
@@ -47,10 +53,15 @@ struct MapBuildOptions {
   // the rotation taking it to +z) or an explicit transform.
   std::string up_axis = "+z";
   bool has_world_to_floor = false;
-  Pose3D world_to_floor;             // used when has_world_to_floor
-  std::string provenance;            // written into the output header
+  Pose3D world_to_floor;   // used when has_world_to_floor
+  std::string provenance;  // written into the output header
 
-  void validate() const;             // throws ts::Error on nonsense
+  // Throws ts::Error(<option>, ...) unless: resolution > 0; 0 < prob_miss <
+  // 0.5 < prob_hit < 1; 0 < clamp_min < 0.5 < clamp_max < 1; stride >= 1;
+  // association tolerance > 0; from < until; up_axis is one of the six axes
+  // and is left at "+z" when a world-to-floor transform is given; the output
+  // ends in .ot or .bt. (Whether files exist is checked by build_map.)
+  void validate() const;
 };
 
 struct SkippedFrame {
@@ -60,30 +71,46 @@ struct SkippedFrame {
 };
 
 struct MapBuildSummary {
+  std::string output;  // the written map (build_map)
   std::size_t frames_used = 0;
   std::size_t frames_out_of_window = 0;  // outside [from, until)
-  std::vector<SkippedFrame> skipped;     // no pose, unreadable, ...
-  std::size_t points_inserted = 0;
-  std::size_t leaves = 0;
-  double resolution = 0.0;
-  Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero();  // floor frame, metres
+  std::vector<SkippedFrame> skipped;     // frames without a pose
+  std::size_t points_inserted = 0;       // measured points handed to OctoMap
+  std::size_t leaves = 0;                // leaf nodes of the pruned tree
+  std::size_t occupied_leaves = 0;       // of which occupied
+  double resolution = 0.0;               // metres
+  // Bounding box of the occupied leaves (their cubes), floor frame, metres;
+  // zero when no leaf is occupied.
+  Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d bbox_max = Eigen::Vector3d::Zero();
-  double seconds = 0.0;                  // wall-clock time of the insertion
+  double seconds = 0.0;  // wall-clock time of the insertion
 
-  std::string to_json() const;           // one JSON object
+  // One JSON object. The wall-clock time is left out so that the summary of
+  // a re-run is identical; build_map logs it on stderr instead.
+  std::string to_json() const;
 };
 
 // The rotation taking `axis` ("+y", ...) to +z. Throws ts::Error otherwise.
+// "+y" is the rotation by +90 degrees about x (y -> z, z -> -y); "+x" is
+// -90 degrees about y; "-z" is 180 degrees about x.
 Eigen::Matrix3d up_axis_rotation(const std::string& axis);
 
+// The world -> floor transform of `options` (up axis or explicit).
+Eigen::Isometry3d world_to_floor_transform(const MapBuildOptions& options);
+
 // Inserts every pose-carrying frame of `log` within [from, until) into
-// `tree`, in timestamp order. Returns what was done (leaves and bbox are
-// filled from `tree`).
+// `tree`, in timestamp order, with the sensor model of options.octree (set
+// on `tree`; its resolution must equal options.octree.resolution), the pixel
+// stride and the world-to-floor transform of `options`. Afterwards the inner
+// nodes are updated and the tree is pruned, so it is canonical. Returns what
+// was done (leaves and bbox are filled from `tree`). Throws ts::Error on an
+// unreadable frame (naming the file).
 MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
                              octomap::OcTree& tree);
 
-// The whole tool: open the scans, load --map-in or start empty, insert,
-// write the output atomically. Returns the summary.
+// The whole tool: validate, open the scans, load --map-in or start empty,
+// insert, write the output atomically (.ot or .bt by extension, with the
+// provenance in its header). Returns the summary.
 MapBuildSummary build_map(const MapBuildOptions& options);
 
 }  // namespace ts

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace ts {
@@ -31,6 +33,16 @@ TEST(Parse, PathsAndWords) {
   EXPECT_EQ(resolve_beside("map.yaml", "/abs.pgm"), "/abs.pgm");
   EXPECT_EQ(split_whitespace(" a\tb  c\r\n"),
             (std::vector<std::string>{"a", "b", "c"}));
+}
+
+TEST(Parse, FormatDoubleRoundTripsExactly) {
+  EXPECT_EQ(format_double(0.05), "0.05");
+  EXPECT_EQ(format_double(-2.0), "-2");
+  for (double v : {0.1, 1.0 / 3.0, -1e-300, 6.02214076e23, 0.196, -0.0}) {
+    const double back = parse_double(format_double(v), "s", "x");
+    EXPECT_EQ(back, v) << format_double(v);
+    EXPECT_EQ(std::signbit(back), std::signbit(v));
+  }
 }
 
 }  // namespace

@@ -1,0 +1,2 @@
+ts_test(map floor_projection_test.cpp ts_map)
+ts_test(map map_build_test.cpp ts_map nlohmann_json::nlohmann_json)

@@ -1,0 +1,12 @@
+ts_test(tools map_project_test.cpp ts_map nlohmann_json::nlohmann_json)
+ts_test(tools info_test.cpp ts_io ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json
+        opencv_core opencv_imgcodecs)
+ts_test(tools render_test.cpp ts_map nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+ts_shell_test(tools map_project_cli_test.sh)
+ts_shell_test(tools info_cli_test.sh)
+ts_shell_test(tools render_cli_test.sh)
+ts_test(tools map_build_test.cpp ts_io ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
+add_dependencies(test_tools_map_build map-build)
+add_dependencies(test_tools_map_project map-project)
+add_dependencies(test_tools_info info)
+add_dependencies(test_tools_render render)

@@ -1,0 +1,374 @@
+#include "io/artifact_info.h"
+
+#include <octomap/OcTree.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "io/camera_intrinsics.h"
+#include "io/format_table.h"
+#include "io/octomap_io.h"
+#include "io/tfield.h"
+#include "io/tum_trajectory.h"
+
+namespace ts {
+namespace {
+
+// ordered_json keeps the keys in the order written, so "path" and "format"
+// come first and related keys stay together.
+using Json = nlohmann::ordered_json;
+
+constexpr int kIndent = 2;
+
+Json head(const std::string& path, FileFormat format) {
+  Json j;
+  j["path"] = path;
+  j["format"] = format_name(format);
+  return j;
+}
+
+Json provenance_json(const std::string& provenance) {
+  return provenance.empty() ? Json(nullptr) : Json(provenance);
+}
+
+template <typename Vec>
+Json vec_json(const Vec& v) {
+  Json a = Json::array();
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+    a.push_back(static_cast<double>(v[k]));
+  return a;
+}
+
+// Running min / max of finite values; null when none was seen.
+struct Range {
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    min = std::min(min, v);
+    max = std::max(max, v);
+  }
+  Json json() const {
+    if (min > max) return nullptr;
+    Json j;
+    j["min"] = min;
+    j["max"] = max;
+    return j;
+  }
+};
+
+// Axis-aligned box of 3D points; null when there are none.
+template <typename Points>
+Json bbox_json(const Points& points) {
+  if (points.empty()) return nullptr;
+  Eigen::Vector3d lo = points.front().template cast<double>();
+  Eigen::Vector3d hi = lo;
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p.template cast<double>());
+    hi = hi.cwiseMax(p.template cast<double>());
+  }
+  Json j;
+  j["min"] = vec_json(lo);
+  j["max"] = vec_json(hi);
+  return j;
+}
+
+Json floor_map_json(const FloorMap& map, const std::string& path) {
+  const auto& cells = map.cells;
+  std::size_t free = 0, occupied = 0, unknown = 0;
+  for (std::int8_t v : cells.data()) {
+    if (v == kCellFree)
+      ++free;
+    else if (v == kCellOccupied)
+      ++occupied;
+    else if (v == kCellUnknown)
+      ++unknown;
+  }
+  const std::size_t total = cells.size();
+  const std::size_t known = total - unknown;
+  const std::size_t partial = known - free - occupied;  // scale mode 1..99
+  const double cell_area = cells.resolution() * cells.resolution();
+  Json j = head(path, FileFormat::kFloorMap);
+  j["width"] = cells.width();
+  j["height"] = cells.height();
+  j["resolution"] = cells.resolution();
+  j["origin"] = {cells.origin().x(), cells.origin().y(), map.meta.origin_yaw};
+  j["size_m"] = {cells.width() * cells.resolution(),
+                 cells.height() * cells.resolution()};
+  j["image"] = map.meta.image;
+  j["mode"] = map.meta.mode == MapMode::kTrinary
+                  ? "trinary"
+                  : (map.meta.mode == MapMode::kScale ? "scale" : "raw");
+  j["cells"] = {{"total", total},     {"known", known},
+                {"free", free},       {"occupied", occupied},
+                {"partial", partial}, {"unknown", unknown}};
+  j["area_m2"] = {{"total", total * cell_area},
+                  {"known", known * cell_area},
+                  {"free", free * cell_area},
+                  {"occupied", occupied * cell_area},
+                  {"unknown", unknown * cell_area}};
+  j["provenance"] = provenance_json(map.meta.provenance);
+  return j;
+}
+
+Json octree_json(const octomap::OcTree& tree, const std::string& provenance,
+                 bool binary, const std::string& path) {
+  std::size_t leaves = 0, occupied_leaves = 0;
+  double known = 0.0, occupied = 0.0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const double s = it.getSize();
+    const double volume = s * s * s;
+    ++leaves;
+    known += volume;
+    if (tree.isNodeOccupied(*it)) {
+      ++occupied_leaves;
+      occupied += volume;
+    }
+  }
+  Json j = head(path, FileFormat::kOctree);
+  j["encoding"] =
+      binary ? "binary (.bt, maximum likelihood)" : "full (.ot, log-odds)";
+  j["resolution"] = tree.getResolution();
+  j["tree_depth"] = tree.getTreeDepth();
+  j["nodes"] = tree.size();
+  j["leaves"] = leaves;
+  j["occupied_leaves"] = occupied_leaves;
+  j["free_leaves"] = leaves - occupied_leaves;
+  if (leaves == 0) {
+    j["bbox"] = nullptr;
+  } else {
+    // getMetricMin/Max only read the tree but are not const in OctoMap.
+    auto& t = const_cast<octomap::OcTree&>(tree);
+    double x0, y0, z0, x1, y1, z1;
+    t.getMetricMin(x0, y0, z0);
+    t.getMetricMax(x1, y1, z1);
+    j["bbox"] = {{"min", {x0, y0, z0}}, {"max", {x1, y1, z1}}};
+  }
+  j["volume_m3"] = {
+      {"known", known}, {"occupied", occupied}, {"free", known - occupied}};
+  j["occupancy_threshold"] = tree.getOccupancyThres();
+  j["provenance"] = provenance_json(provenance);
+  return j;
+}
+
+Json tensor_field_json(const TensorField& field, const std::string& path) {
+  Range t11, t12, norm;
+  std::size_t non_finite = 0;
+  for (const TensorFrame& f : field.frames) {
+    for (std::size_t k = 0; k < f.t11.size() && k < f.t12.size(); ++k) {
+      const double a = f.t11[k], b = f.t12[k];
+      if (!std::isfinite(a) || !std::isfinite(b)) {
+        ++non_finite;
+        continue;
+      }
+      t11.add(a);
+      t12.add(b);
+      norm.add(std::sqrt(a * a + b * b));
+    }
+  }
+  Json j = head(path, FileFormat::kTensorField);
+  j["width"] = field.grid.width;
+  j["height"] = field.grid.height;
+  j["resolution"] = field.grid.resolution;
+  j["origin"] = vec_json(field.grid.origin);
+  j["frames"] = field.frame_count();
+  j["times"] = field.times;
+  j["t11"] = t11.json();
+  j["t12"] = t12.json();
+  j["norm"] = norm.json();  // |T| = sqrt(t11^2 + t12^2), the anisotropy mu
+  j["non_finite_cells"] = non_finite;
+  j["provenance"] = provenance_json(field.provenance);
+  return j;
+}
+
+Json trajectory_json(const std::vector<StampedPose>& poses,
+                     const std::string& path) {
+  Json j = head(path, FileFormat::kTrajectory);
+  j["poses"] = poses.size();
+  double length = 0.0;
+  std::vector<Eigen::Vector3d> positions;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    positions.push_back(poses[k].pose.translation);
+    if (k > 0)
+      length +=
+          (poses[k].pose.translation - poses[k - 1].pose.translation).norm();
+  }
+  if (poses.empty()) {
+    j["first_time"] = nullptr;
+    j["last_time"] = nullptr;
+    j["duration_s"] = 0.0;
+  } else {
+    j["first_time"] = poses.front().time;
+    j["last_time"] = poses.back().time;
+    j["duration_s"] = poses.back().time - poses.front().time;
+  }
+  j["path_length_m"] = length;
+  j["bbox"] = bbox_json(positions);
+  return j;
+}
+
+Json intrinsics_json(const CameraIntrinsics& c, const std::string& path) {
+  constexpr double kDeg = 180.0 / M_PI;
+  Json j = head(path, FileFormat::kJson);
+  j["content"] = "camera intrinsics";
+  j["width"] = c.width;
+  j["height"] = c.height;
+  j["fx"] = c.fx;
+  j["fy"] = c.fy;
+  j["cx"] = c.cx;
+  j["cy"] = c.cy;
+  j["depth_scale"] = c.depth_scale;
+  j["min_range"] = c.min_range;
+  j["max_range"] = c.max_range;
+  // Full opening angles; |f| because a negative fy only flips the axis.
+  j["fov_deg"] = {2.0 * std::atan(c.width / (2.0 * std::abs(c.fx))) * kDeg,
+                  2.0 * std::atan(c.height / (2.0 * std::abs(c.fy))) * kDeg};
+  return j;
+}
+
+Json point_cloud_json(const PointList& points, const std::string& path) {
+  Json j = head(path, FileFormat::kPointCloud);
+  j["points"] = points.size();
+  j["bbox"] = bbox_json(points);
+  return j;
+}
+
+Json depth_image_json(const DepthImage& image, const std::string& path) {
+  std::size_t valid = 0;
+  Range raw;
+  for (std::uint16_t v : image.raw) {
+    if (v == 0) continue;
+    ++valid;
+    raw.add(v);
+  }
+  Json j = head(path, FileFormat::kDepthImage);
+  j["width"] = image.width;
+  j["height"] = image.height;
+  j["valid_pixels"] = valid;
+  j["raw"] = raw.json();  // stored values; metres = raw / depth_scale
+  return j;
+}
+
+const char* layout_name(ScanLayout layout) {
+  switch (layout) {
+    case ScanLayout::kTumRgbd:
+      return "tum-rgbd";
+    case ScanLayout::kSimple:
+      return "simple";
+    case ScanLayout::kPointClouds:
+      return "point-clouds";
+  }
+  return "unknown";
+}
+
+Json scan_log_json(const ScanLog& log, const std::string& path) {
+  std::size_t with_pose = 0;
+  Range time;
+  for (const ScanEntry& e : log.entries()) {
+    if (e.has_pose) ++with_pose;
+    time.add(e.time);
+  }
+  Json j = head(path, FileFormat::kScanFolder);
+  j["layout"] = layout_name(log.layout());
+  j["frames"] = log.entries().size();
+  j["frames_with_pose"] = with_pose;
+  j["time"] = time.json();
+  if (log.has_intrinsics()) {
+    Json c = intrinsics_json(log.intrinsics(), "");
+    c.erase("path");
+    c.erase("format");
+    c.erase("content");
+    j["intrinsics"] = c;
+  } else {
+    j["intrinsics"] = nullptr;
+  }
+  return j;
+}
+
+std::string known_extensions() {
+  std::string out;
+  for (const FormatEntry& e : format_table()) {
+    if (!out.empty()) out += " ";
+    out += e.extension;
+  }
+  return out;
+}
+
+Json artifact_json(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) throw Error(path, "no such file or folder");
+  const FileFormat format = format_for_path(path);
+  switch (format) {
+    case FileFormat::kFloorMap:
+      return floor_map_json(read_floor_map(path), path);
+    case FileFormat::kOctree: {
+      const OctreeFile f = read_octree(path);
+      return octree_json(*f.tree, f.provenance, f.binary, path);
+    }
+    case FileFormat::kTensorField:
+      return tensor_field_json(read_tfield(path), path);
+    case FileFormat::kTrajectory:
+      return trajectory_json(read_tum(path), path);
+    case FileFormat::kJson:
+      // The only JSON artifact so far; later ones are told apart by content.
+      return intrinsics_json(read_intrinsics(path), path);
+    case FileFormat::kPointCloud:
+      return point_cloud_json(read_point_cloud(path), path);
+    case FileFormat::kDepthImage:
+      return depth_image_json(read_depth_png(path), path);
+    case FileFormat::kScanFolder:
+      return scan_log_json(ScanLog::open(path), path);
+    case FileFormat::kUnknown:
+      break;
+  }
+  throw Error(path, "unknown file type (known: " + known_extensions() +
+                        ", or a scan folder)");
+}
+
+}  // namespace
+
+std::string floor_map_info(const FloorMap& map, const std::string& path) {
+  return floor_map_json(map, path).dump(kIndent);
+}
+std::string octree_info(const octomap::OcTree& tree,
+                        const std::string& provenance, bool binary,
+                        const std::string& path) {
+  return octree_json(tree, provenance, binary, path).dump(kIndent);
+}
+std::string tensor_field_info(const TensorField& field,
+                              const std::string& path) {
+  return tensor_field_json(field, path).dump(kIndent);
+}
+std::string trajectory_info(const std::vector<StampedPose>& poses,
+                            const std::string& path) {
+  return trajectory_json(poses, path).dump(kIndent);
+}
+std::string intrinsics_info(const CameraIntrinsics& camera,
+                            const std::string& path) {
+  return intrinsics_json(camera, path).dump(kIndent);
+}
+std::string point_cloud_info(const PointList& points, const std::string& path) {
+  return point_cloud_json(points, path).dump(kIndent);
+}
+std::string depth_image_info(const DepthImage& image, const std::string& path) {
+  return depth_image_json(image, path).dump(kIndent);
+}
+std::string scan_log_info(const ScanLog& log, const std::string& path) {
+  return scan_log_json(log, path).dump(kIndent);
+}
+
+std::string artifact_info(const std::string& path) {
+  return artifact_json(path).dump(kIndent);
+}
+
+std::string artifacts_info(const std::vector<std::string>& paths) {
+  if (paths.size() == 1) return artifact_info(paths.front());
+  Json all = Json::array();
+  for (const std::string& p : paths) all.push_back(artifact_json(p));
+  return all.dump(kIndent);
+}
+
+}  // namespace ts

@@ -1,0 +1,209 @@
+// End-to-end runs of the real map-build binary: the ICL-NUIM frames (y up,
+// negative fy), determinism of the output file, and bad input through the
+// tool frame (exit status, one error line, no output file).
+
+#include <gtest/gtest.h>
+#include <octomap/AbstractOcTree.h>
+#include <octomap/OcTree.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "io/octomap_io.h"
+#include "support/test_support.h"
+
+namespace ts {
+namespace {
+
+using testing::quote;
+using testing::read_file;
+using testing::run_tool;
+using testing::TempDir;
+
+const std::string kIcl = testing::data_path("real/icl_nuim_5");
+
+// The intrinsics published with the ICL-NUIM data (README of the data).
+std::string write_icl_intrinsics(const TempDir& dir) {
+  const std::string path = dir.file("icl.json");
+  testing::write_file(path,
+                      R"({"width": 640, "height": 480, "fx": 481.2,
+                          "fy": -480.0, "cx": 319.5, "cy": 239.5,
+                          "depth_scale": 5000})");
+  return path;
+}
+
+// No temporary files left by the atomic writer.
+void expect_no_temp_files(const std::string& folder) {
+  for (const std::string& name : testing::list_dir(folder))
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+}
+
+TEST(MapBuildTool, IclNuimLivingRoom) {
+  TempDir dir;
+  const std::string cam = write_icl_intrinsics(dir);
+  const std::string out = dir.file("icl.ot");
+  const std::string args = quote(kIcl) + " --intrinsics " + quote(cam) +
+                           " --up-axis +y -o " + quote(out);
+  const auto r = run_tool("map-build", args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["output"], out);
+  EXPECT_EQ(j["frames_used"], 5);
+  EXPECT_EQ(j["frames_skipped"], 0);
+  EXPECT_EQ(j["points_inserted"], 5 * 640 * 480);  // synthetic: no holes
+  EXPECT_EQ(j["resolution"], 0.05);
+  EXPECT_GT(j["occupied_leaves"].get<int>(), 5000);
+
+  // The floor-frame box of the occupied voxels. The cameras of pose.txt sit
+  // at world y in [-0.43, 0.23] (floor z after "+y up"), x in [-0.1, 0.31]
+  // and look into a living room a few metres across: the box must span
+  // 2..8 m horizontally, hold the cameras' x, and reach from a floor at
+  // least 0.8 m below the lowest camera to a ceiling above the highest one,
+  // a room height of 1.8..3.5 m.
+  const auto& lo = j["bbox"]["min"];
+  const auto& hi = j["bbox"]["max"];
+  const double dx = hi[0].get<double>() - lo[0].get<double>();
+  const double dy = hi[1].get<double>() - lo[1].get<double>();
+  const double dz = hi[2].get<double>() - lo[2].get<double>();
+  EXPECT_GT(dx, 2.0);
+  EXPECT_LT(dx, 8.0);
+  EXPECT_GT(dy, 2.0);
+  EXPECT_LT(dy, 8.0);
+  EXPECT_GT(dz, 1.8);
+  EXPECT_LT(dz, 3.5);
+  EXPECT_LT(lo[0].get<double>(), -0.1);
+  EXPECT_GT(hi[0].get<double>(), 0.31);
+  EXPECT_LT(lo[2].get<double>(), -0.43 - 0.8);
+  EXPECT_GT(hi[2].get<double>(), 0.23);
+
+  // With the up axis right, floor and ceiling are horizontal: the two most
+  // populated layers of occupied voxels are the lowest and the highest one
+  // (walls add about the same count to every layer). And "+y", not "-y":
+  // sofa and table tops stand on the floor, so the band 0.3..1.0 m above the
+  // lowest layer holds clearly more occupied voxels than the band
+  // 0.3..1.0 m below the highest one (about 4400 vs 3100 here).
+  const OctreeFile f = read_octree(out);
+  std::map<int, int> layers;  // z key -> occupied voxels
+  for (auto it = f.tree->begin_leafs(16); it != f.tree->end_leafs(); ++it)
+    if (f.tree->isNodeOccupied(*it)) ++layers[it.getKey()[2]];
+  ASSERT_GT(layers.size(), 20u);
+  const int bottom = layers.begin()->first, top = layers.rbegin()->first;
+  int larger_than_bottom = 0, larger_than_top = 0;
+  for (const auto& [key, count] : layers) {
+    if (key != bottom && count >= layers[bottom]) ++larger_than_bottom;
+    if (key != top && count >= layers[top]) ++larger_than_top;
+  }
+  EXPECT_LE(larger_than_bottom, 1);
+  EXPECT_LE(larger_than_top, 1);
+  int near_floor = 0, near_ceiling = 0;
+  for (const auto& [key, count] : layers) {
+    const double above = (key - bottom) * 0.05, below = (top - key) * 0.05;
+    if (above > 0.3 && above < 1.0) near_floor += count;
+    if (below > 0.3 && below < 1.0) near_ceiling += count;
+  }
+  EXPECT_GT(near_floor, 1.2 * near_ceiling)
+      << near_floor << " vs " << near_ceiling;
+
+  // OctoMap's own reader accepts the file.
+  std::unique_ptr<octomap::AbstractOcTree> any(
+      octomap::AbstractOcTree::read(out));
+  auto* tree = dynamic_cast<octomap::OcTree*>(any.get());
+  ASSERT_NE(tree, nullptr);
+  EXPECT_EQ(tree->size(), f.tree->size());
+  EXPECT_EQ(f.provenance.rfind("map-build ", 0), 0u) << f.provenance;
+
+  // A re-run gives the same bytes and the same summary.
+  const std::string bytes = read_file(out);
+  const auto again = run_tool("map-build", args + " -q");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read_file(out), bytes);
+  EXPECT_EQ(again.out, r.out);
+  EXPECT_EQ(again.err, "");  // -q: quiet
+  expect_no_temp_files(dir.path());
+}
+
+TEST(MapBuildTool, StrideFour) {
+  TempDir dir;
+  const std::string cam = write_icl_intrinsics(dir);
+  const auto r =
+      run_tool("map-build", quote(kIcl) + " --intrinsics " + quote(cam) +
+                                " --up-axis +y --stride 4 --resolution 0.1 "
+                                "-o " +
+                                quote(dir.file("s.bt")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["points_inserted"], 5 * 160 * 120);
+  EXPECT_EQ(j["resolution"], 0.1);
+  EXPECT_TRUE(read_octree(dir.file("s.bt")).binary);
+}
+
+// Runs the tool expecting `status`, a single "map-build: error: " line
+// containing `needle`, empty stdout and no file at `output`.
+void expect_failure(const std::string& args, int status,
+                    const std::string& needle, const std::string& output) {
+  const auto r = run_tool("map-build", args);
+  EXPECT_EQ(r.status, status) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("map-build: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(testing::file_exists(output)) << output;
+}
+
+TEST(MapBuildTool, BadInput) {
+  TempDir dir;
+  const std::string cam = write_icl_intrinsics(dir);
+  const std::string out = dir.file("m.ot");
+  const std::string icl = quote(kIcl) + " --intrinsics " + quote(cam);
+
+  expect_failure(quote(dir.file("missing")) + " -o " + quote(out), 1,
+                 "scan folder does not exist", out);
+  // A TUM RGB-D folder whose groundtruth has a 7-column line.
+  const std::string tum = dir.file("tum");
+  mkdir(tum.c_str(), 0755);
+  mkdir((tum + "/depth").c_str(), 0755);
+  testing::write_file(tum + "/depth.txt", "1.0 depth/1.png\n");
+  testing::write_file(tum + "/groundtruth.txt",
+                      "# ts tx ty tz qx qy qz qw\n1.0 0 0 0 0 0 1\n");
+  expect_failure(
+      quote(tum) + " --intrinsics " + quote(cam) + " -o " + quote(out), 1,
+      "groundtruth.txt: line 2: expected 8 columns", out);
+  expect_failure(quote(tum) + " -o " + quote(out), 1, "no camera intrinsics",
+                 out);
+  expect_failure(icl + " --up-axis +y --map-in " + quote(dir.file("none.ot")) +
+                     " -o " + quote(out),
+                 1, "none.ot: cannot open", out);
+  expect_failure(icl + " -o " + quote(dir.file("no/folder/m.ot")), 1,
+                 "does not exist", dir.file("no/folder/m.ot"));
+  expect_failure(quote(kIcl) + " --intrinsics " + quote(dir.file("none.json")) +
+                     " -o " + quote(out),
+                 1, "none.json", out);
+  // Usage errors: exit 2.
+  expect_failure(icl + " --resolution 0 -o " + quote(out), 2, "--resolution",
+                 out);
+  expect_failure(icl + " --prob-hit 0.3 -o " + quote(out), 2, "--prob-hit",
+                 out);
+  expect_failure(icl + " --up-axis +w -o " + quote(out), 2, "+w", out);
+  expect_failure(icl + " --world-to-floor 1,2,3 -o " + quote(out), 2,
+                 "--world-to-floor", out);
+  expect_failure(icl + " -o " + quote(dir.file("m.png")), 2, ".ot", out);
+  expect_failure(icl + " --from 3 --until 2 -o " + quote(out), 2, "--from",
+                 out);
+  EXPECT_EQ(run_tool("map-build", icl).status, 2);  // no -o
+  EXPECT_EQ(run_tool("map-build", icl +
+                                      " --up-axis +y --world-to-floor "
+                                      "0,0,0,0,0,0,1 -o " +
+                                      quote(out))
+                .status,
+            2);
+  EXPECT_FALSE(testing::file_exists(out));
+  const auto help = run_tool("map-build", "--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--association-tolerance"), std::string::npos);
+  expect_no_temp_files(dir.path());
+}
+
+}  // namespace
+}  // namespace ts
