@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
                  "epsilon are floor, not obstacles (m; default one voxel of "
                  "the default 0.05 m octree)");
   cli.add_option("--robot-height", o.projection.robot_height,
-                 "Top of the height band (m); voxels above it are ignored. "
+                 "Top of the height band, metres above --floor-z; voxels above "
+                 "it are ignored. "
                  "1.5 = the Fetch robot with its torso raised (about 1.1 m "
                  "lowered), so table and counter tops (0.7-1.0 m) and shelves "
                  "the robot could hit are obstacles");

@@ -14,8 +14,8 @@ INTRINSICS ?= $(ROOT)/data/cameras/icl-nuim.json
 UP_AXIS    ?= +y
 RESOLUTION ?= 0.05
 STRIDE     ?= 2
-FLOOR_Z    ?= -1.35
-ROBOT_HEIGHT ?= 0.2
+FLOOR_Z    ?= -1.4
+ROBOT_HEIGHT ?= 1.2
 OUT        ?= out
 
 all: $(OUT)/floor.png $(OUT)/info.json

@@ -59,9 +59,9 @@ void ProjectionOptions::validate() const {
     throw Error("--epsilon", "must be a finite number >= 0");
   if (!finite(margin) || margin < 0.0)
     throw Error("--margin", "must be a finite number >= 0");
-  if (!finite(robot_height) || !(robot_height > floor_z + epsilon))
+  if (!finite(robot_height) || !(robot_height > epsilon))
     throw Error("--robot-height",
-                "must be above floor-z + epsilon (the height band is empty)");
+                "must be above epsilon (the height band is empty)");
   if (bounds) {
     const Eigen::Vector4d& b = *bounds;
     if (!b.allFinite()) throw Error("--bounds", "must be finite numbers");
@@ -131,7 +131,7 @@ FloorMap project_onto(const octomap::OcTree& tree,
   if (tree.size() == 0) return map;
 
   const double band_lo = options.floor_z + options.epsilon;
-  const double band_hi = options.robot_height;
+  const double band_hi = options.floor_z + options.robot_height;
   const Eigen::Vector2d top = grid.max_corner();
   // Key box of the grid's xy extent and the band, one key wider on every
   // side (the exact overlap test is done per leaf below).

@@ -2,14 +2,14 @@
 // Projecting an OctoMap onto the floor (the map-project tool, DESIGN.md §5).
 //
 // A cell of the 2D map is occupied if any occupied voxel overlaps the height
-// band (floor_z + epsilon, robot_height]; free if the column has an observed
+// band (floor_z + epsilon, floor_z + robot_height]; free if the column has an observed
 // free voxel in that band and no occupied one; unknown otherwise. Voxels
 // above the robot height are ignored (they do not affect the robot).
 //
 // Exact rules (all in the floor frame, metres):
 //  - a leaf (of any size: pruned leaves cover 2^k voxels) takes part when its
 //    z extent overlaps the band with positive length, i.e. z_top > floor_z +
-//    epsilon and z_bottom < robot_height; a leaf that only touches a band
+//    epsilon and z_bottom < floor_z + robot_height; a leaf that only touches a band
 //    edge does not count;
 //  - a leaf marks every 2D cell whose centre lies inside its xy footprint
 //    [x_min, x_max) x [y_min, y_max); a leaf smaller than a cell that holds no
@@ -33,7 +33,7 @@ namespace ts {
 struct ProjectionOptions {
   double floor_z = 0.0;   // metres, height of the floor (floor frame)
   double epsilon = 0.05;  // metres above the floor that still count as floor
-  double robot_height = 1.5;  // metres, top of the band
+  double robot_height = 1.5;  // metres above floor_z, top of the band
   double resolution = 0.05;   // metres per 2D cell
   // Optional bounds [min_x, min_y, max_x, max_y] in metres; default: the
   // octree's known bounding box. The grid origin is snapped to a multiple of
@@ -42,7 +42,7 @@ struct ProjectionOptions {
   double margin = 0.0;  // metres added around the default bounds
 
   // Throws ts::Error("", ...) unless resolution > 0, epsilon >= 0, margin >=
-  // 0, robot_height > floor_z + epsilon, every value is finite and the
+  // 0, robot_height > epsilon, every value is finite and the
   // bounds (if given) have min < max on both axes.
   void validate() const;
 };

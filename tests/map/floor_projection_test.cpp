@@ -125,6 +125,22 @@ TEST(FloorProjection, LowRobotIgnoresHigherObstacles) {
   EXPECT_EQ(map.cells.at(14, 4), kCellUnknown);
 }
 
+TEST(FloorProjection, RobotHeightIsMeasuredFromTheFloor) {
+  // The same scene lifted by 2 m with floor_z = 2 gives the same map: the
+  // band is (floor_z + epsilon, floor_z + robot_height].
+  const octomap::OcTree flat = scene();
+  octomap::OcTree lifted(0.1);
+  for (auto it = flat.begin_leafs(); it != flat.end_leafs(); ++it)
+    lifted.setNodeValue(octomap::point3d(it.getX(), it.getY(), it.getZ() + 2.0),
+                        it->getLogOdds());
+  ProjectionOptions o = scene_options();
+  o.floor_z = 2.0;
+  const FloorMap a = project_floor(flat, scene_options());
+  const FloorMap b = project_floor(lifted, o);
+  EXPECT_EQ(a.cells.data(), b.cells.data());
+  EXPECT_EQ(count(b, kCellOccupied), 40 + 4 + 4 + 4);
+}
+
 TEST(FloorProjection, PrunedLeafCoversAllItsCells) {
   // 8 x 8 x 8 free voxels filling one depth-13 node (0.8 m cube at the
   // origin): OctoMap prunes them into a single leaf.
@@ -223,7 +239,7 @@ TEST(FloorProjection, ValidateRejectsNonsense) {
   bad([](ProjectionOptions& o) { o.margin = -1.0; });
   bad([](ProjectionOptions& o) { o.robot_height = 0.05; });  // = floor + eps
   bad([](ProjectionOptions& o) {
-    o.floor_z = 2.0;  // band (2.05, 1.5]
+    o.robot_height = 0.02;  // band (0.05, 0.02]
   });
   bad([](ProjectionOptions& o) { o.bounds = Eigen::Vector4d(1, 0, 0, 1); });
   bad([](ProjectionOptions& o) { o.bounds = Eigen::Vector4d(0, 1, 1, 1); });
