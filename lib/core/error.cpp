@@ -3,7 +3,8 @@
 namespace ts {
 
 std::string Error::message() const {
-  std::string text = file_.empty() ? std::string(what()) : file_ + ": " + what();
+  std::string text =
+      file_.empty() ? std::string(what()) : file_ + ": " + what();
   for (char& c : text) {
     if (c == '\n' || c == '\r') c = ' ';
   }

@@ -18,10 +18,11 @@ namespace ts {
 
 // The geometry of a grid without its values.
 struct GridGeometry {
-  int width = 0;            // cells along x
-  int height = 0;           // cells along y
-  double resolution = 0.05; // metres per cell
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // metres, lower-left corner
+  int width = 0;             // cells along x
+  int height = 0;            // cells along y
+  double resolution = 0.05;  // metres per cell
+  Eigen::Vector2d origin =
+      Eigen::Vector2d::Zero();  // metres, lower-left corner
 
   std::size_t size() const {
     return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);

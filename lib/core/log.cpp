@@ -19,10 +19,17 @@ void log_message(LogLevel level, const std::string& message) {
   if (static_cast<int>(level) > static_cast<int>(g_level)) return;
   const char* tag = "";
   switch (level) {
-    case LogLevel::kError: tag = "error: "; break;
-    case LogLevel::kWarning: tag = "warning: "; break;
-    case LogLevel::kDebug: tag = "debug: "; break;
-    case LogLevel::kInfo: break;
+    case LogLevel::kError:
+      tag = "error: ";
+      break;
+    case LogLevel::kWarning:
+      tag = "warning: ";
+      break;
+    case LogLevel::kDebug:
+      tag = "debug: ";
+      break;
+    case LogLevel::kInfo:
+      break;
   }
   std::cerr << g_prefix << ": " << tag << message << '\n';
 }
@@ -31,8 +38,7 @@ Progress::Progress(std::string label, std::size_t total,
                    std::size_t plain_every)
     : label_(std::move(label)),
       total_(total),
-      plain_every_(plain_every ? plain_every
-                               : (total >= 10 ? total / 10 : 1)),
+      plain_every_(plain_every ? plain_every : (total >= 10 ? total / 10 : 1)),
       tty_(isatty(STDERR_FILENO) != 0) {}
 
 Progress::~Progress() { finish(); }

@@ -17,12 +17,16 @@ void set_log_prefix(const std::string& prefix);
 // Writes "<prefix>: <level>: <message>" (or "<prefix>: <message>" for info).
 void log_message(LogLevel level, const std::string& message);
 
-inline void log_error(const std::string& m) { log_message(LogLevel::kError, m); }
+inline void log_error(const std::string& m) {
+  log_message(LogLevel::kError, m);
+}
 inline void log_warning(const std::string& m) {
   log_message(LogLevel::kWarning, m);
 }
 inline void log_info(const std::string& m) { log_message(LogLevel::kInfo, m); }
-inline void log_debug(const std::string& m) { log_message(LogLevel::kDebug, m); }
+inline void log_debug(const std::string& m) {
+  log_message(LogLevel::kDebug, m);
+}
 
 // Progress of a long loop on stderr: a self-overwriting line when stderr is a
 // terminal, otherwise a plain line every `plain_every` steps (and at the end).

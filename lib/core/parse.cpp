@@ -43,8 +43,8 @@ std::vector<double> parse_double_list(const std::string& text,
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    values.push_back(parse_double(text.substr(start, comma - start), source,
-                                  what));
+    values.push_back(
+        parse_double(text.substr(start, comma - start), source, what));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -60,6 +60,27 @@ std::string format_double(double value) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof(buf), value);
   return std::string(buf, res.ptr);
+}
+
+void for_each_record(std::istream& in, const std::string& source,
+                     std::size_t columns, const std::string& column_names,
+                     const std::function<void(const std::vector<std::string>&,
+                                              const std::string&)>& record) {
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string text = trim(line);
+    if (text.empty() || text[0] == '#') continue;
+    const std::vector<std::string> fields = split_whitespace(text);
+    const std::string where = "line " + std::to_string(number);
+    if (fields.size() != columns)
+      throw Error(source, where + ": expected " + std::to_string(columns) +
+                              " columns (" + column_names + "), got " +
+                              std::to_string(fields.size()));
+    record(fields, where);
+  }
+  if (in.bad()) throw Error(source, "read error");
 }
 
 std::vector<std::string> split_whitespace(const std::string& line) {

@@ -2,6 +2,8 @@
 // Small, strict parsers for text fields shared by the readers and the tools.
 // Each throws ts::Error(source, ...) naming what was expected.
 
+#include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,16 @@ std::vector<double> parse_double_list(const std::string& text,
 // ("0.05", "1e-300", "-0"); "nan"/"inf" for non-finite values. Writers use it
 // so that doubles in text headers round-trip bit for bit.
 std::string format_double(double value);
+
+// Reads a whitespace-separated text table: '#' comment lines and blank lines
+// are skipped; every other line must have exactly `columns` fields, else
+// ts::Error(source, "line N: expected <columns> columns (<column_names>),
+// got M"). `record(fields, where)` is called per line, `where` = "line N".
+void for_each_record(
+    std::istream& in, const std::string& source, std::size_t columns,
+    const std::string& column_names,
+    const std::function<void(const std::vector<std::string>& fields,
+                             const std::string& where)>& record);
 
 // Splits on runs of spaces and tabs.
 std::vector<std::string> split_whitespace(const std::string& line);

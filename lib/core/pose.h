@@ -39,8 +39,8 @@ struct Pose3D {
   static Pose3D from_2d(const Pose2D& p) {
     Pose3D q;
     q.translation = Eigen::Vector3d(p.x, p.y, 0.0);
-    q.rotation = Eigen::Quaterniond(
-        Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
+    q.rotation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
     return q;
   }
 };

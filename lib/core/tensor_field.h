@@ -22,9 +22,9 @@ struct TensorFrame {
 
 struct TensorField {
   GridGeometry grid;
-  std::vector<double> times;          // one per frame, seconds
-  std::vector<TensorFrame> frames;    // 1..N frames
-  std::string provenance;             // tool and parameters that made it
+  std::vector<double> times;        // one per frame, seconds
+  std::vector<TensorFrame> frames;  // 1..N frames
+  std::string provenance;           // tool and parameters that made it
 
   std::size_t frame_count() const { return frames.size(); }
 

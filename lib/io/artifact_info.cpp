@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "io/camera_intrinsics.h"
@@ -214,15 +215,10 @@ Json intrinsics_json(const CameraIntrinsics& c, const std::string& path) {
   constexpr double kDeg = 180.0 / M_PI;
   Json j = head(path, FileFormat::kJson);
   j["content"] = "camera intrinsics";
-  j["width"] = c.width;
-  j["height"] = c.height;
-  j["fx"] = c.fx;
-  j["fy"] = c.fy;
-  j["cx"] = c.cx;
-  j["cy"] = c.cy;
-  j["depth_scale"] = c.depth_scale;
-  j["min_range"] = c.min_range;
-  j["max_range"] = c.max_range;
+  // The keys exactly as the intrinsics file format writes them.
+  std::ostringstream text;
+  write_intrinsics(text, c);
+  j.update(Json::parse(text.str()));
   // Full opening angles; |f| because a negative fy only flips the axis.
   j["fov_deg"] = {2.0 * std::atan(c.width / (2.0 * std::abs(c.fx))) * kDeg,
                   2.0 * std::atan(c.height / (2.0 * std::abs(c.fy))) * kDeg};

@@ -40,20 +40,12 @@ struct IndexLine {
 std::vector<IndexLine> read_index(const std::string& path) {
   std::ifstream in = open_input(path);
   std::vector<IndexLine> lines;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string text = trim(line);
-    if (text.empty() || text[0] == '#') continue;
-    const std::vector<std::string> tok = split_whitespace(text);
-    const std::string where = "line " + std::to_string(number);
-    if (tok.size() != 2)
-      throw Error(path, where + ": expected 2 columns (timestamp file), got " +
-                            std::to_string(tok.size()));
-    lines.push_back({parse_double(tok[0], path, where + " timestamp"), tok[1]});
-  }
-  if (in.bad()) throw Error(path, "read error");
+  for_each_record(
+      in, path, 2, "timestamp file",
+      [&](const std::vector<std::string>& tok, const std::string& where) {
+        lines.push_back(
+            {parse_double(tok[0], path, where + " timestamp"), tok[1]});
+      });
   return lines;
 }
 
@@ -129,23 +121,14 @@ std::vector<ScanEntry> simple_entries(const std::string& folder) {
   std::vector<Pose3D> poses;
   {
     std::ifstream in = open_input(pose_path);
-    std::string line;
-    std::size_t number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      const std::string text = trim(line);
-      if (text.empty() || text[0] == '#') continue;
-      const std::vector<std::string> tok = split_whitespace(text);
-      const std::string where = "line " + std::to_string(number);
-      if (tok.size() != 7)
-        throw Error(pose_path, where +
-                                   ": expected 7 columns (tx ty tz qx qy qz "
-                                   "qw), got " +
-                                   std::to_string(tok.size()));
-      std::array<double, 7> v;
-      for (int k = 0; k < 7; ++k) v[k] = parse_double(tok[k], pose_path, where);
-      poses.push_back(pose_from_tum_values(v, pose_path, where));
-    }
+    for_each_record(
+        in, pose_path, 7, "tx ty tz qx qy qz qw",
+        [&](const std::vector<std::string>& tok, const std::string& where) {
+          std::array<double, 7> v;
+          for (int k = 0; k < 7; ++k)
+            v[k] = parse_double(tok[k], pose_path, where);
+          poses.push_back(pose_from_tum_values(v, pose_path, where));
+        });
   }
   std::vector<std::pair<long, std::string>> frames;
   for (const auto& item : fs::directory_iterator(folder + "/depth")) {

@@ -23,34 +23,23 @@ Pose3D pose_from_tum_values(const std::array<double, 7>& v,
 }
 
 std::vector<StampedPose> read_tum(std::istream& in, const std::string& source) {
+  static const char* const kNames[8] = {"timestamp", "tx", "ty", "tz",
+                                        "qx",        "qy", "qz", "qw"};
   std::vector<StampedPose> poses;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string text = trim(line);
-    if (text.empty() || text[0] == '#') continue;
-    const std::vector<std::string> fields = split_whitespace(text);
-    const std::string where = "line " + std::to_string(number);
-    if (fields.size() != 8)
-      throw Error(source, where +
-                              ": expected 8 columns (timestamp tx ty tz qx qy "
-                              "qz qw), got " +
-                              std::to_string(fields.size()));
-    static const char* const kNames[8] = {"timestamp", "tx", "ty", "tz",
-                                          "qx",        "qy", "qz", "qw"};
-    double values[8];
-    for (int k = 0; k < 8; ++k)
-      values[k] = parse_double(fields[k], source, where + " " + kNames[k]);
-    StampedPose stamped;
-    stamped.time = values[0];
-    stamped.pose =
-        pose_from_tum_values({values[1], values[2], values[3], values[4],
-                              values[5], values[6], values[7]},
-                             source, where);
-    poses.push_back(stamped);
-  }
-  if (in.bad()) throw Error(source, "read error");
+  for_each_record(
+      in, source, 8, "timestamp tx ty tz qx qy qz qw",
+      [&](const std::vector<std::string>& fields, const std::string& where) {
+        double values[8];
+        for (int k = 0; k < 8; ++k)
+          values[k] = parse_double(fields[k], source, where + " " + kNames[k]);
+        StampedPose stamped;
+        stamped.time = values[0];
+        stamped.pose =
+            pose_from_tum_values({values[1], values[2], values[3], values[4],
+                                  values[5], values[6], values[7]},
+                                 source, where);
+        poses.push_back(stamped);
+      });
   return poses;
 }
 

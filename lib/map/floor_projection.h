@@ -2,15 +2,15 @@
 // Projecting an OctoMap onto the floor (the map-project tool, DESIGN.md §5).
 //
 // A cell of the 2D map is occupied if any occupied voxel overlaps the height
-// band (floor_z + epsilon, floor_z + robot_height]; free if the column has an observed
-// free voxel in that band and no occupied one; unknown otherwise. Voxels
-// above the robot height are ignored (they do not affect the robot).
+// band (floor_z + epsilon, floor_z + robot_height]; free if the column has an
+// observed free voxel in that band and no occupied one; unknown otherwise.
+// Voxels above the robot height are ignored (they do not affect the robot).
 //
 // Exact rules (all in the floor frame, metres):
 //  - a leaf (of any size: pruned leaves cover 2^k voxels) takes part when its
 //    z extent overlaps the band with positive length, i.e. z_top > floor_z +
-//    epsilon and z_bottom < floor_z + robot_height; a leaf that only touches a band
-//    edge does not count;
+//    epsilon and z_bottom < floor_z + robot_height; a leaf that only touches a
+//    band edge does not count;
 //  - a leaf marks every 2D cell whose centre lies inside its xy footprint
 //    [x_min, x_max) x [y_min, y_max); a leaf smaller than a cell that holds no
 //    cell centre marks the one cell containing its own centre, so that thin

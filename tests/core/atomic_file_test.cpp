@@ -36,8 +36,7 @@ TEST(AtomicFile, FailureLeavesOldContentAndNoTemp) {
   } catch (const Error&) {
   }
   EXPECT_EQ(testing::read_file(path), "old");
-  EXPECT_EQ(testing::list_dir(dir.path()),
-            std::vector<std::string>{"out.txt"});
+  EXPECT_EQ(testing::list_dir(dir.path()), std::vector<std::string>{"out.txt"});
 }
 
 TEST(AtomicFile, MissingFolderIsAClearError) {

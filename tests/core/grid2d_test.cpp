@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/tensor_field.h"
 #include "core/error.h"
+#include "core/tensor_field.h"
 
 namespace ts {
 namespace {

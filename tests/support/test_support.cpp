@@ -17,8 +17,8 @@ namespace ts::testing {
 
 TempDir::TempDir() {
   const char* base = std::getenv("TMPDIR");
-  std::string tmpl = std::string(base && *base ? base : "/tmp") +
-                     "/tensorscan_test.XXXXXX";
+  std::string tmpl =
+      std::string(base && *base ? base : "/tmp") + "/tensorscan_test.XXXXXX";
   std::vector<char> buf(tmpl.begin(), tmpl.end());
   buf.push_back('\0');
   if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed");
@@ -57,8 +57,8 @@ CommandResult run(const std::string& command) {
   const int fe = mkstemp(err_tmpl);
   close(fo);
   close(fe);
-  const std::string full = "(" + command + ") >" + out_tmpl + " 2>" +
-                           err_tmpl + " </dev/null";
+  const std::string full =
+      "(" + command + ") >" + out_tmpl + " 2>" + err_tmpl + " </dev/null";
   const int raw = std::system(full.c_str());
   CommandResult r;
   if (raw == -1) {

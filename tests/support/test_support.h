@@ -30,9 +30,9 @@ std::string tool_path(const std::string& tool);
 std::string source_path(const std::string& relative);
 
 struct CommandResult {
-  int status = -1;       // exit status (128 + signal if killed)
-  std::string out;       // stdout
-  std::string err;       // stderr
+  int status = -1;  // exit status (128 + signal if killed)
+  std::string out;  // stdout
+  std::string err;  // stderr
 };
 // Runs `command` through /bin/sh, capturing stdout and stderr.
 CommandResult run(const std::string& command);

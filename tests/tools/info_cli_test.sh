@@ -25,6 +25,23 @@ echo '{"fx": 1}' >"$WORK/cam.json"
 expect_error $T 1 "" -- "$WORK/cam.json"
 echo "x" >"$WORK/file.xyz"
 expect_error $T 1 "" -- "$WORK/file.xyz"
+# A 2 x 1 field with one frame needs 2*1*2*4 = 16 payload bytes.
+tfield_header() {
+  printf '# TFIELD tensor field (tensorscan)\nVERSION 1\nWIDTH 2\nHEIGHT 1\n'
+  printf 'RESOLUTION 0.05\nORIGIN 0 0\nFRAMES %s\nTIMES %s\n' "$1" "$2"
+  printf 'CHANNELS t11 t12\nPROVENANCE test\nDATA float32_le\n'
+}
+{ tfield_header 1 0; head -c 16 /dev/zero; } >"$WORK/good.tfield"
+[ "$("$TS_BIN/$T" "$WORK/good.tfield" | jq -r .frames)" = 1 ] || fail "hand-made tfield does not read"
+{ tfield_header 1 0; head -c 10 /dev/zero; } >"$WORK/cut.tfield"
+expect_error $T 1 "" -- "$WORK/cut.tfield"
+grep -q "16" "$WORK/stderr.txt" || fail "truncated tfield: no expected byte count"
+{ tfield_header 2 "0 1"; head -c 16 /dev/zero; } >"$WORK/mismatch.tfield"
+expect_error $T 1 "" -- "$WORK/mismatch.tfield"
+# A PGM whose header announces more pixels than it holds.
+sed 's/willow-2010-02-18-0.10.pgm/short.pgm/' "$WILLOW" >"$WORK/short.yaml"
+head -c 1000 "$TS_DATA/real/willow/willow-2010-02-18-0.10.pgm" >"$WORK/short.pgm"
+expect_error $T 1 "" -- "$WORK/short.yaml"
 # One bad file among good ones fails the whole run, with nothing on stdout.
 out=$("$TS_BIN/$T" "$WILLOW" "$WORK/text.ot" 2>/dev/null); status=$?
 [ "$status" -eq 1 ] || fail "mixed run: exit $status"
