@@ -1,8 +1,9 @@
 # Helpers shared by every module, tool and test.
 
-# ts_module(<name> SOURCES ... [PUBLIC ...] [PRIVATE ...])
+# ts_module(<name> [SOURCES ...] [PUBLIC ...] [PRIVATE ...])
 # One static library per module of DESIGN.md §2; headers are included as
-# "<module>/<file>.h" from lib/.
+# "<module>/<file>.h" from lib/. More sources may be added afterwards with
+# target_sources(ts_<name> PRIVATE ...), one line per component.
 function(ts_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(ts_${name} STATIC ${M_SOURCES})

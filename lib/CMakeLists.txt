@@ -2,3 +2,5 @@
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(map)
+add_subdirectory(field)
+add_subdirectory(sim)

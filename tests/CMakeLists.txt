@@ -12,6 +12,8 @@ target_compile_definitions(ts_testing PUBLIC
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(map)
+add_subdirectory(field)
+add_subdirectory(sim)
 add_subdirectory(tools)
 
 if(TS_BUILD_BENCHMARKS)

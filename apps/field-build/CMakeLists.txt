@@ -1,0 +1,1 @@
+ts_tool(field-build ts_field)

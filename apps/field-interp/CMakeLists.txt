@@ -1,0 +1,1 @@
+ts_tool(field-interp ts_field)

@@ -1,0 +1,1 @@
+ts_tool(scan-sim ts_sim)

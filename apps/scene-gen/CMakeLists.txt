@@ -1,0 +1,1 @@
+ts_tool(scene-gen ts_sim)
