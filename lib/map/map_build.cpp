@@ -1,4 +1,5 @@
 #include "map/map_build.h"
+#include "map/scan_insertion.h"
 
 #include <octomap/OcTree.h>
 
@@ -165,9 +166,8 @@ MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
     const Eigen::Vector3d o = camera_to_floor.translation();
     // lazy_eval: inner nodes are updated once after the last frame (below)
     // instead of after every voxel update; the leaves are the same.
-    tree.insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()),
-                          octomap_max_range, /*lazy_eval=*/true,
-                          /*discretize=*/false);
+    insert_scan(tree, cloud, octomap::point3d(o.x(), o.y(), o.z()),
+                octomap_max_range, /*lazy_eval=*/true);
     ++summary.frames_used;
     summary.points_inserted += points.size();
     log_debug(e.file + ": " + std::to_string(points.size()) + " points");

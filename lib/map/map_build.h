@@ -3,8 +3,9 @@
 //
 // Each depth frame is back-projected with the camera intrinsics, transformed
 // camera -> world (the logged pose) -> floor (the world-to-floor transform),
-// and inserted into the OcTree by OctoMap's own ray casting
-// (OcTree::insertPointCloud): voxels along each ray are updated as misses,
+// and inserted into the OcTree by OctoMap's ray casting (computeRayKeys,
+// cast on all cores by insert_scan, scan_insertion.h, with the update rule of
+// OcTree::insertPointCloud): voxels along each ray are updated as misses,
 // the end voxel as a hit; rays longer than max_range only clear free space.
 // Every voxel gets at most one update per frame (OctoMap merges the rays of
 // one cloud into key sets first), so the result does not depend on the order

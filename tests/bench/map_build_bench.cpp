@@ -9,6 +9,7 @@
 
 #include "core/log.h"
 #include "map/map_build.h"
+#include "map/scan_insertion.h"
 #include "support/test_support.h"
 
 namespace {
@@ -59,3 +60,38 @@ BENCHMARK(BM_InsertIclFrames)
 }  // namespace
 
 BENCHMARK_MAIN();
+
+namespace {
+
+// One ICL frame (stride 1): our parallel insert_scan against OctoMap's own
+// OcTree::insertPointCloud on the same cloud, fresh tree each iteration.
+octomap::Pointcloud icl_frame_cloud() {
+  const ts::ScanLog& log = icl_log();
+  octomap::Pointcloud cloud;
+  for (const Eigen::Vector3f& p : log.load_points(0, 1))
+    cloud.push_back(p.x(), p.y(), p.z());
+  return cloud;
+}
+
+void BM_InsertScan(benchmark::State& state) {
+  static const octomap::Pointcloud cloud = icl_frame_cloud();
+  const bool reference = state.range(0) == 0;
+  for (auto _ : state) {
+    octomap::OcTree tree(0.05);
+    if (reference)
+      tree.insertPointCloud(cloud, octomap::point3d(0, 0, 0), -1, true, false);
+    else
+      ts::insert_scan(tree, cloud, octomap::point3d(0, 0, 0), -1, true);
+    benchmark::DoNotOptimize(tree.size());
+  }
+  state.SetLabel(reference ? "octomap insertPointCloud" : "ts::insert_scan");
+  state.counters["frames/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_InsertScan)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
