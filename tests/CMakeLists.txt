@@ -14,6 +14,7 @@ add_subdirectory(io)
 add_subdirectory(map)
 add_subdirectory(field)
 add_subdirectory(sim)
+add_subdirectory(topo)
 add_subdirectory(tools)
 
 if(TS_BUILD_BENCHMARKS)

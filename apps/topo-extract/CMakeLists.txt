@@ -1,0 +1,1 @@
+ts_tool(topo-extract ts_topo)

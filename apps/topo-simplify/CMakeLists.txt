@@ -1,0 +1,1 @@
+ts_tool(topo-simplify ts_topo)
