@@ -37,7 +37,7 @@ leaves(const octomap::OcTree& tree) {
            bool (*)(const octomap::OcTreeKey&, const octomap::OcTreeKey&)>
       out(less);
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
-    EXPECT_EQ(it.getDepth(), tree.getTreeDepth());  // unpruned: finest leaves
+    EXPECT_EQ(it.getDepth(), tree.getTreeDepth());  // expanded: finest leaves
     out[it.getKey()] = it->getLogOdds();
   }
   return out;
@@ -56,6 +56,10 @@ TEST(ScanInsertion, EqualsOctomapInsertPointCloud) {
     insert_scan(ours, cloud, o2, max_range, false);
     reference.insertPointCloud(cloud, o1, max_range, false, false);
     reference.insertPointCloud(cloud, o2, max_range, false, false);
+    // Compare at the finest level: updateNode prunes as it goes, and in
+    // what order it meets equal siblings is not part of the contract.
+    ours.expand();
+    reference.expand();
     const auto a = leaves(ours), b = leaves(reference);
     ASSERT_GT(a.size(), 10000u);
     ASSERT_EQ(a.size(), b.size()) << "max_range " << max_range;
