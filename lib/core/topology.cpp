@@ -1,5 +1,8 @@
 #include "core/topology.h"
 
+#include <algorithm>
+#include <numeric>
+
 namespace ts {
 
 const char* to_string(DegenerateType type) {
@@ -20,8 +23,56 @@ const char* to_string(EdgeEnd end) {
     case EdgeEnd::kLoop: return "loop";
     case EdgeEnd::kLengthLimit: return "length_limit";
     case EdgeEnd::kRepaired: return "repaired";
+    case EdgeEnd::kZeroField: return "zero_field";
   }
   return "?";
+}
+
+bool parse_degenerate_type(const std::string& name, DegenerateType* type) {
+  for (DegenerateType t : {DegenerateType::kWedge, DegenerateType::kTrisector,
+                           DegenerateType::kHigherOrder}) {
+    if (name == to_string(t)) {
+      *type = t;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool parse_edge_end(const std::string& name, EdgeEnd* end) {
+  for (EdgeEnd e :
+       {EdgeEnd::kDegeneratePoint, EdgeEnd::kObstacle, EdgeEnd::kUnknown,
+        EdgeEnd::kBorder, EdgeEnd::kLoop, EdgeEnd::kLengthLimit,
+        EdgeEnd::kRepaired, EdgeEnd::kZeroField}) {
+    if (name == to_string(e)) {
+      *end = e;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<int> node_components(const TopologyGraph& graph) {
+  const int n = static_cast<int>(graph.points.size());
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const TopoEdge& e : graph.edges) {
+    if (e.from < 0 || e.to < 0 || e.from >= n || e.to >= n) continue;
+    const int a = find(e.from), b = find(e.to);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<int> label(n, -1), out(n);
+  int next = 0;
+  for (int k = 0; k < n; ++k) {
+    const int r = find(k);
+    if (label[r] < 0) label[r] = next++;
+    out[k] = label[r];
+  }
+  return out;
 }
 
 }  // namespace ts

@@ -27,13 +27,15 @@ struct DegeneratePoint {
   // +1 wedge, -1 trisector, +-2 ... higher order. Index = winding / 2.
   int winding = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // metres
-  // Directions of the major-field separatrices leaving the point (radians):
-  // 3 for a trisector, 1 or 3 for a wedge.
+  // Directions of the major-field separatrices leaving the point (radians,
+  // in [0, 2 pi), ascending): 3 for a trisector, 1 or 3 for a wedge, 2 |w|
+  // + ... for a higher-order point (found on a circle around it).
   std::vector<double> separatrix_angles;
-  // delta = |A|^2 - |B|^2 of the linearisation (> 0 wedge, < 0 trisector).
+  // delta = |A|^2 - |B|^2 of the linearisation (> 0 wedge, < 0 trisector),
+  // i.e. the determinant of the Jacobian of (t11, t12) in 1/m^2.
   double delta = 0.0;
   // Local feature size: distance to the nearest occupied cell (metres);
-  // negative when unknown.
+  // negative when unknown (no floor map, or no occupied cell in it).
   double lfs = -1.0;
 };
 
@@ -45,6 +47,7 @@ enum class EdgeEnd {
   kLoop,             // closed on itself
   kLengthLimit,      // reached the maximum length
   kRepaired,         // not traced: a 2D shortest path added by the repair
+  kZeroField,        // the field vanished (no direction) away from any node
 };
 
 struct TopoEdge {
@@ -63,16 +66,40 @@ struct TopoEdge {
   bool open() const { return end == EdgeEnd::kUnknown; }
 };
 
+// One cell of the medial axis (skeleton) of the known free space: its centre
+// and the radius of the largest free disc there (distance to the nearest
+// occupied cell), both in metres.
+struct MedialAxisPoint {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+
 struct TopologyGraph {
   GridGeometry grid;        // the field's grid
   double time = 0.0;        // seconds: the time of the frame analysed
   int frame = 0;            // the frame index in its .tfield
   std::vector<DegeneratePoint> points;
   std::vector<TopoEdge> edges;
+  // Degenerate points detected outside the known free space (inside
+  // obstacles, in unknown space or beyond the floor map): counted, but not
+  // nodes of the routing graph.
+  int excluded_occupied = 0;
+  int excluded_unknown = 0;
+  // Optional (topo-extract --medial-axis): the medial axis of the free
+  // space, for the conformity metric; empty when not computed.
+  std::vector<MedialAxisPoint> medial_axis;
   std::string provenance;   // tool and parameters that made it
 };
 
 const char* to_string(DegenerateType type);
 const char* to_string(EdgeEnd end);
+// Connected components of the points through the edges that join two of
+// them (to >= 0): a label per point, 0, 1, ... in order of the smallest point
+// index. Edges naming an id outside [0, points) are ignored.
+std::vector<int> node_components(const TopologyGraph& graph);
+
+// The inverses of to_string; false for an unknown name.
+bool parse_degenerate_type(const std::string& name, DegenerateType* type);
+bool parse_edge_end(const std::string& name, EdgeEnd* end);
 
 }  // namespace ts

@@ -1,1 +1,683 @@
-// placeholder: being written
+#include "field/key_frame.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <nanoflann.hpp>
+#include <nlohmann/json.hpp>
+#include <queue>
+#include <utility>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "io/artifact_info.h"
+#include "io/tfield.h"
+
+namespace ts {
+
+namespace {
+
+constexpr double kMaxFieldCells = 1e8;
+// exp(-x) is a normal double for x up to 708; keep a margin.
+constexpr double kSeparableExponent = 600.0;
+
+void require(bool ok, const char* option, const std::string& what) {
+  if (!ok) throw Error(option, what);
+}
+
+// ---------------------------------------------------------------------------
+// Farthest-point sampling over boundary cells, in exact integer distances.
+
+// The boundary cells bucketed into square blocks of kBucket x kBucket cells,
+// so that the distance update after a new sample visits only the blocks
+// within the current sampling radius.
+class CellBuckets {
+ public:
+  static constexpr int kBucket = 16;
+
+  CellBuckets(const std::vector<Eigen::Vector2i>& cells, int width, int height)
+      : nx_((width + kBucket - 1) / kBucket),
+        ny_((height + kBucket - 1) / kBucket),
+        buckets_(static_cast<std::size_t>(nx_) * ny_) {
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      buckets_[bucket(cells[k].x() / kBucket, cells[k].y() / kBucket)]
+          .push_back(static_cast<std::uint32_t>(k));
+  }
+
+  std::size_t count() const { return buckets_.size(); }
+  const std::vector<std::uint32_t>& cells(std::size_t b) const {
+    return buckets_[b];
+  }
+
+  // Calls f(b) for every block overlapping the square of half side
+  // `radius` cells around `c`.
+  template <typename F>
+  void for_near(const Eigen::Vector2i& c, std::int64_t radius, F f) const {
+    const std::int64_t r = std::min<std::int64_t>(
+        radius, std::int64_t{kBucket} * std::max(nx_, ny_));
+    const int bx0 =
+        static_cast<int>(std::max<std::int64_t>(0, (c.x() - r) / kBucket));
+    const int by0 =
+        static_cast<int>(std::max<std::int64_t>(0, (c.y() - r) / kBucket));
+    const int bx1 = static_cast<int>(
+        std::min<std::int64_t>(nx_ - 1, (c.x() + r) / kBucket));
+    const int by1 = static_cast<int>(
+        std::min<std::int64_t>(ny_ - 1, (c.y() + r) / kBucket));
+    for (int by = by0; by <= by1; ++by)
+      for (int bx = bx0; bx <= bx1; ++bx) f(bucket(bx, by));
+  }
+
+ private:
+  std::size_t bucket(int bx, int by) const {
+    return static_cast<std::size_t>(by) * nx_ + bx;
+  }
+  int nx_, ny_;
+  std::vector<std::vector<std::uint32_t>> buckets_;
+};
+
+// Indices into `cells` (row-major order) of the farthest-point samples with
+// sampling distance sqrt(ds2_cells) cells; see key_frame.h step 2.
+std::vector<std::uint32_t> farthest_point_sampling(
+    const std::vector<Eigen::Vector2i>& cells, int width, int height,
+    double ds2_cells) {
+  std::vector<std::uint32_t> samples;
+  if (cells.empty()) return samples;
+  const CellBuckets buckets(cells, width, height);
+  constexpr std::int64_t kFar = std::numeric_limits<std::int64_t>::max();
+  std::vector<std::int64_t> dist2(cells.size(), kFar);
+  // (squared distance to the samples, cell): "farther" = larger distance,
+  // then LOWER index. Each block keeps its farthest cell; a max-heap holds
+  // the blocks' farthest cells, entries that are no longer a block's
+  // farthest being skipped when they surface.
+  struct Entry {
+    std::int64_t d2;
+    std::uint32_t cell;
+    std::uint32_t block;
+  };
+  auto nearer = [](const Entry& a, const Entry& b) {
+    return a.d2 < b.d2 || (a.d2 == b.d2 && a.cell > b.cell);
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(nearer)> heap(nearer);
+  std::vector<Entry> farthest(buckets.count(), Entry{-1, 0, 0});
+  auto refresh = [&](std::size_t b) {
+    Entry best{-1, 0, static_cast<std::uint32_t>(b)};
+    for (std::uint32_t k : buckets.cells(b))
+      if (dist2[k] > best.d2 || (dist2[k] == best.d2 && k < best.cell))
+        best = Entry{dist2[k], k, static_cast<std::uint32_t>(b)};
+    farthest[b] = best;
+    if (best.d2 >= 0) heap.push(best);
+  };
+
+  // After adding sample s whose distance to the earlier samples was
+  // `reach2`: a cell can only get closer if |q - s|^2 < dist2[q] <= reach2.
+  auto add_sample = [&](std::uint32_t s, std::int64_t reach2) {
+    samples.push_back(s);
+    const Eigen::Vector2i c = cells[s];
+    const auto r = reach2 == kFar
+                       ? kFar
+                       : static_cast<std::int64_t>(
+                             std::ceil(std::sqrt(static_cast<double>(reach2))));
+    buckets.for_near(c, r, [&](std::size_t b) {
+      bool changed = false;
+      for (std::uint32_t k : buckets.cells(b)) {
+        const std::int64_t dx = cells[k].x() - c.x(), dy = cells[k].y() - c.y();
+        const std::int64_t d2 = dx * dx + dy * dy;
+        if (d2 < dist2[k]) {
+          dist2[k] = d2;
+          changed = true;
+        }
+      }
+      if (changed) refresh(b);
+    });
+  };
+
+  add_sample(0, kFar);  // the boundary cell of lowest index
+  while (!heap.empty()) {
+    const Entry top = heap.top();
+    const Entry& now = farthest[top.block];
+    if (top.d2 != now.d2 || top.cell != now.cell) {
+      heap.pop();
+      continue;
+    }
+    if (static_cast<double>(top.d2) < ds2_cells) break;
+    heap.pop();
+    add_sample(top.cell, top.d2);
+  }
+  return samples;
+}
+
+// ---------------------------------------------------------------------------
+// k-d tree over the constraint points (nanoflann).
+
+struct PointCloud2 {
+  const std::vector<KeyFrameConstraint>* points;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(std::size_t k, std::size_t dim) const {
+    return (*points)[k].position[static_cast<int>(dim)];
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<double, PointCloud2>, PointCloud2, 2,
+    std::uint32_t>;
+
+}  // namespace
+
+void KeyFrameOptions::validate() const {
+  auto finite = [](double v) { return std::isfinite(v); };
+  require(finite(ds) && ds > 0.0, "--ds", "must be a positive distance (m)");
+  require(finite(sigma) && sigma >= 0.0, "--sigma",
+          "must be >= 0 (m; 0: 2.5 d_s)");
+  require(finite(resolution) && resolution >= 0.0, "--resolution",
+          "must be >= 0 (m; 0: the map's)");
+  require(finite(margin) && margin >= 0.0, "--margin", "must be >= 0 (m)");
+  require(finite(tangent_radius) && tangent_radius >= 0.0, "--tangent-radius",
+          "must be >= 0 (m; 0: 2 d_s)");
+  require(finite(cutoff) && cutoff > 0.0, "--cutoff",
+          "must be positive (units of sigma^2)");
+  require(finite(min_coherence) && min_coherence >= 0.0 && min_coherence <= 1.0,
+          "--min-coherence", "must lie in [0, 1]");
+  require(finite(time), "--time", "must be a finite time (s)");
+}
+
+double KeyFrameConstraint::theta() const {
+  return 0.5 * std::atan2(doubled.y(), doubled.x());
+}
+
+Grid2D<std::uint8_t> boundary_cells(const FloorMap& map) {
+  const Grid2D<std::int8_t>& c = map.cells;
+  Grid2D<std::uint8_t> boundary(c.geometry(), 0);
+  auto free_at = [&](int i, int j) {
+    return c.inside(i, j) && c.at(i, j) == kCellFree;
+  };
+  for (int j = 0; j < c.height(); ++j)
+    for (int i = 0; i < c.width(); ++i)
+      if (c.at(i, j) == kCellOccupied &&
+          (free_at(i - 1, j) || free_at(i + 1, j) || free_at(i, j - 1) ||
+           free_at(i, j + 1)))
+        boundary.at(i, j) = 1;
+  return boundary;
+}
+
+namespace {
+
+// Integer moments of cell offsets: n^2 times their covariance is exact, so a
+// neighbourhood symmetric about an axis gives an exactly zero C_xy.
+struct Moments {
+  std::int64_t n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  void add(const Eigen::Vector2i& d) {
+    ++n;
+    sx += d.x();
+    sy += d.y();
+    sxx += std::int64_t{d.x()} * d.x();
+    syy += std::int64_t{d.y()} * d.y();
+    sxy += std::int64_t{d.x()} * d.y();
+  }
+  std::int64_t cxx() const { return n * sxx - sx * sx; }
+  std::int64_t cyy() const { return n * syy - sy * sy; }
+  std::int64_t cxy() const { return n * sxy - sx * sy; }
+  // n^2 (C_xx - C_yy, 2 C_xy) = n^2 (λ1 − λ2) (cos 2φ, sin 2φ) of the
+  // principal axis φ.
+  Eigen::Vector2d doubled() const {
+    return {static_cast<double>(cxx() - cyy()),
+            2.0 * static_cast<double>(cxy())};
+  }
+  Eigen::Vector2d centroid() const {
+    return Eigen::Vector2d(static_cast<double>(sx), static_cast<double>(sy)) /
+           static_cast<double>(n);
+  }
+};
+
+// A disc whose cells all lie within this many cells of its principal axis
+// holds one line: both faces of a thin wall (one cell apart), also as a
+// staircase, or an arc of the default disc (8 cells) on a 2 m circle stay
+// within it; a disc that reaches the second wall of a corner three cells
+// along it does not.
+constexpr double kLineCells = 1.5;
+// Half-width (cells) of the refinement band around the fitted axis of a
+// corner sample's wall: the cells of a digital straight line lie within
+// half a cell of it, a cell of the other wall next to the corner about a
+// whole cell away.
+constexpr double kRefineCells = 0.6;
+
+}  // namespace
+
+BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
+                                 int j, double radius_cells) {
+  const int r = static_cast<int>(std::floor(radius_cells + 1e-9));
+  const double r2 = radius_cells * radius_cells + 1e-9;
+  std::vector<Eigen::Vector2i> near;  // offsets of the boundary cells
+  Moments all;
+  for (int dj = -r; dj <= r; ++dj) {
+    for (int di = -r; di <= r; ++di) {
+      if (di * di + dj * dj > r2) continue;
+      if (!boundary.inside(i + di, j + dj) || !boundary.at(i + di, j + dj))
+        continue;
+      near.emplace_back(di, dj);
+      all.add(near.back());
+    }
+  }
+  BoundaryTangent t;
+  const Eigen::Vector2d a = all.doubled();
+  if (a.x() == 0.0 && a.y() == 0.0) return t;  // no dominant direction
+  t.coherence = a.norm() / static_cast<double>(all.cxx() + all.cyy());
+  t.doubled = a / a.norm();  // (±1, 0) exactly when C_xy = 0
+  // One line (a wall, both faces of a thin wall, an arc, a wall cut short
+  // by the map's edge) when every cell lies within kLineCells of the
+  // disc's principal axis: that axis is the tangent.
+  auto axis_of = [](const Eigen::Vector2d& doubled) {
+    const double phi = 0.5 * std::atan2(doubled.y(), doubled.x());
+    return Eigen::Vector2d(std::cos(phi), std::sin(phi));
+  };
+  auto off_axis = [](const Eigen::Vector2i& c, const Eigen::Vector2d& centre,
+                     const Eigen::Vector2d& u) {
+    const Eigen::Vector2d e = c.cast<double>() - centre;
+    return std::abs(e.x() * u.y() - e.y() * u.x());
+  };
+  {
+    const Eigen::Vector2d u = axis_of(a), centre = all.centroid();
+    double widest = 0.0;
+    for (const Eigen::Vector2i& c : near)
+      widest = std::max(widest, off_axis(c, centre, u));
+    if (widest <= kLineCells) return t;
+  }
+  // Otherwise a corner (or a junction): the sample's own wall is the line
+  // through it that holds the most cells within 0.75 cell (candidate
+  // directions: towards the farther half of the neighbours, the first
+  // found winning a tie; exact integer tests); refine to the principal axis
+  // of those cells, then of the cells within kRefineCells of that axis,
+  // until the set stays the same.
+  std::size_t support = 0;
+  Eigen::Vector2i line(0, 0);
+  std::int64_t line_len2 = 0;
+  auto on_line = [](const Eigen::Vector2i& c, const Eigen::Vector2i& q,
+                    std::int64_t len2) {
+    const std::int64_t cross =
+        std::int64_t{c.x()} * q.y() - std::int64_t{c.y()} * q.x();
+    return 16 * cross * cross <= 9 * len2;  // within 0.75 cell
+  };
+  const double half2 = 0.25 * radius_cells * radius_cells;
+  for (int pass = 0; pass < 2 && support == 0; ++pass) {
+    for (const Eigen::Vector2i& q : near) {
+      const std::int64_t len2 =
+          std::int64_t{q.x()} * q.x() + std::int64_t{q.y()} * q.y();
+      if (len2 == 0 || (pass == 0 && len2 < half2)) continue;
+      std::size_t count = 0;
+      for (const Eigen::Vector2i& c : near) count += on_line(c, q, len2);
+      if (count > support) {
+        support = count;
+        line = q;
+        line_len2 = len2;
+      }
+    }
+  }
+  if (support < 2) return t;
+  std::vector<char> in(near.size());
+  for (std::size_t k = 0; k < near.size(); ++k)
+    in[k] = on_line(near[k], line, line_len2);
+  for (int iteration = 0; iteration < 5; ++iteration) {
+    Moments m;
+    for (std::size_t k = 0; k < near.size(); ++k)
+      if (in[k]) m.add(near[k]);
+    const Eigen::Vector2d d = m.doubled();
+    if (m.n < 2 || (d.x() == 0.0 && d.y() == 0.0)) break;
+    t.doubled = d / d.norm();
+    const Eigen::Vector2d u = axis_of(d), centre = m.centroid();
+    bool changed = false;
+    for (std::size_t k = 0; k < near.size(); ++k) {
+      const char now = off_axis(near[k], centre, u) <= kRefineCells;
+      changed |= now != in[k];
+      in[k] = now;
+    }
+    if (!changed) break;
+  }
+  return t;
+}
+
+namespace {
+
+std::vector<KeyFrameConstraint> sample_from_boundary(
+    const Grid2D<std::uint8_t>& boundary, const KeyFrameOptions& options,
+    std::size_t* samples) {
+  std::vector<Eigen::Vector2i> cells;
+  for (int j = 0; j < boundary.height(); ++j)
+    for (int i = 0; i < boundary.width(); ++i)
+      if (boundary.at(i, j)) cells.emplace_back(i, j);
+  const double res = boundary.resolution();
+  const double ds_cells = options.ds / res;
+  const std::vector<std::uint32_t> picked = farthest_point_sampling(
+      cells, boundary.width(), boundary.height(), ds_cells * ds_cells);
+  const double radius_cells =
+      std::max(1.0, options.effective_tangent_radius() / res);
+  if (samples) *samples = picked.size();
+  std::vector<KeyFrameConstraint> constraints;
+  constraints.reserve(picked.size());
+  for (std::uint32_t p : picked) {
+    const Eigen::Vector2i c = cells[p];
+    const BoundaryTangent t =
+        boundary_tangent(boundary, c.x(), c.y(), radius_cells);
+    if (t.coherence == 0.0 || t.coherence < options.min_coherence) continue;
+    KeyFrameConstraint k;
+    k.position = boundary.cell_center(c.x(), c.y());
+    k.doubled = t.doubled;
+    constraints.push_back(k);
+  }
+  return constraints;
+}
+
+}  // namespace
+
+std::vector<KeyFrameConstraint> sample_constraints(
+    const FloorMap& map, const KeyFrameOptions& options, std::size_t* samples) {
+  options.validate();
+  return sample_from_boundary(boundary_cells(map), options, samples);
+}
+
+GridGeometry key_frame_grid(const GridGeometry& map,
+                            const KeyFrameOptions& options) {
+  options.validate();
+  const bool same =
+      options.resolution == 0.0 || options.resolution == map.resolution;
+  const double res = same ? map.resolution : options.resolution;
+  // The small slack keeps 0.5 / 0.05 = 10.000000000000002 at 10 cells.
+  const double m = std::ceil(options.margin / res - 1e-9);
+  const double nx =
+      same ? map.width : std::ceil(map.width * map.resolution / res - 1e-9);
+  const double ny =
+      same ? map.height : std::ceil(map.height * map.resolution / res - 1e-9);
+  const double w = nx + 2 * m, h = ny + 2 * m;
+  if (!(w * h <= kMaxFieldCells))
+    throw Error("", "the field grid would have " + format_double(w) + " x " +
+                        format_double(h) + " cells (the limit is 10^8)");
+  GridGeometry g;
+  g.width = static_cast<int>(w);
+  g.height = static_cast<int>(h);
+  g.resolution = res;
+  g.origin = map.origin - Eigen::Vector2d(m * res, m * res);
+  return g;
+}
+
+TensorFrame blend_constraints(
+    const std::vector<KeyFrameConstraint>& constraints,
+    const GridGeometry& grid, double sigma, double cutoff) {
+  if (constraints.empty())
+    throw Error("", "no constraints to blend into a tensor field");
+  if (!(sigma > 0.0) || !std::isfinite(sigma))
+    throw Error("--sigma", "must be positive");
+  if (!(cutoff > 0.0) || !std::isfinite(cutoff))
+    throw Error("--cutoff", "must be positive");
+  TensorFrame frame;
+  frame.t11.assign(grid.size(), 0.0f);
+  frame.t12.assign(grid.size(), 0.0f);
+  if (grid.size() == 0) return frame;
+
+  const PointCloud2 cloud{&constraints};
+  KdTree tree(2, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const double s2 = sigma * sigma;
+  const double inv_s2 = 1.0 / s2;
+  const double cut = cutoff * s2;  // m^2
+  const double keep_ratio = std::exp(-cutoff);
+  const double res = grid.resolution;
+  // Tiles of about sigma x sigma: one nearest query and one radius query per
+  // tile, and a candidate list not much longer than any of its cells needs.
+  const int tile =
+      static_cast<int>(std::clamp<long>(std::lround(sigma / res), 2, 32));
+  const int tiles_x = (grid.width + tile - 1) / tile;
+  const int tiles_y = (grid.height + tile - 1) / tile;
+  const long tiles = static_cast<long>(tiles_x) * tiles_y;
+
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, double>> found;
+    std::vector<double> cx, cy, cc, cs, d2, gx, gy;
+    std::vector<std::uint32_t> order;
+#pragma omp for schedule(dynamic, 8)
+    for (long t = 0; t < tiles; ++t) {
+      const int i0 = static_cast<int>(t % tiles_x) * tile;
+      const int j0 = static_cast<int>(t / tiles_x) * tile;
+      const int i1 = std::min(grid.width, i0 + tile);
+      const int j1 = std::min(grid.height, j0 + tile);
+      const Eigen::Vector2d centre =
+          0.5 * (grid.cell_center(i0, j0) + grid.cell_center(i1 - 1, j1 - 1));
+      const double h =
+          0.5 * res * std::hypot(double(i1 - 1 - i0), double(j1 - 1 - j0));
+      // Nearest constraint of the tile centre at D0: every cell of the tile
+      // has d_min <= D0 + h, so its terms within the cut-off lie within
+      // sqrt((D0 + h)^2 + cut) of the cell, hence within R of the centre.
+      std::uint32_t nearest = 0;
+      double nearest_d2 = 0.0;
+      tree.knnSearch(centre.data(), 1, &nearest, &nearest_d2);
+      const double reach = std::sqrt(nearest_d2) + h;
+      const double radius = std::sqrt(reach * reach + cut) + h;
+      found.clear();
+      // nanoflann keeps d^2 < radius^2 strictly: widen by a hair.
+      tree.radiusSearch(centre.data(), radius * radius * (1 + 1e-12) + 1e-12,
+                        found, nanoflann::SearchParams(32, 0.0f, false));
+      // Keep those within reach of the rectangle of the tile's cell centres
+      // (the disc around the centre is a superset).
+      const Eigen::Vector2d lo = grid.cell_center(i0, j0);
+      const Eigen::Vector2d hi = grid.cell_center(i1 - 1, j1 - 1);
+      const double need = reach * reach + cut;
+      order.clear();
+      for (const auto& f : found) {
+        const Eigen::Vector2d p = constraints[f.first].position;
+        const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+        const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
+        if (dx * dx + dy * dy <= need * (1 + 1e-12)) order.push_back(f.first);
+      }
+      std::sort(order.begin(), order.end());  // sum in constraint order
+      const std::size_t n = order.size();
+      cx.resize(n);
+      cy.resize(n);
+      cc.resize(n);
+      cs.resize(n);
+      d2.resize(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        const KeyFrameConstraint& c = constraints[order[k]];
+        cx[k] = c.position.x();
+        cy[k] = c.position.y();
+        cc[k] = c.doubled.x();
+        cs[k] = c.doubled.y();
+      }
+      // Near the constraints (the nearest within about 24 sigma of every
+      // cell of the tile), exp(-d^2/sigma^2) itself is representable for
+      // every term within the cut-off, and it factors into x and y parts:
+      // w_k = gx_k(i) gy_k(j). The common factor exp(d_min^2/sigma^2) of
+      // the normalised weights cancels in T^ = sum w T / sum w, and the
+      // cut-off w_k / w_nearest < e^-C reads w_k < e^-C max_k w_k. So the
+      // tile needs (width + height) exps per candidate instead of one per
+      // cell and candidate.
+      if (reach * reach * inv_s2 + cutoff < kSeparableExponent) {
+        const int tw = i1 - i0, th = j1 - j0;
+        gx.resize(n * tw);
+        gy.resize(n * th);
+        // Along a row of cells at spacing res the Gaussian obeys
+        // g(c + 1) = g(c) s(c), s(c + 1) = s(c) q, q = exp(-2 res^2 /
+        // sigma^2): two exps per candidate and axis instead of one per cell
+        // (the recurrence adds a few ulps over a tile).
+        const double q = std::exp(-2.0 * res * res * inv_s2);
+        auto table = [&](std::vector<double>& g, const std::vector<double>& at,
+                         double first, int count) {
+          for (std::size_t k = 0; k < n; ++k) {
+            const double d = first - at[k];
+            double v = std::exp(-(d * d) * inv_s2);
+            double step = std::exp(-(2.0 * d * res + res * res) * inv_s2);
+            for (int c = 0; c < count; ++c) {
+              g[c * n + k] = v;
+              v *= step;
+              step *= q;
+            }
+          }
+        };
+        table(gx, cx, grid.cell_center(i0, j0).x(), tw);
+        table(gy, cy, grid.cell_center(i0, j0).y(), th);
+        for (int r = 0; r < th; ++r) {
+          const double* __restrict gyr = gy.data() + r * n;
+          const double* __restrict ccp = cc.data();
+          const double* __restrict csp = cs.data();
+          double* __restrict w = d2.data();  // the weights, reusing d2
+          for (int c = 0; c < tw; ++c) {
+            const double* __restrict gxc = gx.data() + c * n;
+            double wmax = 0.0;
+#pragma omp simd reduction(max : wmax)
+            for (std::size_t k = 0; k < n; ++k) {
+              w[k] = gxc[k] * gyr[k];
+              wmax = w[k] > wmax ? w[k] : wmax;
+            }
+            const double keep = wmax * keep_ratio;
+            double t11 = 0.0, t12 = 0.0, wsum = 0.0;
+            // A SIMD reduction: the compiled order of the partial sums is
+            // fixed, so the result is the same on every run.
+#pragma omp simd reduction(+ : t11, t12, wsum)
+            for (std::size_t k = 0; k < n; ++k) {
+              const double wk = w[k] >= keep ? w[k] : 0.0;
+              t11 += wk * ccp[k];
+              t12 += wk * csp[k];
+              wsum += wk;
+            }
+            const std::size_t at = grid.index(i0 + c, j0 + r);
+            frame.t11[at] = static_cast<float>(t11 / wsum);
+            frame.t12[at] = static_cast<float>(t12 / wsum);
+          }
+        }
+        continue;
+      }
+      // Far from everything: weights relative to the nearest constraint.
+      for (int j = j0; j < j1; ++j) {
+        for (int i = i0; i < i1; ++i) {
+          const Eigen::Vector2d p = grid.cell_center(i, j);
+          double dmin2 = std::numeric_limits<double>::infinity();
+          for (std::size_t k = 0; k < n; ++k) {
+            const double dx = cx[k] - p.x(), dy = cy[k] - p.y();
+            d2[k] = dx * dx + dy * dy;
+            dmin2 = std::min(dmin2, d2[k]);
+          }
+          double t11 = 0.0, t12 = 0.0, wsum = 0.0;
+          for (std::size_t k = 0; k < n; ++k) {
+            const double excess = d2[k] - dmin2;
+            if (excess > cut) continue;  // w < e^-C
+            const double w = std::exp(-excess * inv_s2);
+            t11 += w * cc[k];
+            t12 += w * cs[k];
+            wsum += w;
+          }
+          const std::size_t at = grid.index(i, j);  // wsum >= 1 (nearest)
+          frame.t11[at] = static_cast<float>(t11 / wsum);
+          frame.t12[at] = static_cast<float>(t12 / wsum);
+        }
+      }
+    }
+  }
+  return frame;
+}
+
+KeyFrame build_key_frame(const FloorMap& map, const KeyFrameOptions& options,
+                         const std::string& provenance,
+                         const std::string& source) {
+  options.validate();
+  KeyFrame key;
+  const Grid2D<std::uint8_t> boundary = boundary_cells(map);
+  for (std::uint8_t b : boundary.data()) key.boundary_cell_count += b;
+  if (key.boundary_cell_count == 0) {
+    std::size_t free = 0, occupied = 0;
+    for (std::int8_t v : map.cells.data()) {
+      free += v == kCellFree;
+      occupied += v == kCellOccupied;
+    }
+    throw Error(source, "no occupied cell borders a free cell (the map has " +
+                            std::to_string(free) + " free and " +
+                            std::to_string(occupied) +
+                            " occupied cells): no boundary to take tensor "
+                            "constraints from");
+  }
+  key.constraints = sample_from_boundary(boundary, options, &key.sample_count);
+  if (key.constraints.empty())
+    throw Error(source, "none of the " + std::to_string(key.sample_count) +
+                            " boundary samples has a tangent (coherence >= " +
+                            format_double(options.min_coherence) +
+                            "): the occupied cells next to free space are "
+                            "isolated specks");
+  const double sigma = options.effective_sigma();
+  key.field.grid = key_frame_grid(map.cells.geometry(), options);
+  key.field.times = {options.time};
+  key.field.frames = {blend_constraints(key.constraints, key.field.grid, sigma,
+                                        options.cutoff)};
+  key.field.provenance =
+      provenance + (provenance.empty() ? "" : " ") +
+      "blend=weight_normalised sigma_m=" + format_double(sigma) +
+      " cutoff_sigma2=" + format_double(options.cutoff);
+  return key;
+}
+
+std::vector<TangentConstraint> tangent_constraints(
+    const std::vector<KeyFrameConstraint>& constraints) {
+  std::vector<TangentConstraint> out(constraints.size());
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    out[k].position = constraints[k].position;
+    out[k].theta = constraints[k].theta();
+  }
+  return out;
+}
+
+std::string build_key_frame_file(const std::string& input,
+                                 const std::string& output,
+                                 const std::string& constraints_output,
+                                 const KeyFrameOptions& options,
+                                 const std::string& provenance) {
+  options.validate();
+  if (file_extension(output) != ".tfield")
+    throw Error(output, "the output must be a .tfield file");
+  const bool with_csv = !constraints_output.empty();
+  if (with_csv && file_extension(constraints_output) != ".csv")
+    throw Error(constraints_output,
+                "the constraints output must be a .csv file");
+  if (with_csv && constraints_output == output)
+    throw Error(output, "the field and the constraints cannot be one file");
+  check_not_input(output, {input});
+  if (with_csv) check_not_input(constraints_output, {input, output});
+  const FloorMap map = read_floor_map(input);
+  const std::string image = resolve_beside(input, map.meta.image);
+  check_not_input(output, {image});
+  if (with_csv) check_not_input(constraints_output, {image});
+
+  // Open both outputs first: a missing folder fails before the work.
+  AtomicFile field_file(output);
+  std::unique_ptr<AtomicFile> csv_file;
+  if (with_csv) csv_file = std::make_unique<AtomicFile>(constraints_output);
+
+  const KeyFrame key = build_key_frame(map, options, provenance, input);
+  // Write both, then commit the field last: a field on disk implies that
+  // its constraints file (when asked for) is complete.
+  if (csv_file)
+    write_constraints_csv(csv_file->stream(),
+                          tangent_constraints(key.constraints));
+  write_tfield(field_file.stream(), key.field);
+  if (csv_file) csv_file->commit();
+  field_file.commit();
+
+  nlohmann::ordered_json j =
+      nlohmann::ordered_json::parse(tensor_field_info(key.field, output));
+  const double res = map.cells.resolution();
+  j["key_frame"] = {
+      {"boundary_cells", key.boundary_cell_count},
+      {"boundary_length_m", key.boundary_cell_count * res},
+      {"samples", key.sample_count},
+      {"constraints", key.constraints.size()},
+      {"ds_m", options.ds},
+      {"sigma_m", options.effective_sigma()},
+      {"cutoff_sigma2", options.cutoff},
+      {"tangent_radius_m", std::max(res, options.effective_tangent_radius())},
+      {"min_coherence", options.min_coherence},
+      {"constraints_path", with_csv ? nlohmann::ordered_json(constraints_output)
+                                    : nlohmann::ordered_json(nullptr)}};
+  return j.dump(2);
+}
+
+}  // namespace ts

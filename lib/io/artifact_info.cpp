@@ -13,6 +13,7 @@
 #include "io/camera_intrinsics.h"
 #include "io/format_table.h"
 #include "io/octomap_io.h"
+#include "io/scene_info.h"
 #include "io/tfield.h"
 #include "io/tum_trajectory.h"
 
@@ -225,6 +226,28 @@ Json intrinsics_json(const CameraIntrinsics& c, const std::string& path) {
   return j;
 }
 
+// scene.json of a scene-gen folder: what it describes, counted.
+Json scene_json(const SceneInfo& s, const std::string& path) {
+  Json j = head(path, FileFormat::kJson);
+  j["content"] = "scene";
+  j["source"] = s.source;
+  j["preset"] = s.preset.empty() ? Json(nullptr) : Json(s.preset);
+  j["plan"] = s.plan.empty() ? Json(nullptr) : Json(s.plan);
+  j["seed"] = s.seed;
+  j["area_m2"] = s.area_m2;
+  j["free_area_m2"] = s.free_area_m2;
+  j["rooms"] = s.rooms.size();
+  j["doors"] = s.doors.size();
+  j["walls"] = s.walls.size();
+  j["furniture"] = s.furniture.size();
+  j["start"] = {{"x", s.start.x}, {"y", s.start.y}, {"yaw", s.start.yaw}};
+  j["bbox"] = {{"min", {s.bbox_min.x(), s.bbox_min.y(), s.bbox_min.z()}},
+               {"max", {s.bbox_max.x(), s.bbox_max.y(), s.bbox_max.z()}}};
+  j["files"] = {{"mesh", s.mesh_file}, {"floor_map", s.floor_map_file}};
+  j["provenance"] = s.provenance;
+  return j;
+}
+
 Json point_cloud_json(const PointList& points, const std::string& path) {
   Json j = head(path, FileFormat::kPointCloud);
   j["points"] = points.size();
@@ -309,7 +332,8 @@ Json artifact_json(const std::string& path) {
     case FileFormat::kTrajectory:
       return trajectory_json(read_tum(path), path);
     case FileFormat::kJson:
-      // The only JSON artifact so far; later ones are told apart by content.
+      // Told apart by content: a scene.json names its format.
+      if (is_scene_info(path)) return scene_json(read_scene_info(path), path);
       return intrinsics_json(read_intrinsics(path), path);
     case FileFormat::kPointCloud:
       return point_cloud_json(read_point_cloud(path), path);

@@ -1,1 +1,94 @@
+// Reading triangle meshes through assimp (read_mesh of io/mesh.h).
+
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include <iterator>
+#include <vector>
+
+#include "core/error.h"
 #include "io/mesh.h"
+#include "io/open_input.h"
+
+namespace ts {
+
+namespace {
+
+// Polygons are split into triangles; duplicated vertices (OBJ and STL store
+// one per face corner) are merged; the structure is validated so that a
+// corrupt file fails here and not in our traversal.
+constexpr unsigned kImportFlags = aiProcess_Triangulate |
+                                  aiProcess_JoinIdenticalVertices |
+                                  aiProcess_ValidateDataStructure;
+
+// Appends the triangles of `node` and its children, depth first, with the
+// accumulated node transform applied to the vertices. Points and lines
+// (faces with fewer than three corners) are skipped.
+void collect(const aiScene& scene, const aiNode& node,
+             const aiMatrix4x4& parent, TriangleMesh& out) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const int base = static_cast<int>(out.vertices.size());
+    bool any = false;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
+                                 base + static_cast<int>(face.mIndices[1]),
+                                 base + static_cast<int>(face.mIndices[2]));
+      any = true;
+    }
+    if (!any) continue;
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    collect(scene, *node.mChildren[c], transform, out);
+}
+
+// Coordinates are taken as stored, in every format: assimp would otherwise
+// rotate a COLLADA file declared Z_UP into its own y-up convention, while
+// our scene meshes are z-up (the floor frame) as written.
+void configure(Assimp::Importer& importer) {
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+}
+
+TriangleMesh to_mesh(const aiScene* scene, const Assimp::Importer& importer,
+                     const std::string& source) {
+  if (!scene || !scene->mRootNode)
+    throw Error(source, std::string("cannot read the mesh: ") +
+                            importer.GetErrorString());
+  TriangleMesh mesh;
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
+  if (mesh.triangles.empty()) throw Error(source, "the mesh has no triangles");
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh read_mesh(const std::string& path) {
+  open_input(path);  // the shared wording for missing files and folders
+  Assimp::Importer importer;
+  configure(importer);
+  return to_mesh(importer.ReadFile(path, kImportFlags), importer, path);
+}
+
+TriangleMesh read_mesh(std::istream& in, const std::string& hint,
+                       const std::string& source) {
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error(source, "read error");
+  if (bytes.empty()) throw Error(source, "empty mesh file");
+  Assimp::Importer importer;
+  configure(importer);
+  return to_mesh(importer.ReadFileFromMemory(bytes.data(), bytes.size(),
+                                             kImportFlags, hint.c_str()),
+                 importer, source);
+}
+
+}  // namespace ts

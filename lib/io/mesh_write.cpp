@@ -1,1 +1,126 @@
+// Our own mesh writers (docs/formats.md "Meshes"): Wavefront OBJ as text and
+// PLY as binary little-endian. Both are deterministic byte for byte: the
+// same mesh and comment always give the same file on every host.
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/parse.h"
 #include "io/mesh.h"
+
+namespace ts {
+
+namespace {
+
+// The shortest text that reads back to exactly `v` (std::to_chars without
+// a precision): a float survives a write/read cycle bit for bit, and a
+// coordinate built on a decimal lattice (2.43 m) is written as that decimal,
+// not as 2.43000007. -0 is written as 0.
+std::string float_text(float v) {
+  if (v == 0.0f) return "0";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, res.ptr);
+}
+
+// Throws unless every index names a vertex and every coordinate is finite:
+// a writer must not produce a file that no reader accepts.
+void check_mesh(const TriangleMesh& mesh) {
+  for (std::size_t k = 0; k < mesh.vertices.size(); ++k)
+    if (!mesh.vertices[k].allFinite())
+      throw Error("", "mesh vertex " + std::to_string(k) +
+                          " has a non-finite coordinate");
+  const long n = static_cast<long>(mesh.vertices.size());
+  for (std::size_t k = 0; k < mesh.triangles.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      if (mesh.triangles[k][c] < 0 || mesh.triangles[k][c] >= n)
+        throw Error("", "mesh triangle " + std::to_string(k) +
+                            " names vertex " +
+                            std::to_string(mesh.triangles[k][c]) + " of " +
+                            std::to_string(n));
+}
+
+// The comment split into lines (a multi-line comment stays a comment).
+std::vector<std::string> comment_lines(const std::string& comment) {
+  std::vector<std::string> lines;
+  if (comment.empty()) return lines;
+  std::istringstream in(comment);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+void put_le32(std::ostream& out, std::uint32_t v) {
+  const char b[4] = {
+      static_cast<char>(v & 0xff), static_cast<char>((v >> 8) & 0xff),
+      static_cast<char>((v >> 16) & 0xff), static_cast<char>((v >> 24) & 0xff)};
+  out.write(b, 4);
+}
+
+}  // namespace
+
+void write_obj(std::ostream& out, const TriangleMesh& mesh,
+               const std::string& comment) {
+  check_mesh(mesh);
+  for (const std::string& line : comment_lines(comment))
+    out << "# " << line << '\n';
+  out << "# vertices " << mesh.vertices.size() << " triangles "
+      << mesh.triangles.size() << '\n';
+  for (const Eigen::Vector3f& v : mesh.vertices)
+    out << "v " << float_text(v.x()) << ' ' << float_text(v.y()) << ' '
+        << float_text(v.z()) << '\n';
+  // OBJ indices are 1-based.
+  for (const Eigen::Vector3i& t : mesh.triangles)
+    out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+}
+
+void write_mesh_ply(std::ostream& out, const TriangleMesh& mesh,
+                    const std::string& comment) {
+  check_mesh(mesh);
+  out << "ply\nformat binary_little_endian 1.0\n";
+  for (const std::string& line : comment_lines(comment))
+    out << "comment " << line << '\n';
+  out << "element vertex " << mesh.vertices.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "element face " << mesh.triangles.size()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const Eigen::Vector3f& v : mesh.vertices)
+    for (int c = 0; c < 3; ++c) {
+      std::uint32_t bits;
+      const float f = v[c];
+      std::memcpy(&bits, &f, 4);
+      put_le32(out, bits);
+    }
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    out.put(3);
+    for (int c = 0; c < 3; ++c) put_le32(out, static_cast<std::uint32_t>(t[c]));
+  }
+}
+
+void write_mesh(const std::string& path, const TriangleMesh& mesh,
+                const std::string& comment) {
+  const std::string ext = file_extension(path);
+  if (ext != ".obj" && ext != ".ply")
+    throw Error(
+        path, "unknown mesh output type '" + ext + "', expected .obj or .ply");
+  try {
+    check_mesh(mesh);
+  } catch (const Error& e) {
+    throw Error(path, e.what());
+  }
+  write_atomic(path, [&](std::ostream& out) {
+    if (ext == ".obj")
+      write_obj(out, mesh, comment);
+    else
+      write_mesh_ply(out, mesh, comment);
+  });
+}
+
+}  // namespace ts

@@ -4,3 +4,6 @@ ts_module(map
   PUBLIC ts_core ts_io ${OCTOMAP_LIBRARIES}
   PRIVATE OpenMP::OpenMP_CXX opencv_core opencv_imgcodecs
           nlohmann_json::nlohmann_json)
+# the topology layer of render (topo.json): OpenCV drawing
+target_sources(ts_map PRIVATE render_topology.cpp)
+target_link_libraries(ts_map PRIVATE opencv_imgproc)

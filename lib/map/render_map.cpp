@@ -7,10 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/parse.h"
+#include "io/tfield.h"
+#include "io/topology_json.h"
 
 namespace ts {
 
@@ -55,6 +58,19 @@ void Canvas::fill_cell(int i, int j, const Rgb& colour) {
   }
 }
 
+Eigen::Vector2d Canvas::pixel_to_world(const Eigen::Vector2d& pixel) const {
+  const Eigen::Vector2d g(pixel.x() / scale_,
+                          grid_.height - pixel.y() / scale_);  // cells, y up
+  return grid_.origin + g * grid_.resolution;
+}
+
+void Canvas::set_pixel(int x, int y, const Rgb& colour) {
+  const std::size_t k = 3 * (static_cast<std::size_t>(y) * image_.width + x);
+  image_.rgb[k] = colour.r;
+  image_.rgb[k + 1] = colour.g;
+  image_.rgb[k + 2] = colour.b;
+}
+
 int auto_scale(const GridGeometry& grid) {
   constexpr int kMinLongSide = 512;  // pixels: small maps stay visible
   const int long_side = std::max(1, std::max(grid.width, grid.height));
@@ -78,9 +94,192 @@ void draw_floor_map(Canvas& canvas, const FloorMap& map) {
       canvas.fill_cell(i, j, occupancy_colour(map.cells.at(i, j)));
 }
 
+void draw_floor_map_resampled(Canvas& canvas, const FloorMap& map) {
+  const RgbImage& image = canvas.image();
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Eigen::Vector2i c = map.cells.world_to_cell(
+          canvas.pixel_to_world(Eigen::Vector2d(x + 0.5, y + 0.5)));
+      if (map.cells.inside(c.x(), c.y()))
+        canvas.set_pixel(x, y, occupancy_colour(map.cells.at(c.x(), c.y())));
+    }
+  }
+}
+
+int lic_half_length(const RgbImage& image) {
+  return std::clamp(std::max(image.width, image.height) / 40, 6, 30);
+}
+
+Rgb anisotropy_colour(double mu) {
+  // A diverging ramp: red (degenerate) - pale yellow - blue (anisotropic).
+  constexpr double kLow[3] = {215, 48, 39};
+  constexpr double kMid[3] = {254, 224, 144};
+  constexpr double kHigh[3] = {69, 117, 180};
+  const double m = std::clamp(std::isfinite(mu) ? mu : 0.0, 0.0, 1.0);
+  const double* a = m < 0.5 ? kLow : kMid;
+  const double* b = m < 0.5 ? kMid : kHigh;
+  const double f = m < 0.5 ? 2 * m : 2 * m - 1;
+  auto mix = [&](int c) {
+    return static_cast<std::uint8_t>(std::lround(a[c] + f * (b[c] - a[c])));
+  };
+  return {mix(0), mix(1), mix(2)};
+}
+
+namespace {
+
+// White noise in [0, 1) per pixel: splitmix64 of the pixel coordinates and
+// a fixed seed (the same texture on every run and every host).
+double noise(int x, int y) {
+  std::uint64_t z =
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32) ^
+      static_cast<std::uint32_t>(x) ^ 0x5eed1c0ffee5eedULL;
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 40) / 16777216.0;  // 24 bits
+}
+
+}  // namespace
+
+void draw_tensor_field(Canvas& canvas, const TensorField& field,
+                       std::size_t frame) {
+  if (frame >= field.frames.size())
+    throw Error("--frame", "frame " + std::to_string(frame) +
+                               " is out of range (the field has " +
+                               std::to_string(field.frames.size()) +
+                               " frame(s))");
+  const TensorFrame& f = field.frames[frame];
+  const GridGeometry& g = field.grid;
+  const int w = canvas.image().width, h = canvas.image().height;
+  const std::size_t pixels = static_cast<std::size_t>(w) * h;
+
+  // 1. The tensor at every pixel centre (bilinear between cell centres).
+  std::vector<float> dx(pixels, 0.0f), dy(pixels, 0.0f), mag(pixels, 0.0f);
+  std::vector<std::uint8_t> inside(pixels, 0);
+  const Eigen::Vector2d top = g.max_corner();
+#pragma omp parallel for schedule(static)
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Eigen::Vector2d p =
+          canvas.pixel_to_world(Eigen::Vector2d(x + 0.5, y + 0.5));
+      if (p.x() < g.origin.x() || p.y() < g.origin.y() || p.x() >= top.x() ||
+          p.y() >= top.y())
+        continue;
+      const Eigen::Vector2d u = g.world_to_grid(p) - Eigen::Vector2d(0.5, 0.5);
+      auto corner = [](double v, int n, int& i0, double& t) {
+        i0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, n - 2));
+        t = n < 2 ? 0.0 : std::clamp(v - i0, 0.0, 1.0);
+      };
+      int i0, j0;
+      double fx, fy;
+      corner(u.x(), g.width, i0, fx);
+      corner(u.y(), g.height, j0, fy);
+      const int i1 = std::min(i0 + 1, g.width - 1);
+      const int j1 = std::min(j0 + 1, g.height - 1);
+      auto lerp2 = [&](const std::vector<float>& c) {
+        const double a =
+            c[g.index(i0, j0)] * (1 - fx) + c[g.index(i1, j0)] * fx;
+        const double b =
+            c[g.index(i0, j1)] * (1 - fx) + c[g.index(i1, j1)] * fx;
+        return a * (1 - fy) + b * fy;
+      };
+      const double t11 = lerp2(f.t11), t12 = lerp2(f.t12);
+      const double m = std::hypot(t11, t12);
+      const std::size_t k = static_cast<std::size_t>(y) * w + x;
+      inside[k] = 1;
+      mag[k] = static_cast<float>(m);
+      if (m > 0.0) {
+        // Half-angle of (cos 2θ, sin 2θ); pixel y points down.
+        const double c = t11 / m, s = t12 / m;
+        const double cos_t = std::sqrt(std::max(0.0, 0.5 * (1 + c)));
+        const double sin_t =
+            std::copysign(std::sqrt(std::max(0.0, 0.5 * (1 - c))), s);
+        dx[k] = static_cast<float>(cos_t);
+        dy[k] = static_cast<float>(-sin_t);
+      }
+    }
+  }
+
+  // 2. The anisotropy scale: 95th percentile of |T| over the frame's cells.
+  std::vector<float> norms(f.t11.size());
+  for (std::size_t k = 0; k < norms.size(); ++k)
+    norms[k] = std::hypot(f.t11[k], f.t12[k]);
+  double mu_ref = 0.0;
+  if (!norms.empty()) {
+    const std::size_t at = (norms.size() - 1) * 95 / 100;
+    std::nth_element(norms.begin(), norms.begin() + at, norms.end());
+    mu_ref = norms[at];
+  }
+
+  // 3. LIC along the streamline through every pixel centre.
+  const int half = lic_half_length(canvas.image());
+  constexpr double kStep = 0.5;  // pixels
+  const int steps = static_cast<int>(half / kStep);
+  std::vector<Rgb> out(pixels);
+#pragma omp parallel for schedule(static)
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t k0 = static_cast<std::size_t>(y) * w + x;
+      if (!inside[k0]) continue;
+      double sum = noise(x, y);
+      int count = 1;
+      for (int side = -1; side <= 1; side += 2) {
+        double px = x + 0.5, py = y + 0.5;
+        double vx = side * dx[k0], vy = side * dy[k0];
+        if (vx == 0.0 && vy == 0.0) break;
+        for (int s = 0; s < steps; ++s) {
+          px += kStep * vx;
+          py += kStep * vy;
+          const int cx = static_cast<int>(std::floor(px));
+          const int cy = static_cast<int>(std::floor(py));
+          if (cx < 0 || cy < 0 || cx >= w || cy >= h) break;
+          const std::size_t k = static_cast<std::size_t>(cy) * w + cx;
+          if (!inside[k]) break;
+          double nx = dx[k], ny = dy[k];
+          if (nx == 0.0 && ny == 0.0) break;
+          if (nx * vx + ny * vy < 0) {  // keep the line's sense
+            nx = -nx;
+            ny = -ny;
+          }
+          vx = nx;
+          vy = ny;
+          sum += noise(cx, cy);
+          ++count;
+        }
+      }
+      // The mean of n samples of U(0, 1) (about n * kStep of them
+      // independent) has standard deviation 0.29 / sqrt(n * kStep): stretch
+      // +-2.5 of them to the full range.
+      const double mean = sum / count;
+      const double gain =
+          0.5 / (2.5 * 0.2887) * std::sqrt(std::max(1.0, count * kStep));
+      const double v = std::clamp(0.5 + (mean - 0.5) * gain, 0.0, 1.0);
+      const Rgb tint = anisotropy_colour(mu_ref > 0 ? mag[k0] / mu_ref : 0.0);
+      const Rgb below = canvas.image().at(x, y);
+      // Non-white pixels below (unknown space, walls) are dimmed further so
+      // that the map stays readable through the field.
+      const bool white = below == kFreeColour;
+      const double shade = (0.3 + 0.7 * v) * (white ? 1.0 : 0.6) / 255.0;
+      auto mul = [&](std::uint8_t t, std::uint8_t b) {
+        return static_cast<std::uint8_t>(std::lround(t * shade * b));
+      };
+      out[k0] = {mul(tint.r, below.r), mul(tint.g, below.g),
+                 mul(tint.b, below.b)};
+    }
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t k = static_cast<std::size_t>(y) * w + x;
+      if (inside[k]) canvas.set_pixel(x, y, out[k]);
+    }
+}
+
 const std::vector<LayerKind>& render_layers() {
   static const std::vector<LayerKind> layers = {
       {FileFormat::kFloorMap, "floor map", true},
+      {FileFormat::kTensorField, "tensor field", true, true},
+      {FileFormat::kJson, "topology", false, true},  // topo.json
   };
   return layers;
 }
@@ -116,22 +315,68 @@ Canvas render_files(const std::vector<std::string>& inputs,
     if (k == 0 && !layer.base)
       throw Error(inputs[k], std::string("a ") + layer.name +
                                  " cannot be the first (base) layer");
-    if (k > 0 && layer.base)
+    if (k > 0 && !layer.overlay)
       throw Error(inputs[k], std::string("only the first file can be a ") +
                                  layer.name + " (the base layer)");
   }
-  const FloorMap base = read_floor_map(inputs[0]);
-  if (files_read) {
-    files_read->push_back(inputs[0]);
-    files_read->push_back(resolve_beside(inputs[0], base.meta.image));
+  if (options.frame < 0) throw Error("--frame", "must be >= 0");
+  const bool map_base = layer_for(inputs[0]).format == FileFormat::kFloorMap;
+  if (!options.map.empty()) {
+    if (layer_for(options.map).format != FileFormat::kFloorMap)
+      throw Error(options.map, "--map must be a floor map (.yaml)");
+    if (map_base) throw Error("--map", "the first file is already a floor map");
   }
-  const GridGeometry& grid = base.cells.geometry();
-  if (grid.width < 1 || grid.height < 1)
-    throw Error(inputs[0], "the floor map is empty");
-  const int scale = options.scale > 0 ? options.scale : auto_scale(grid);
-  Canvas canvas(grid, scale, kUnknownColour);
-  draw_floor_map(canvas, base);
-  return canvas;
+  auto read_map = [&](const std::string& path) {
+    FloorMap map = read_floor_map(path);
+    if (files_read) {
+      files_read->push_back(path);
+      files_read->push_back(resolve_beside(path, map.meta.image));
+    }
+    return map;
+  };
+  auto read_field = [&](const std::string& path) {
+    TensorField field = read_tfield(path);
+    if (files_read) files_read->push_back(path);
+    if (static_cast<std::size_t>(options.frame) >= field.frames.size())
+      throw Error(path, "has " + std::to_string(field.frames.size()) +
+                            " frame(s); --frame " +
+                            std::to_string(options.frame) + " is out of range");
+    return field;
+  };
+  auto make_canvas = [&](const GridGeometry& grid, const Rgb& background) {
+    if (grid.width < 1 || grid.height < 1)
+      throw Error(inputs[0], "the grid is empty");
+    const int scale = options.scale > 0 ? options.scale : auto_scale(grid);
+    return Canvas(grid, scale, background);
+  };
+  const auto frame = static_cast<std::size_t>(options.frame);
+  std::optional<Canvas> canvas;
+  if (map_base) {
+    const FloorMap base = read_map(inputs[0]);
+    if (base.cells.width() < 1 || base.cells.height() < 1)
+      throw Error(inputs[0], "the floor map is empty");
+    canvas.emplace(make_canvas(base.cells.geometry(), kUnknownColour));
+    draw_floor_map(*canvas, base);
+  } else {  // a tensor field
+    const TensorField field = read_field(inputs[0]);
+    if (options.map.empty()) {
+      canvas.emplace(make_canvas(field.grid, kFreeColour));
+    } else {
+      const FloorMap under = read_map(options.map);
+      canvas.emplace(make_canvas(field.grid, kUnknownColour));
+      draw_floor_map_resampled(*canvas, under);
+    }
+    draw_tensor_field(*canvas, field, frame);
+  }
+  for (std::size_t k = 1; k < inputs.size(); ++k) {  // overlays
+    if (layer_for(inputs[k]).format == FileFormat::kJson) {
+      draw_topology(*canvas, read_topology_json(inputs[k]));
+      if (files_read) files_read->push_back(inputs[k]);
+      continue;
+    }
+    draw_tensor_field(*canvas, read_field(inputs[k]), frame);
+  }
+  return std::move(*canvas);
 }
 
 std::vector<std::uint8_t> encode_png(const RgbImage& image) {
@@ -158,6 +403,7 @@ std::string render_to_png(const std::vector<std::string>& inputs,
   if (file_extension(output) != ".png")
     throw Error(output, "the output must be a .png file");
   for (const std::string& in : inputs) check_not_input(output, {in});
+  if (!options.map.empty()) check_not_input(output, {options.map});
   std::vector<std::string> read;
   const Canvas canvas = render_files(inputs, options, &read);
   for (const std::string& in : read) check_not_input(output, {in});
@@ -173,8 +419,15 @@ std::string render_to_png(const std::vector<std::string>& inputs,
   j["height"] = image.height;
   j["scale"] = canvas.scale();
   j["layers"] = nlohmann::ordered_json::array();
-  for (const std::string& in : inputs)
-    j["layers"].push_back({{"path", in}, {"layer", layer_for(in).name}});
+  if (!options.map.empty())
+    j["layers"].push_back({{"path", options.map}, {"layer", "floor map"}});
+  for (const std::string& in : inputs) {
+    const LayerKind& layer = layer_for(in);
+    nlohmann::ordered_json entry = {{"path", in}, {"layer", layer.name}};
+    if (layer.format == FileFormat::kTensorField)
+      entry["frame"] = options.frame;
+    j["layers"].push_back(entry);
+  }
   return j.dump(2);
 }
 

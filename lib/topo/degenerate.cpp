@@ -1,1 +1,577 @@
-// placeholder: being written
+#include "topo/degenerate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <Eigen/LU>
+#include <numeric>
+
+#include "core/error.h"
+#include "field/field_sampler.h"
+
+namespace ts {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925;
+
+// One sample of the frame with its symbolic perturbation: the perturbed
+// value is (t11, t12)' = (a + eps g + eps^8, b + eps h + eps^4), 0 < eps
+// infinitesimal (see degenerate.h). All four are float32 values held in
+// doubles, so every product of two of them is exact.
+struct Sample {
+  double a, b;  // t11, t12 (zero-snapped)
+  double g, h;  // the geometric perturbation -(d tau / dz)^2 (zero-snapped)
+};
+
+// The sign (+1 / -1) of the first non-zero of x, y, then +1.
+inline int lex_sign(double x, double y) {
+  if (x != 0.0) return x > 0.0 ? 1 : -1;
+  if (y != 0.0) return y > 0.0 ? 1 : -1;
+  return 1;
+}
+
+// Exact sign of x0 y0 + x1 y1 - x2 y2 - x3 y3 for float32 values: the
+// products are exact doubles, their sum is accumulated as a non-overlapping
+// expansion (error-free two-sum), whose largest component has the sign of
+// the exact sum.
+int exact_sign_of_products(const double x[4], const double y[4]) {
+  double e[8];
+  int n = 0;
+  for (int k = 0; k < 4; ++k) {
+    double q = (k < 2 ? 1.0 : -1.0) * x[k] * y[k];
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const double s = q + e[i];
+      const double bv = s - q;
+      const double err = (q - (s - bv)) + (e[i] - bv);
+      if (err != 0.0) e[m++] = err;
+      q = s;
+    }
+    e[m++] = q;
+    n = m;
+  }
+  for (int i = n - 1; i >= 0; --i)
+    if (e[i] != 0.0) return e[i] > 0.0 ? 1 : -1;
+  return 0;
+}
+
+inline int sign_of(double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); }
+
+// Contribution of the side p -> q to the winding of the perturbed values:
+// +1 for a counter-clockwise crossing of the ray {t12' = 0, t11' > 0}, -1
+// for a clockwise one. The crossing lies on the positive ray iff the
+// perturbed determinant D' = a'_p b'_q - a'_q b'_p has the sign of the
+// crossing direction;
+//   D' = c0 + eps c1 + eps^2 c2 + eps^4 (a_p - a_q) + eps^5 (g_p - g_q)
+//        + eps^8 (b_q - b_p) + eps^9 (h_q - h_p),
+//   c0 = a_p b_q - a_q b_p, c1 = a_p h_q + g_p b_q - a_q h_p - g_q b_p,
+//   c2 = g_p h_q - g_q h_p,
+// and a crossing side has (b_p, h_p) != (b_q, h_q), so D' is never zero.
+inline int side_crossing(const Sample& p, const Sample& q) {
+  const int sp = lex_sign(p.b, p.h), sq = lex_sign(q.b, q.h);
+  if (sp == sq) return 0;
+  int s = sign_of(p.a * q.b - q.a * p.b);  // difference of exact products
+  if (s == 0) {
+    const double x[4] = {p.a, p.g, q.a, q.g};
+    const double y[4] = {q.h, q.b, p.h, p.b};
+    s = exact_sign_of_products(x, y);
+  }
+  if (s == 0) s = sign_of(p.g * q.h - q.g * p.h);
+  if (s == 0) s = sign_of(p.a - q.a);
+  if (s == 0) s = sign_of(p.g - q.g);
+  if (s == 0) s = sign_of(q.b - p.b);
+  if (s == 0) s = sign_of(q.h - p.h);
+  if (sq > 0) return s > 0 ? 1 : 0;  // t12' goes from negative to positive
+  return s < 0 ? -1 : 0;             // positive to negative
+}
+
+int winding_of(const Sample c[4]) {
+  int w = 0;
+  for (int k = 0; k < 4; ++k) w += side_crossing(c[k], c[(k + 1) & 3]);
+  return w;
+}
+
+// The bilinear interpolant of one square in cell coordinates (u, v) in
+// [0, 1]^2: f = c0 + c1 u + c2 v + c3 u v for t11 (c) and t12 (d).
+struct Bilinear {
+  double c[4];
+  double d[4];
+
+  Bilinear(const double a[4], const double b[4]) {
+    // Corner order: 0 (0,0), 1 (1,0), 2 (1,1), 3 (0,1).
+    c[0] = a[0];
+    c[1] = a[1] - a[0];
+    c[2] = a[3] - a[0];
+    c[3] = a[0] - a[1] - a[3] + a[2];
+    d[0] = b[0];
+    d[1] = b[1] - b[0];
+    d[2] = b[3] - b[0];
+    d[3] = b[0] - b[1] - b[3] + b[2];
+  }
+  Eigen::Vector2d value(double u, double v) const {
+    return {c[0] + c[1] * u + c[2] * v + c[3] * u * v,
+            d[0] + d[1] * u + d[2] * v + d[3] * u * v};
+  }
+  // d(t11, t12) / d(u, v).
+  Eigen::Matrix2d jacobian(double u, double v) const {
+    Eigen::Matrix2d j;
+    j << c[1] + c[3] * v, c[2] + c[3] * u, d[1] + d[3] * v, d[2] + d[3] * u;
+    return j;
+  }
+};
+
+struct Root {
+  double u = 0.0, v = 0.0;
+  int sign = 0;  // sign of the Jacobian determinant: +1 wedge, -1 trisector
+};
+
+// Zeros of the bilinear interpolant on the closed square (with a margin of
+// 1e-9). Returns false when they are not isolated or cannot be decided (the
+// quadratic vanishes identically, a root with a singular Jacobian, ...).
+bool bilinear_roots(const Bilinear& f, std::vector<Root>& roots) {
+  roots.clear();
+  const double* c = f.c;
+  const double* d = f.d;
+  const double q2 = c[1] * d[3] - d[1] * c[3];
+  const double q1 = c[0] * d[3] + c[1] * d[2] - d[0] * c[3] - d[1] * c[2];
+  const double q0 = c[0] * d[2] - d[0] * c[2];
+  const double qs = std::max({std::abs(q2), std::abs(q1), std::abs(q0)});
+  if (qs == 0.0) return false;
+  double us[2];
+  int nu = 0;
+  if (std::abs(q2) <= 1e-12 * qs) {
+    if (std::abs(q1) <= 1e-12 * qs) return true;  // q0 != 0: no root
+    us[nu++] = -q0 / q1;
+  } else {
+    const double disc = q1 * q1 - 4.0 * q2 * q0;
+    if (disc < 0.0) return true;
+    const double t = -0.5 * (q1 + std::copysign(std::sqrt(disc), q1));
+    us[nu++] = t / q2;
+    if (t != 0.0) us[nu++] = q0 / t;
+  }
+  constexpr double kMargin = 1e-9;
+  const double fs = std::max({std::abs(c[1]), std::abs(c[2]), std::abs(c[3]),
+                              std::abs(d[1]), std::abs(d[2]), std::abs(d[3])});
+  for (int k = 0; k < nu; ++k) {
+    double u = us[k];
+    if (!(u >= -kMargin && u <= 1.0 + kMargin)) continue;
+    const double da = c[2] + c[3] * u, db = d[2] + d[3] * u;
+    if (std::max(std::abs(da), std::abs(db)) <= 1e-12 * fs) return false;
+    double v = std::abs(da) >= std::abs(db) ? -(c[0] + c[1] * u) / da
+                                            : -(d[0] + d[1] * u) / db;
+    if (!(v >= -kMargin && v <= 1.0 + kMargin)) continue;
+    // Newton polish on the interpolant itself.
+    for (int it = 0; it < 3; ++it) {
+      const Eigen::Matrix2d j = f.jacobian(u, v);
+      const double det = j.determinant();
+      if (det == 0.0) break;
+      const Eigen::Vector2d step = j.inverse() * f.value(u, v);
+      if (!step.allFinite()) break;
+      u -= step.x();
+      v -= step.y();
+    }
+    const double det = f.jacobian(u, v).determinant();
+    if (det == 0.0 || !std::isfinite(det)) return false;
+    // A double root of the quadratic shows twice; keep one.
+    bool dup = false;
+    for (const Root& r : roots)
+      dup = dup || (std::abs(r.u - u) < 1e-9 && std::abs(r.v - v) < 1e-9);
+    if (dup) return false;  // a tangency: not isolated with a clear sign
+    roots.push_back({u, v, det > 0.0 ? 1 : -1});
+  }
+  std::sort(roots.begin(), roots.end(), [](const Root& a, const Root& b) {
+    return a.u != b.u ? a.u < b.u : a.v < b.v;
+  });
+  return true;
+}
+
+bool strictly_inside(const Root& r) {
+  return r.u > 0.0 && r.u < 1.0 && r.v > 0.0 && r.v < 1.0;
+}
+
+// The minimiser of |f|^2 on the square: damped Gauss-Newton from the centre,
+// clamped to [0, 1]^2 (used where the zeros are not isolated).
+Eigen::Vector2d minimise_norm(const Bilinear& f) {
+  Eigen::Vector2d x(0.5, 0.5);
+  double lambda = 1e-6;
+  double e = f.value(x.x(), x.y()).squaredNorm();
+  for (int it = 0; it < 40 && e > 0.0; ++it) {
+    const Eigen::Matrix2d j = f.jacobian(x.x(), x.y());
+    const Eigen::Vector2d r = f.value(x.x(), x.y());
+    const Eigen::Matrix2d h = j.transpose() * j;
+    const Eigen::Vector2d g = j.transpose() * r;
+    const double scale = std::max(h.trace(), 1e-300);
+    const Eigen::Matrix2d damped =
+        h + lambda * scale * Eigen::Matrix2d::Identity();
+    Eigen::Vector2d y = x - damped.inverse() * g;
+    y = y.cwiseMax(0.0).cwiseMin(1.0);
+    const double ey = f.value(y.x(), y.y()).squaredNorm();
+    if (ey < e) {
+      x = y;
+      e = ey;
+      lambda = std::max(1e-9, lambda * 0.3);
+    } else {
+      lambda *= 10.0;
+      if (lambda > 1e6) break;
+    }
+  }
+  return x;
+}
+
+double wrap_angle(double a) {
+  a = std::fmod(a, kTwoPi);
+  if (a < 0.0) a += kTwoPi;
+  if (a >= kTwoPi) a -= kTwoPi;
+  return a;
+}
+
+// Roots in [0, 2 pi) of the periodic function g sampled at n points, refined
+// by bisection, kept where keep(theta) holds.
+template <typename G, typename K>
+std::vector<double> periodic_roots(const G& g, const K& keep, int n) {
+  std::vector<double> out;
+  std::vector<double> s(n);
+  for (int k = 0; k < n; ++k) s[k] = g(kTwoPi * k / n);
+  for (int k = 0; k < n; ++k) {
+    const double a0 = kTwoPi * k / n, a1 = kTwoPi * (k + 1) / n;
+    const double g0 = s[k], g1 = s[(k + 1) % n];
+    if ((g0 >= 0.0) == (g1 >= 0.0)) continue;
+    double lo = a0, hi = a1, glo = g0;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const double gm = g(mid);
+      if ((gm >= 0.0) == (glo >= 0.0)) {
+        lo = mid;
+        glo = gm;
+      } else {
+        hi = mid;
+      }
+    }
+    const double theta = wrap_angle(0.5 * (lo + hi));
+    if (keep(theta)) out.push_back(theta);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Checks that the classification agrees with the index of the point.
+bool consistent(int winding, const LinearClassification& c) {
+  if (winding == 1) {
+    return c.delta > 0.0 &&
+           (c.separatrix_angles.size() == 1 || c.separatrix_angles.size() == 3);
+  }
+  if (winding == -1)
+    return c.delta < 0.0 && c.separatrix_angles.size() == 3;
+  return false;
+}
+
+DegenerateType type_of(int winding) {
+  if (winding == 1) return DegenerateType::kWedge;
+  if (winding == -1) return DegenerateType::kTrisector;
+  return DegenerateType::kHigherOrder;
+}
+
+// A one-frame field holding a copy of `frame`, for FieldSampler.
+TensorField single_frame(const TensorFrame& frame, const GridGeometry& grid) {
+  TensorField one;
+  one.grid = grid;
+  one.times = {0.0};
+  one.frames = {frame};
+  return one;
+}
+
+// Rays where the sampled field is radial on the circle of `radius` metres.
+std::vector<double> circle_angles(const FieldSampler& sampler,
+                                  const Eigen::Vector2d& centre,
+                                  double radius) {
+  auto value = [&](double theta) {
+    const Eigen::Vector2d p =
+        centre + radius * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+    const Eigen::Vector2d t = sampler.tensor_in_frame(p, 0);
+    return std::complex<double>(t.x(), t.y()) * std::polar(1.0, -2.0 * theta);
+  };
+  // A sign change of Im where the circle crosses a zero (line) of the field
+  // is no ray: a ray needs the field there, radial, |tau| = Re.
+  double largest = 0.0;
+  for (int k = 0; k < 360; ++k)
+    largest = std::max(largest, std::abs(value(kTwoPi * k / 360)));
+  return periodic_roots(
+      [&](double t) { return value(t).imag(); },
+      [&](double t) { return value(t).real() > 1e-3 * largest; }, 720);
+}
+
+struct Found {
+  Eigen::Vector2d position;  // metres
+  int winding;
+  double delta;
+  Eigen::Matrix2d jacobian;  // per metre
+};
+
+}  // namespace
+
+void DetectionOptions::validate() const {
+  if (!(zero_tolerance >= 0.0 && zero_tolerance < 1.0))
+    throw Error("--zero-tolerance", "must be in [0, 1)");
+  if (!(merge_radius >= 0.0 && merge_radius <= 10.0))
+    throw Error("--merge-radius", "must be in [0, 10] cells");
+  if (!(separatrix_check_radius >= 0.0 && separatrix_check_radius <= 10.0))
+    throw Error("--separatrix-check-radius", "must be in [0, 10] cells");
+}
+
+int square_winding(const double t11[4], const double t12[4],
+                   const double g11[4], const double g12[4]) {
+  Sample c[4];
+  for (int k = 0; k < 4; ++k)
+    c[k] = {t11[k], t12[k], g11 ? g11[k] : 0.0, g12 ? g12[k] : 0.0};
+  return winding_of(c);
+}
+
+LinearClassification classify_jacobian(const Eigen::Matrix2d& j) {
+  const std::complex<double> a(0.5 * (j(0, 0) + j(1, 1)),
+                               0.5 * (j(1, 0) - j(0, 1)));
+  const std::complex<double> b(0.5 * (j(0, 0) - j(1, 1)),
+                               0.5 * (j(1, 0) + j(0, 1)));
+  LinearClassification out;
+  out.delta = j.determinant();
+  auto value = [&](double theta) {
+    return a * std::polar(1.0, -theta) + b * std::polar(1.0, -3.0 * theta);
+  };
+  out.separatrix_angles = periodic_roots(
+      [&](double t) { return value(t).imag(); },
+      [&](double t) { return value(t).real() > 0.0; }, 720);
+  return out;
+}
+
+std::vector<double> separatrix_angles_on_circle(const TensorFrame& frame,
+                                                const GridGeometry& grid,
+                                                const Eigen::Vector2d& centre,
+                                                double radius) {
+  const TensorField one = single_frame(frame, grid);
+  return circle_angles(FieldSampler(one), centre, radius);
+}
+
+std::vector<DegeneratePoint> detect_degenerate_points(
+    const TensorFrame& frame, const GridGeometry& grid,
+    const DetectionOptions& options) {
+  options.validate();
+  const std::size_t n = grid.size();
+  if (grid.width < 1 || grid.height < 1 || !(grid.resolution > 0.0))
+    throw Error("", "cannot detect degenerate points on an empty grid");
+  if (frame.t11.size() != n || frame.t12.size() != n)
+    throw Error("", "the frame has " + std::to_string(frame.t11.size()) +
+                        " / " + std::to_string(frame.t12.size()) +
+                        " values per channel, the grid " + std::to_string(n));
+  if (options.mask && !options.mask->geometry().same_as(grid))
+    throw Error("", "the detection mask's grid differs from the field's");
+  double scale = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = frame.t11[k], b = frame.t12[k];
+    if (!std::isfinite(a) || !std::isfinite(b))
+      throw Error("", "the field has a non-finite value at cell " +
+                          std::to_string(k % grid.width) + ", " +
+                          std::to_string(k / grid.width));
+    scale = std::max(scale, std::sqrt(a * a + b * b));
+  }
+  const double tol = options.zero_tolerance * scale;
+  auto snap = [](double v, double t) { return std::abs(v) <= t ? 0.0 : v; };
+
+  const int i0 = std::max(0, options.i_begin);
+  const int j0 = std::max(0, options.j_begin);
+  const int i1 = std::min(grid.width - 1, options.i_end);
+  const int j1 = std::min(grid.height - 1, options.j_end);
+  const double res = grid.resolution;
+  std::vector<Found> found;
+  if (i0 >= i1 || j0 >= j1) return {};
+
+  // Every sample with the geometric perturbation g + i h = -(d tau / dz)^2,
+  // d/dz = (d/dx - i d/dy) / 2, from central differences in cell units
+  // (one-sided at the grid border), rounded to float32 and zero-snapped
+  // relative to its largest value in the frame; computed on the whole
+  // frame so that a region search sees exactly what a full search sees.
+  const int bw = grid.width;
+  std::vector<Sample> block(n);
+  auto raw = [&](int i, int j, int c) {
+    const std::size_t k = grid.index(i, j);
+    return snap(c == 0 ? frame.t11[k] : frame.t12[k], tol);
+  };
+  auto derivative = [&](int i, int j, int c, bool along_x) {
+    const int lo_i = along_x ? std::max(0, i - 1) : i;
+    const int hi_i = along_x ? std::min(grid.width - 1, i + 1) : i;
+    const int lo_j = along_x ? j : std::max(0, j - 1);
+    const int hi_j = along_x ? j : std::min(grid.height - 1, j + 1);
+    const int span = along_x ? hi_i - lo_i : hi_j - lo_j;
+    if (span == 0) return 0.0;
+    return (raw(hi_i, hi_j, c) - raw(lo_i, lo_j, c)) / span;
+  };
+  double g_scale = 0.0;
+  for (int j = 0; j < grid.height; ++j)
+    for (int i = 0; i < grid.width; ++i) {
+      Sample& x = block[grid.index(i, j)];
+      x.a = raw(i, j, 0);
+      x.b = raw(i, j, 1);
+      // d tau / dz = (P + i Q) / 2 with P = a_x + b_y, Q = b_x - a_y.
+      const double p = derivative(i, j, 0, true) + derivative(i, j, 1, false);
+      const double q = derivative(i, j, 1, true) - derivative(i, j, 0, false);
+      x.g = static_cast<float>(-(p * p - q * q) / 4.0);
+      x.h = static_cast<float>(-(p * q) / 2.0);
+      g_scale = std::max(g_scale, std::hypot(x.g, x.h));
+    }
+  const double g_tol = options.zero_tolerance * g_scale;
+  for (Sample& x : block) {
+    x.g = snap(x.g, g_tol);
+    x.h = snap(x.h, g_tol);
+  }
+
+  std::vector<Root> roots;
+  for (int j = j0; j < j1; ++j) {
+    for (int i = i0; i < i1; ++i) {
+      const std::size_t k[4] = {grid.index(i, j), grid.index(i + 1, j),
+                                grid.index(i + 1, j + 1),
+                                grid.index(i, j + 1)};
+      if (options.mask) {
+        const auto& m = options.mask->data();
+        if (!m[k[0]] || !m[k[1]] || !m[k[2]] || !m[k[3]]) continue;
+      }
+      const std::size_t r0 = k[0];
+      const Sample c[4] = {block[r0], block[r0 + 1], block[r0 + bw + 1],
+                           block[r0 + bw]};
+      // A perturbed channel of one sign on all four corners can neither
+      // wind nor (see below) hold an isolated zero of the unperturbed one.
+      int sa = 0, sb = 0;
+      for (int q = 0; q < 4; ++q) {
+        sa += lex_sign(c[q].a, c[q].g);
+        sb += lex_sign(c[q].b, c[q].h);
+      }
+      if (std::abs(sa) == 4 || std::abs(sb) == 4) continue;
+      const int w = winding_of(c);
+      const double a[4] = {c[0].a, c[1].a, c[2].a, c[3].a};
+      const double b[4] = {c[0].b, c[1].b, c[2].b, c[3].b};
+      const Bilinear f(a, b);
+      const bool isolated = bilinear_roots(f, roots);
+      int interior_sum = 0;
+      for (const Root& r : roots)
+        if (strictly_inside(r)) interior_sum += r.sign;
+      const Eigen::Vector2d corner = grid.cell_center(i, j);
+      auto emit = [&](double u, double v, int winding) {
+        const Eigen::Matrix2d jac = f.jacobian(u, v) / res;
+        found.push_back({corner + Eigen::Vector2d(u, v) * res, winding,
+                         jac.determinant(), jac});
+      };
+      if (isolated && interior_sum == w) {
+        for (const Root& r : roots)
+          if (strictly_inside(r)) emit(r.u, r.v, r.sign);
+        continue;
+      }
+      if (w == 0) continue;
+      // The index is decided by the perturbation: one point of sign w, at
+      // the limit of the perturbed zero. A channel that vanishes on the
+      // whole square is replaced by its perturbation (the zero of
+      // (a, eps h) as eps -> 0 is the zero of (a, h)); then a root of the
+      // right sign on the closed square, else the minimiser of |T|.
+      const bool a_zero = a[0] == 0 && a[1] == 0 && a[2] == 0 && a[3] == 0;
+      const bool b_zero = b[0] == 0 && b[1] == 0 && b[2] == 0 && b[3] == 0;
+      const double ea[4] = {c[0].g, c[1].g, c[2].g, c[3].g};
+      const double eb[4] = {c[0].h, c[1].h, c[2].h, c[3].h};
+      const Bilinear fe(a_zero ? ea : a, b_zero ? eb : b);
+      const bool isolated_e =
+          (a_zero || b_zero) ? bilinear_roots(fe, roots) : isolated;
+      const Root* best = nullptr;
+      if (isolated_e)
+        for (const Root& r : roots)
+          if (r.sign == w && !best) best = &r;
+      if (best) {
+        emit(std::clamp(best->u, 0.0, 1.0), std::clamp(best->v, 0.0, 1.0), w);
+      } else {
+        const Eigen::Vector2d x = minimise_norm(a_zero || b_zero ? fe : f);
+        emit(x.x(), x.y(), w);
+      }
+    }
+  }
+
+  // Merge same-sign points closer than merge_radius cells (union-find over
+  // the pairs found through a hash of their cells).
+  const std::size_t m = found.size();
+  std::vector<std::size_t> parent(m);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  const double merge = options.merge_radius * res;
+  if (merge > 0.0 && m > 1) {
+    // Points are in square order: sorting indices by cell row then column
+    // allows a sweep over a window of rows.
+    std::vector<std::size_t> order(m);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return found[x].position.y() < found[y].position.y() ||
+             (found[x].position.y() == found[y].position.y() && x < y);
+    });
+    for (std::size_t s = 0; s < m; ++s) {
+      const Found& p = found[order[s]];
+      for (std::size_t t = s + 1; t < m; ++t) {
+        const Found& q = found[order[t]];
+        if (q.position.y() - p.position.y() >= merge) break;
+        if ((p.winding > 0) != (q.winding > 0)) continue;
+        if ((p.position - q.position).norm() < merge) {
+          const std::size_t rp = find(order[s]), rq = find(order[t]);
+          if (rp != rq) parent[std::max(rp, rq)] = std::min(rp, rq);
+        }
+      }
+    }
+  }
+
+  // Clusters in the order of their first (smallest-index) member.
+  std::vector<std::vector<std::size_t>> clusters(m);
+  for (std::size_t x = 0; x < m; ++x) clusters[find(x)].push_back(x);
+  std::vector<DegeneratePoint> points;
+  if (m == 0) return points;
+  const TensorField one = single_frame(frame, grid);
+  const FieldSampler sampler(one);
+  const double check_radius = options.separatrix_check_radius * res;
+  for (std::size_t r = 0; r < m; ++r) {
+    const std::vector<std::size_t>& members = clusters[r];
+    if (members.empty()) continue;
+    DegeneratePoint p;
+    p.id = static_cast<int>(points.size());
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (std::size_t x : members) {
+      sum += found[x].position;
+      p.winding += found[x].winding;
+    }
+    p.position = sum / static_cast<double>(members.size());
+    p.type = type_of(p.winding);
+    if (members.size() == 1) {
+      const LinearClassification c = classify_jacobian(found[r].jacobian);
+      p.delta = c.delta;
+      // The linearisation's rays, unless the field a little farther out
+      // (check radius) has a different number of them: then the Jacobian
+      // describes sub-cell structure no trace could follow apart, and the
+      // rays found on that circle are the separatrices.
+      std::vector<double> around;
+      if (check_radius > 0.0)
+        around = circle_angles(sampler, p.position, check_radius);
+      if (consistent(p.winding, c) &&
+          (check_radius == 0.0 ||
+           around.size() == c.separatrix_angles.size()))
+        p.separatrix_angles = c.separatrix_angles;
+      else
+        p.separatrix_angles = check_radius > 0.0
+                                  ? around
+                                  : circle_angles(sampler, p.position, res);
+    } else {
+      double extent = 0.0;
+      for (std::size_t x : members)
+        extent = std::max(extent, (found[x].position - p.position).norm());
+      double delta = 0.0;
+      for (std::size_t x : members) delta += found[x].delta;
+      p.delta = delta / static_cast<double>(members.size());
+      p.separatrix_angles = circle_angles(
+          sampler, p.position, extent + std::max(res, check_radius));
+    }
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+}  // namespace ts

@@ -8,3 +8,26 @@ target_link_libraries(bench_map_build PRIVATE ts_map ts_testing
                       benchmark::benchmark)
 set_target_properties(bench_map_build PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_field_interp field_interp_bench.cpp)
+# FFTW directly too, for the transform floor (BM_TransformFloor).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BENCH_FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(bench_field_interp PRIVATE ts_field benchmark::benchmark
+                      PkgConfig::BENCH_FFTW3)
+set_target_properties(bench_field_interp PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_scan_sim scan_sim_bench.cpp)
+target_link_libraries(bench_scan_sim PRIVATE ts_sim ts_testing OpenMP::OpenMP_CXX
+                      benchmark::benchmark)
+set_target_properties(bench_scan_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_field_build field_build_bench.cpp)
+target_include_directories(bench_field_build PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_field_build PRIVATE ts_field OpenMP::OpenMP_CXX
+                      benchmark::benchmark)
+set_target_properties(bench_field_build PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_topo_extract topo_extract_bench.cpp)
+target_link_libraries(bench_topo_extract PRIVATE ts_topo benchmark::benchmark)
+set_target_properties(bench_topo_extract PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)

@@ -1,0 +1,82 @@
+#pragma once
+// The steps that procedural scenes and extruded HouseExpo plans share:
+// furnishing rooms and turning the geometry into a Scene (mesh, ground-truth
+// floor map, areas, start pose). Used by scene_gen.cpp and house_expo.cpp.
+//
+// Furniture coordinates are whole centimetres (the layouts' lattice), so
+// item faces never pass through a cell centre of a 0.05 m grid (centres sit
+// at odd multiples of 2.5 cm) and the rasterisation has no ties.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sim/random.h"
+#include "sim/scene_gen.h"
+#include "sim/scene_geometry.h"
+
+namespace ts {
+
+// Everything of a scene before meshing and rasterising.
+struct SceneDraft {
+  Polygon2 outline;               // free floor polygon, counter-clockwise
+  std::vector<ScenePrism> walls;  // wall pieces and door lintels
+  std::vector<SceneRoom> rooms;   // area_m2 is filled by finish_scene
+  std::vector<SceneDoor> doors;
+  std::vector<SceneFurniture> furniture;
+  // Boxes (x_min, y_min, x_max, y_max, metres) no furniture may cover: the
+  // clearance in front of and behind each door.
+  std::vector<Eigen::Vector4d> keep_clear;
+  double area_m2 = 0.0;  // exact floor area inside the walls
+  double wall_height = 0.0;
+  double outer_wall_thickness = 0.0;
+  double inner_wall_thickness = 0.0;
+};
+
+// A straight piece of wall furniture may stand against: the segment a-b
+// (metres, axis-aligned, on the centimetre lattice) and the unit normal
+// pointing into the room.
+struct WallSide {
+  Eigen::Vector2d a, b;
+  Eigen::Vector2i inward;
+};
+
+// Where the furniture of one room goes.
+struct FurnishRegion {
+  int room = 0;     // index into SceneDraft::rooms
+  std::string set;  // furniture set: "living_room", "bedroom", "office" ...
+  // Each item lies inside one of these boxes (metres, centimetre lattice).
+  std::vector<Eigen::Vector4d> boxes;
+  std::vector<WallSide> sides;  // candidate walls to stand against
+};
+
+// Places the furniture sets of `regions` (in order) into the draft. Items
+// are tried at random positions (against a wall side, backed by wall over
+// their whole back, or free-standing) and kept when they (1) lie inside a
+// region box and the outline, (2) overlap no wall, door clearance or other
+// item, (3) keep an access zone of 0.6 m free on every side not flush with
+// a wall and (4) after each room, the free space (cells inside the outline
+// not covered by floor-standing walls or any furniture part above 0.02 m) and
+// the space a robot of radius 0.28 m can reach still keep every part of the
+// unfurnished scene's components in one component (else the room's items
+// are dropped from the last until they do).
+void furnish(SceneDraft& draft, const std::vector<FurnishRegion>& regions,
+             Rng& rng);
+
+// The furniture set for a HouseExpo room category ("Bedroom" -> "bedroom",
+// unknown -> "room").
+std::string furniture_set_for_category(const std::string& category);
+
+// Meshes, rasterises and describes the draft: the floor (and ceiling), the
+// walls and furniture parts in that order; the ground-truth map on
+// scene_grid(bounding box, options.resolution, 0.25 m); free area; room
+// areas (cells of the floor not under a floor-standing wall whose centre
+// lies in the room's boxes, first room first); the start pose: the free
+// cell with the largest clearance in room 0 (any room if room 0 has none
+// with 0.5 m + one cell), facing the axis direction with the longest free
+// run. `info` carries the fields the caller knows (source, preset, seed...).
+// Throws ts::Error(source_name, ...) when no cell has 0.5 m of clearance.
+Scene finish_scene(SceneDraft draft, const SceneOptions& options,
+                   SceneInfo info, const std::string& source_name);
+
+}  // namespace ts

@@ -1,0 +1,216 @@
+// Reading meshes through assimp: OBJ (quads and polygons triangulated), PLY,
+// a COLLADA scene whose node transforms must be applied, the stream
+// overload, round trips through our OBJ and PLY writers, and the errors
+// (missing file, folder, empty file, no triangles, garbage).
+
+#include "io/mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "support/test_support.h"
+
+namespace ts {
+namespace {
+
+using testing::TempDir;
+using testing::write_file;
+
+// A unit square as one quad, a triangle beside it and a regular pentagon
+// above it: 2 + 1 + 3 triangles.
+const char kObj[] =
+    "# test\n"
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+    "v 2 0 0\nv 3 0 0\nv 2 1 0\n"
+    "v 0 0 2\nv 1 0 2\nv 1.309 0.951 2\nv 0.5 1.539 2\nv -0.309 0.951 2\n"
+    "f 1 2 3 4\n"
+    "f 5 6 7\n"
+    "f 8 9 10 11 12\n";
+
+// Sum of the triangle areas (independent of how polygons are split).
+double area(const TriangleMesh& m) {
+  double a = 0.0;
+  for (const Eigen::Vector3i& t : m.triangles) {
+    const Eigen::Vector3f e1 = m.vertices[t[1]] - m.vertices[t[0]];
+    const Eigen::Vector3f e2 = m.vertices[t[2]] - m.vertices[t[0]];
+    a += 0.5 * e1.cross(e2).norm();
+  }
+  return a;
+}
+
+void expect_valid_indices(const TriangleMesh& m) {
+  for (const Eigen::Vector3i& t : m.triangles) {
+    EXPECT_GE(t.minCoeff(), 0);
+    EXPECT_LT(t.maxCoeff(), static_cast<int>(m.vertices.size()));
+  }
+}
+
+TEST(ReadMesh, ObjQuadsAndPolygonsAreTriangulated) {
+  TempDir dir;
+  write_file(dir.file("m.obj"), kObj);
+  const TriangleMesh m = read_mesh(dir.file("m.obj"));
+  EXPECT_EQ(m.triangle_count(), 6u);
+  EXPECT_EQ(m.vertices.size(), 12u);  // shared corners merged
+  expect_valid_indices(m);
+  // 1 (square) + 0.5 (triangle) + pentagon of side 1 (1.720477).
+  EXPECT_NEAR(area(m), 1.0 + 0.5 + 1.720477, 2e-3);
+  // The coordinates are read as stored (no axis conversion).
+  float max_z = 0;
+  for (const Eigen::Vector3f& v : m.vertices) max_z = std::max(max_z, v.z());
+  EXPECT_EQ(max_z, 2.0f);
+
+  // The same from a stream with a format hint.
+  std::istringstream in(kObj);
+  const TriangleMesh s = read_mesh(in, "obj", "memory");
+  EXPECT_EQ(s.triangle_count(), 6u);
+  EXPECT_NEAR(area(s), area(m), 1e-6);
+}
+
+TEST(ReadMesh, AsciiPly) {
+  TempDir dir;
+  write_file(dir.file("m.ply"),
+             "ply\nformat ascii 1.0\nelement vertex 4\n"
+             "property float x\nproperty float y\nproperty float z\n"
+             "element face 2\nproperty list uchar int vertex_indices\n"
+             "end_header\n"
+             "0 0 0\n2 0 0\n2 3 0\n0 3 1\n"
+             "3 0 1 2\n3 0 2 3\n");
+  const TriangleMesh m = read_mesh(dir.file("m.ply"));
+  ASSERT_EQ(m.triangle_count(), 2u);
+  EXPECT_EQ(m.vertices.size(), 4u);
+  expect_valid_indices(m);
+  // 3 + 0.5 * |(2,3,0) x (0,3,1)| = 3 + 0.5 * sqrt(9 + 4 + 36).
+  EXPECT_NEAR(area(m), 3.0 + 0.5 * std::sqrt(49.0), 1e-5);
+}
+
+// One triangle instanced by two nodes: one translated by (10, 0, 0), one
+// rotated 90 degrees about z and lifted by 5. The file says Z_UP, which must
+// not rotate anything (coordinates are read as stored).
+const char kCollada[] = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri" name="tri"><mesh>
+      <source id="tri-pos">
+        <float_array id="tri-pos-array" count="9">0 0 0 1 0 0 0 2 0</float_array>
+        <technique_common><accessor source="#tri-pos-array" count="3" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common>
+      </source>
+      <vertices id="tri-vtx"><input semantic="POSITION" source="#tri-pos"/></vertices>
+      <triangles count="1"><input semantic="VERTEX" source="#tri-vtx" offset="0"/><p>0 1 2</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene">
+      <node id="a"><matrix>1 0 0 10 0 1 0 0 0 0 1 0 0 0 0 1</matrix>
+        <instance_geometry url="#tri"/></node>
+      <node id="b"><matrix>0 -1 0 0 1 0 0 0 0 0 1 5 0 0 0 1</matrix>
+        <instance_geometry url="#tri"/></node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+
+TEST(ReadMesh, NodeTransformsAreApplied) {
+  TempDir dir;
+  write_file(dir.file("m.dae"), kCollada);
+  const TriangleMesh m = read_mesh(dir.file("m.dae"));
+  ASSERT_EQ(m.triangle_count(), 2u);
+  expect_valid_indices(m);
+  // Collect the transformed corners of both instances (order of the nodes
+  // and of the corners is assimp's; compare as sets).
+  std::vector<std::array<float, 3>> corners;
+  for (const Eigen::Vector3i& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3f& v = m.vertices[t[k]];
+      corners.push_back({std::round(v.x() * 1e4f) / 1e4f,
+                         std::round(v.y() * 1e4f) / 1e4f,
+                         std::round(v.z() * 1e4f) / 1e4f});
+    }
+  std::sort(corners.begin(), corners.end());
+  std::vector<std::array<float, 3>> expected = {
+      {10, 0, 0}, {11, 0, 0}, {10, 2, 0},   // translated
+      {0, 0, 5},  {0, 1, 5},  {-2, 0, 5}};  // rotated: (x, y) -> (-y, x)
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(corners, expected);
+}
+
+// The triangles as corner coordinates, each rotated to start at its
+// smallest corner (keeping the winding), sorted: equal for meshes with the
+// same triangles whatever the vertex numbering.
+std::vector<std::array<float, 9>> triangle_set(const TriangleMesh& m) {
+  std::vector<std::array<float, 9>> out;
+  for (const Eigen::Vector3i& t : m.triangles) {
+    std::array<std::array<float, 3>, 3> c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = {m.vertices[t[k]].x(), m.vertices[t[k]].y(), m.vertices[t[k]].z()};
+    const int first =
+        static_cast<int>(std::min_element(c.begin(), c.end()) - c.begin());
+    std::array<float, 9> row;
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j) row[3 * k + j] = c[(first + k) % 3][j];
+    out.push_back(row);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ReadMesh, RoundTripThroughOurWriters) {
+  // Coordinates that are not short decimals, a shared edge, two
+  // orientations: the writers' shortest float text and binary PLY must give
+  // back every triangle bit for bit, with its winding.
+  TriangleMesh m;
+  m.vertices = {{0.1f, 0.2f, 0.3f},
+                {1.0f / 3, 2.5f, -0.7f},
+                {3.14159f, -2.71828f, 1e-4f},
+                {12.375f, 7.0f / 9, 2.43f},
+                {-5.5f, 0.0f, 2.7f}};
+  m.triangles = {{0, 1, 2}, {2, 1, 3}, {3, 4, 0}, {4, 3, 1}};
+  TempDir dir;
+  for (const char* name : {"m.obj", "m.ply"}) {
+    write_mesh(dir.file(name), m, "round trip\nsecond line");
+    const TriangleMesh r = read_mesh(dir.file(name));
+    EXPECT_EQ(r.vertices.size(), 5u) << name;
+    EXPECT_EQ(triangle_set(r), triangle_set(m)) << name;
+  }
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    read_mesh(path);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), path);
+    return e.what();
+  }
+  ADD_FAILURE() << path << " was accepted";
+  return "";
+}
+
+TEST(ReadMesh, Errors) {
+  TempDir dir;
+  EXPECT_NE(error_of(dir.file("missing.obj")).find("cannot open"),
+            std::string::npos);
+  EXPECT_NE(error_of(dir.path()).find("folder"), std::string::npos);
+  write_file(dir.file("empty.obj"), "");
+  EXPECT_FALSE(error_of(dir.file("empty.obj")).empty());
+  // Vertices and a polyline but no face: nothing a camera could see.
+  write_file(dir.file("lines.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n");
+  EXPECT_FALSE(error_of(dir.file("lines.obj")).empty());
+  write_file(dir.file("points.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\n");
+  EXPECT_FALSE(error_of(dir.file("points.obj")).empty());
+  write_file(dir.file("garbage.ply"), "ply\nthis is not a mesh\n");
+  EXPECT_FALSE(error_of(dir.file("garbage.ply")).empty());
+  std::istringstream none("");
+  EXPECT_THROW(read_mesh(none, "obj", "memory"), Error);
+}
+
+}  // namespace
+}  // namespace ts
