@@ -5,8 +5,6 @@ ts_module(field PUBLIC ts_core ts_io)
 target_sources(ts_field PRIVATE key_frame.cpp)
 # space-time interpolation (field-interp): DCT and CHOLMOD solves, sampling
 target_sources(ts_field PRIVATE space_time.cpp)
-# T(p, t): bilinear in space, linear in time (path advection, topology)
-target_sources(ts_field PRIVATE field_sampler.cpp)
 # FFTW 3 (double) for the DCTs of the space-time solve; CHOLMOD (SuiteSparse)
 # for its sparse reference solve through Eigen's CholmodSupport.
 find_package(PkgConfig REQUIRED)

@@ -15,6 +15,7 @@
 #include "io/octomap_io.h"
 #include "io/scene_info.h"
 #include "io/tfield.h"
+#include "io/topology_json.h"
 #include "io/tum_trajectory.h"
 
 namespace ts {
@@ -334,6 +335,8 @@ Json artifact_json(const std::string& path) {
     case FileFormat::kJson:
       // Told apart by content: a scene.json names its format.
       if (is_scene_info(path)) return scene_json(read_scene_info(path), path);
+      if (is_topology_json(path))  // topo.json: "format": "tensorscan-topology"
+        return Json::parse(topology_info(read_topology_json(path), path));
       return intrinsics_json(read_intrinsics(path), path);
     case FileFormat::kPointCloud:
       return point_cloud_json(read_point_cloud(path), path);

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "io/json_fields.h"
 #include "io/open_input.h"
 
 namespace ts {
@@ -43,14 +44,7 @@ int pixels_at(const Json& doc, const char* key, const std::string& source) {
 }  // namespace
 
 CameraIntrinsics read_intrinsics(std::istream& in, const std::string& source) {
-  Json doc;
-  try {
-    doc = Json::parse(in);
-  } catch (const Json::exception& e) {
-    throw Error(source, std::string("not valid JSON: ") + e.what());
-  }
-  if (!doc.is_object())
-    throw Error(source, "expected a JSON object with the camera intrinsics");
+  const Json doc = parse_json_object<Json>(in, source, "the camera intrinsics");
 
   const double default_scale = 5000.0, default_min = 0.0, default_max = 0.0;
   CameraIntrinsics c;

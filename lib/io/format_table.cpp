@@ -15,7 +15,7 @@ const std::vector<FormatEntry>& format_table() {
       {".bt", FileFormat::kOctree, "OctoMap occupancy tree (binary)"},
       {".tum", FileFormat::kTrajectory, "TUM trajectory"},
       {".txt", FileFormat::kTrajectory, "TUM trajectory"},
-      {".json", FileFormat::kJson, "JSON (camera intrinsics)"},
+      {".json", FileFormat::kJson, "JSON (camera intrinsics, topology, ...)"},
       {".pcd", FileFormat::kPointCloud, "point cloud (PCD)"},
       {".ply", FileFormat::kPointCloud, "point cloud (PLY)"},
       {".png", FileFormat::kDepthImage, "16-bit depth image (PNG)"},

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "io/json_fields.h"
 #include "io/open_input.h"
 
 namespace ts {
@@ -85,14 +86,7 @@ double polygon_signed_area(const std::vector<Eigen::Vector2d>& polygon) {
 }
 
 HouseExpoPlan read_house_expo(std::istream& in, const std::string& source) {
-  Json doc;
-  try {
-    doc = Json::parse(in);
-  } catch (const Json::exception& e) {
-    throw Error(source, std::string("not valid JSON: ") + e.what());
-  }
-  if (!doc.is_object())
-    throw Error(source, "expected a JSON object (a HouseExpo plan)");
+  const Json doc = parse_json_object<Json>(in, source, "a HouseExpo plan");
 
   HouseExpoPlan plan;
   if (doc.contains("id")) {

@@ -18,13 +18,15 @@
 namespace ts {
 
 // Parses a whole stream as one JSON object; `what` says what it should hold.
-inline nlohmann::json parse_json_object(std::istream& in,
-                                        const std::string& source,
-                                        const std::string& what) {
-  nlohmann::json doc;
+// JsonT: nlohmann::json, or nlohmann::ordered_json for readers that keep key
+// order.
+template <typename JsonT = nlohmann::json>
+JsonT parse_json_object(std::istream& in, const std::string& source,
+                        const std::string& what) {
+  JsonT doc;
   try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
+    doc = JsonT::parse(in);
+  } catch (const typename JsonT::exception& e) {
     throw Error(source, std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object())

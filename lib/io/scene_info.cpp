@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "io/json_fields.h"
 #include "io/open_input.h"
 
 namespace ts {
@@ -262,14 +263,7 @@ void write_scene_info(const std::string& path, const SceneInfo& scene) {
 }
 
 SceneInfo read_scene_info(std::istream& in, const std::string& source) {
-  Json doc;
-  try {
-    doc = Json::parse(in);
-  } catch (const Json::exception& e) {
-    throw Error(source, std::string("not valid JSON: ") + e.what());
-  }
-  if (!doc.is_object())
-    throw Error(source, "expected a JSON object (a scene description)");
+  const Json doc = parse_json_object<Json>(in, source, "a scene description");
   const Reader r(source);
   if (r.text(doc, "format", "", false) != kFormat)
     throw Error(source, std::string("key 'format' must be \"") + kFormat +

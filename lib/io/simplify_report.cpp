@@ -11,7 +11,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 constexpr int kVersion = 1;
-constexpr int kIndent = 2;
+constexpr int kIndent = 2;  // the stdout summary
 
 double finite(double v, const std::string& what) {
   if (!std::isfinite(v))
@@ -85,8 +85,7 @@ Json rule_counts(const SimplifyReport& r) {
 
 int SimplifyReport::done_count(const std::string& rule) const {
   int n = 0;
-  for (const SimplifyReportEntry& e : operations)
-    n += e.rule == rule && e.done;
+  for (const SimplifyReportEntry& e : operations) n += e.rule == rule && e.done;
   return n;
 }
 
@@ -114,11 +113,15 @@ void write_simplify_report(std::ostream& out, const SimplifyReport& report) {
   j["after"] = counts_json(report.after);
   j["rounds"] = report.rounds;
   j["operation_counts"] = rule_counts(report);
-  Json ops = Json::array();
-  for (const SimplifyReportEntry& e : report.operations)
-    ops.push_back(entry_json(e));
-  j["operations"] = ops;
-  out << j.dump(kIndent) << '\n';
+  // One top-level key per line and one operation per line, so that grep
+  // and diff work on reports.
+  out << "{\n";
+  for (auto it = j.begin(); it != j.end(); ++it)
+    out << Json(it.key()).dump() << ": " << it.value().dump() << ",\n";
+  out << "\"operations\": [";
+  for (std::size_t k = 0; k < report.operations.size(); ++k)
+    out << (k ? ",\n  " : "\n  ") << entry_json(report.operations[k]).dump();
+  out << (report.operations.empty() ? "]\n}\n" : "\n]\n}\n");
 }
 
 void write_simplify_report(const std::string& path,

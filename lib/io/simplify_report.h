@@ -23,7 +23,7 @@ constexpr const char* kSimplifyReportFormatTag = "tensorscan-simplify-report";
 struct SimplifyCounts {
   int points = 0;  // every detected point (free, occupied, unknown space)
   int wedges = 0, trisectors = 0, higher_order = 0;  // of `points`
-  int nodes = 0;   // graph nodes (points in known free space)
+  int nodes = 0;  // graph nodes (points in known free space)
 };
 
 // A degenerate point as a candidate names it: graph node id of its round,
@@ -37,10 +37,10 @@ struct SimplifyReportPoint {
 };
 
 struct SimplifyReportEntry {
-  int round = 0;            // extraction round (0-based)
-  std::string rule;         // "cancel", "corner", "dead_end", "trisector"
-  bool done = false;        // "done" or "refused"
-  std::string reason;       // why refused, or what was done
+  int round = 0;       // extraction round (0-based)
+  std::string rule;    // "cancel", "corner", "dead_end", "trisector"
+  bool done = false;   // "done" or "refused"
+  std::string reason;  // why refused, or what was done
   std::vector<SimplifyReportPoint> points;  // the point(s) operated on
   // The rule's numbers in a fixed order (angles in degrees, lengths in
   // metres; the key says the unit, e.g. "d_skel_m").
@@ -72,9 +72,10 @@ struct SimplifyReport {
   int refused_count(const std::string& rule) const;
 };
 
-// Writes the report as a pretty-printed JSON object (keys in a fixed
-// order, numbers in shortest round-trip form), so equal reports give equal
-// bytes. Throws ts::Error("", ...) for a non-finite number.
+// Writes the report as one JSON object, keys in a fixed order, one
+// top-level key per line and one operation per line (numbers in shortest
+// round-trip form), so equal reports give equal bytes. Throws
+// ts::Error("", ...) for a non-finite number.
 void write_simplify_report(std::ostream& out, const SimplifyReport& report);
 // Atomic write to `path` (temporary file + rename).
 void write_simplify_report(const std::string& path,

@@ -1,5 +1,7 @@
 #include "map/render_map.h"
 
+#include "core/field_sampler.h"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -158,6 +160,7 @@ void draw_tensor_field(Canvas& canvas, const TensorField& field,
   std::vector<float> dx(pixels, 0.0f), dy(pixels, 0.0f), mag(pixels, 0.0f);
   std::vector<std::uint8_t> inside(pixels, 0);
   const Eigen::Vector2d top = g.max_corner();
+  const FieldSampler sampler(field);
 #pragma omp parallel for schedule(static)
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -166,37 +169,16 @@ void draw_tensor_field(Canvas& canvas, const TensorField& field,
       if (p.x() < g.origin.x() || p.y() < g.origin.y() || p.x() >= top.x() ||
           p.y() >= top.y())
         continue;
-      const Eigen::Vector2d u = g.world_to_grid(p) - Eigen::Vector2d(0.5, 0.5);
-      auto corner = [](double v, int n, int& i0, double& t) {
-        i0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, n - 2));
-        t = n < 2 ? 0.0 : std::clamp(v - i0, 0.0, 1.0);
-      };
-      int i0, j0;
-      double fx, fy;
-      corner(u.x(), g.width, i0, fx);
-      corner(u.y(), g.height, j0, fy);
-      const int i1 = std::min(i0 + 1, g.width - 1);
-      const int j1 = std::min(j0 + 1, g.height - 1);
-      auto lerp2 = [&](const std::vector<float>& c) {
-        const double a =
-            c[g.index(i0, j0)] * (1 - fx) + c[g.index(i1, j0)] * fx;
-        const double b =
-            c[g.index(i0, j1)] * (1 - fx) + c[g.index(i1, j1)] * fx;
-        return a * (1 - fy) + b * fy;
-      };
-      const double t11 = lerp2(f.t11), t12 = lerp2(f.t12);
-      const double m = std::hypot(t11, t12);
+      const Eigen::Vector2d t = sampler.tensor_in_frame(p, frame);
+      const double m = t.norm();
       const std::size_t k = static_cast<std::size_t>(y) * w + x;
       inside[k] = 1;
       mag[k] = static_cast<float>(m);
       if (m > 0.0) {
-        // Half-angle of (cos 2θ, sin 2θ); pixel y points down.
-        const double c = t11 / m, s = t12 / m;
-        const double cos_t = std::sqrt(std::max(0.0, 0.5 * (1 + c)));
-        const double sin_t =
-            std::copysign(std::sqrt(std::max(0.0, 0.5 * (1 - c))), s);
-        dx[k] = static_cast<float>(cos_t);
-        dy[k] = static_cast<float>(-sin_t);
+        // The major eigenvector; pixel y points down.
+        const Eigen::Vector2d v = FieldSampler::major_eigenvector(t);
+        dx[k] = static_cast<float>(v.x());
+        dy[k] = static_cast<float>(-v.y());
       }
     }
   }

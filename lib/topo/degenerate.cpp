@@ -4,10 +4,11 @@
 #include <cmath>
 #include <complex>
 #include <Eigen/LU>
+#include <memory>
 #include <numeric>
 
 #include "core/error.h"
-#include "field/field_sampler.h"
+#include "core/field_sampler.h"
 
 namespace ts {
 namespace {
@@ -225,19 +226,36 @@ double wrap_angle(double a) {
   return a;
 }
 
-// Roots in [0, 2 pi) of the periodic function g sampled at n points, refined
-// by bisection, kept where keep(theta) holds.
+// Scan resolution of the ray searches, and a table of cos / sin of k theta
+// (k = 1, 2, 3) at the scan angles 2 pi m / kScan.
+constexpr int kScan = 360;
+struct ScanTable {
+  double c[3][kScan], s[3][kScan];
+  ScanTable() {
+    for (int m = 0; m < kScan; ++m)
+      for (int k = 0; k < 3; ++k) {
+        c[k][m] = std::cos((k + 1) * kTwoPi * m / kScan);
+        s[k][m] = std::sin((k + 1) * kTwoPi * m / kScan);
+      }
+  }
+};
+const ScanTable& scan_table() {
+  static const ScanTable table;
+  return table;
+}
+
+// Roots in [0, 2 pi) of a periodic function g from its values `scan` at
+// the kScan angles 2 pi m / kScan: each sign change refined by bisection on
+// g, kept where keep(theta) holds.
 template <typename G, typename K>
-std::vector<double> periodic_roots(const G& g, const K& keep, int n) {
+std::vector<double> periodic_roots(const double* scan, const G& g,
+                                   const K& keep) {
   std::vector<double> out;
-  std::vector<double> s(n);
-  for (int k = 0; k < n; ++k) s[k] = g(kTwoPi * k / n);
-  for (int k = 0; k < n; ++k) {
-    const double a0 = kTwoPi * k / n, a1 = kTwoPi * (k + 1) / n;
-    const double g0 = s[k], g1 = s[(k + 1) % n];
+  for (int k = 0; k < kScan; ++k) {
+    const double g0 = scan[k], g1 = scan[(k + 1) % kScan];
     if ((g0 >= 0.0) == (g1 >= 0.0)) continue;
-    double lo = a0, hi = a1, glo = g0;
-    for (int it = 0; it < 60; ++it) {
+    double lo = kTwoPi * k / kScan, hi = kTwoPi * (k + 1) / kScan, glo = g0;
+    for (int it = 0; it < 45; ++it) {
       const double mid = 0.5 * (lo + hi);
       const double gm = g(mid);
       if ((gm >= 0.0) == (glo >= 0.0)) {
@@ -284,20 +302,29 @@ TensorField single_frame(const TensorFrame& frame, const GridGeometry& grid) {
 std::vector<double> circle_angles(const FieldSampler& sampler,
                                   const Eigen::Vector2d& centre,
                                   double radius) {
-  auto value = [&](double theta) {
-    const Eigen::Vector2d p =
-        centre + radius * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-    const Eigen::Vector2d t = sampler.tensor_in_frame(p, 0);
-    return std::complex<double>(t.x(), t.y()) * std::polar(1.0, -2.0 * theta);
+  auto value = [&](double c, double s, double c2, double s2) {
+    const Eigen::Vector2d t =
+        sampler.tensor_in_frame(centre + radius * Eigen::Vector2d(c, s), 0);
+    return std::complex<double>(t.x(), t.y()) * std::complex<double>(c2, -s2);
   };
+  auto at = [&](double theta) {
+    return value(std::cos(theta), std::sin(theta), std::cos(2 * theta),
+                 std::sin(2 * theta));
+  };
+  const ScanTable& tab = scan_table();
+  double scan[kScan];
   // A sign change of Im where the circle crosses a zero (line) of the field
   // is no ray: a ray needs the field there, radial, |tau| = Re.
   double largest = 0.0;
-  for (int k = 0; k < 360; ++k)
-    largest = std::max(largest, std::abs(value(kTwoPi * k / 360)));
+  for (int m = 0; m < kScan; ++m) {
+    const std::complex<double> v =
+        value(tab.c[0][m], tab.s[0][m], tab.c[1][m], tab.s[1][m]);
+    scan[m] = v.imag();
+    largest = std::max(largest, std::abs(v));
+  }
   return periodic_roots(
-      [&](double t) { return value(t).imag(); },
-      [&](double t) { return value(t).real() > 1e-3 * largest; }, 720);
+      scan, [&](double t) { return at(t).imag(); },
+      [&](double t) { return at(t).real() > 1e-3 * largest; });
 }
 
 struct Found {
@@ -336,9 +363,16 @@ LinearClassification classify_jacobian(const Eigen::Matrix2d& j) {
   auto value = [&](double theta) {
     return a * std::polar(1.0, -theta) + b * std::polar(1.0, -3.0 * theta);
   };
+  // Im(A e^{-i t} + B e^{-3 i t}) = A_i cos t - A_r sin t + B_i cos 3t -
+  // B_r sin 3t on the scan angles.
+  const ScanTable& tab = scan_table();
+  double scan[kScan];
+  for (int m = 0; m < kScan; ++m)
+    scan[m] = a.imag() * tab.c[0][m] - a.real() * tab.s[0][m] +
+              b.imag() * tab.c[2][m] - b.real() * tab.s[2][m];
   out.separatrix_angles = periodic_roots(
-      [&](double t) { return value(t).imag(); },
-      [&](double t) { return value(t).real() > 0.0; }, 720);
+      scan, [&](double t) { return value(t).imag(); },
+      [&](double t) { return value(t).real() > 0.0; });
   return out;
 }
 
@@ -363,16 +397,19 @@ std::vector<DegeneratePoint> detect_degenerate_points(
                         " values per channel, the grid " + std::to_string(n));
   if (options.mask && !options.mask->geometry().same_as(grid))
     throw Error("", "the detection mask's grid differs from the field's");
-  double scale = 0.0;
+  double scale2 = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double a = frame.t11[k], b = frame.t12[k];
     if (!std::isfinite(a) || !std::isfinite(b))
       throw Error("", "the field has a non-finite value at cell " +
                           std::to_string(k % grid.width) + ", " +
                           std::to_string(k / grid.width));
-    scale = std::max(scale, std::sqrt(a * a + b * b));
+    scale2 = std::max(scale2, a * a + b * b);
   }
-  const double tol = options.zero_tolerance * scale;
+  // Values below tol are zeros; so are derivatives below tol per cell, and
+  // the perturbation (a square of derivatives) below tol^2.
+  const double tol = options.zero_tolerance * std::sqrt(scale2);
+  const double g_tol = tol * tol;
   auto snap = [](double v, double t) { return std::abs(v) <= t ? 0.0 : v; };
 
   const int i0 = std::max(0, options.i_begin);
@@ -383,58 +420,64 @@ std::vector<DegeneratePoint> detect_degenerate_points(
   std::vector<Found> found;
   if (i0 >= i1 || j0 >= j1) return {};
 
-  // Every sample with the geometric perturbation g + i h = -(d tau / dz)^2,
+  // Samples with the geometric perturbation g + i h = -(d tau / dz)^2,
   // d/dz = (d/dx - i d/dy) / 2, from central differences in cell units
-  // (one-sided at the grid border), rounded to float32 and zero-snapped
-  // relative to its largest value in the frame; computed on the whole
-  // frame so that a region search sees exactly what a full search sees.
-  const int bw = grid.width;
-  std::vector<Sample> block(n);
-  auto raw = [&](int i, int j, int c) {
+  // (one-sided at the grid border) of the zero-snapped values, rounded to
+  // float32 and zero-snapped; computed when a square first needs them (a
+  // value depends only on the frame, so every square sees the same one).
+  std::unique_ptr<Sample[]> cache(new Sample[n]);
+  std::vector<std::uint8_t> cached(n, 0);
+  auto raw = [&](int i, int j, bool second) {
     const std::size_t k = grid.index(i, j);
-    return snap(c == 0 ? frame.t11[k] : frame.t12[k], tol);
+    return snap(second ? frame.t12[k] : frame.t11[k], tol);
   };
-  auto derivative = [&](int i, int j, int c, bool along_x) {
+  auto derivative = [&](int i, int j, bool second, bool along_x) {
     const int lo_i = along_x ? std::max(0, i - 1) : i;
     const int hi_i = along_x ? std::min(grid.width - 1, i + 1) : i;
     const int lo_j = along_x ? j : std::max(0, j - 1);
     const int hi_j = along_x ? j : std::min(grid.height - 1, j + 1);
     const int span = along_x ? hi_i - lo_i : hi_j - lo_j;
     if (span == 0) return 0.0;
-    return (raw(hi_i, hi_j, c) - raw(lo_i, lo_j, c)) / span;
+    return (raw(hi_i, hi_j, second) - raw(lo_i, lo_j, second)) / span;
   };
-  double g_scale = 0.0;
-  for (int j = 0; j < grid.height; ++j)
-    for (int i = 0; i < grid.width; ++i) {
-      Sample& x = block[grid.index(i, j)];
-      x.a = raw(i, j, 0);
-      x.b = raw(i, j, 1);
-      // d tau / dz = (P + i Q) / 2 with P = a_x + b_y, Q = b_x - a_y.
-      const double p = derivative(i, j, 0, true) + derivative(i, j, 1, false);
-      const double q = derivative(i, j, 1, true) - derivative(i, j, 0, false);
-      x.g = static_cast<float>(-(p * p - q * q) / 4.0);
-      x.h = static_cast<float>(-(p * q) / 2.0);
-      g_scale = std::max(g_scale, std::hypot(x.g, x.h));
-    }
-  const double g_tol = options.zero_tolerance * g_scale;
-  for (Sample& x : block) {
-    x.g = snap(x.g, g_tol);
-    x.h = snap(x.h, g_tol);
-  }
+  auto sample = [&](int i, int j) -> const Sample& {
+    const std::size_t k = grid.index(i, j);
+    Sample& x = cache[k];
+    if (cached[k]) return x;
+    cached[k] = 1;
+    x.a = raw(i, j, false);
+    x.b = raw(i, j, true);
+    // d tau / dz = (P + i Q) / 2 with P = a_x + b_y, Q = b_x - a_y.
+    const double p = derivative(i, j, false, true) + derivative(i, j, true, false);
+    const double q = derivative(i, j, true, true) - derivative(i, j, false, false);
+    x.g = snap(static_cast<float>(-(p * p - q * q) / 4.0), g_tol);
+    x.h = snap(static_cast<float>(-(p * q) / 2.0), g_tol);
+    return x;
+  };
 
+  const float* t11 = frame.t11.data();
+  const float* t12 = frame.t12.data();
+  const float ftol = static_cast<float>(tol);
+  auto one_sign = [ftol](float v0, float v1, float v2, float v3) {
+    return (v0 > ftol && v1 > ftol && v2 > ftol && v3 > ftol) ||
+           (v0 < -ftol && v1 < -ftol && v2 < -ftol && v3 < -ftol);
+  };
   std::vector<Root> roots;
   for (int j = j0; j < j1; ++j) {
     for (int i = i0; i < i1; ++i) {
       const std::size_t k[4] = {grid.index(i, j), grid.index(i + 1, j),
                                 grid.index(i + 1, j + 1),
                                 grid.index(i, j + 1)};
+      // Fast rejection: a channel clearly of one sign at all four corners.
+      if (one_sign(t11[k[0]], t11[k[1]], t11[k[2]], t11[k[3]]) ||
+          one_sign(t12[k[0]], t12[k[1]], t12[k[2]], t12[k[3]]))
+        continue;
       if (options.mask) {
         const auto& m = options.mask->data();
         if (!m[k[0]] || !m[k[1]] || !m[k[2]] || !m[k[3]]) continue;
       }
-      const std::size_t r0 = k[0];
-      const Sample c[4] = {block[r0], block[r0 + 1], block[r0 + bw + 1],
-                           block[r0 + bw]};
+      const Sample c[4] = {sample(i, j), sample(i + 1, j),
+                           sample(i + 1, j + 1), sample(i, j + 1)};
       // A perturbed channel of one sign on all four corners can neither
       // wind nor (see below) hold an isolated zero of the unperturbed one.
       int sa = 0, sb = 0;

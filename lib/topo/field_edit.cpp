@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "field/field_sampler.h"
+#include "core/field_sampler.h"
 
 namespace ts {
 namespace {
@@ -94,8 +94,8 @@ int find_point(const std::vector<DegeneratePoint>& points,
 
 std::string describe(const DegeneratePoint& p) {
   std::ostringstream s;
-  s << to_string(p.type) << " at (" << p.position.x() << ", "
-    << p.position.y() << ")";
+  s << to_string(p.type) << " at (" << p.position.x() << ", " << p.position.y()
+    << ")";
   return s.str();
 }
 
@@ -151,13 +151,20 @@ Eigen::Vector2i dual_square_of(const GridGeometry& grid,
 EditRegion capsule_region(const GridGeometry& grid, const Eigen::Vector2d& a,
                           const Eigen::Vector2d& b, double margin) {
   if (!(margin > 0.0)) throw Error("", "edit region margin must be positive");
-  const Eigen::Vector2d ca = centre_coords(grid, a), cb = centre_coords(grid, b);
+  const Eigen::Vector2d ca = centre_coords(grid, a),
+                        cb = centre_coords(grid, b);
   const int pad = static_cast<int>(std::ceil(margin));
   EditRegion r;
-  r.box.i0 = std::max(0, static_cast<int>(std::floor(std::min(ca.x(), cb.x()))) - pad);
-  r.box.j0 = std::max(0, static_cast<int>(std::floor(std::min(ca.y(), cb.y()))) - pad);
-  r.box.i1 = std::min(grid.width, static_cast<int>(std::floor(std::max(ca.x(), cb.x()))) + 2 + pad);
-  r.box.j1 = std::min(grid.height, static_cast<int>(std::floor(std::max(ca.y(), cb.y()))) + 2 + pad);
+  r.box.i0 =
+      std::max(0, static_cast<int>(std::floor(std::min(ca.x(), cb.x()))) - pad);
+  r.box.j0 =
+      std::max(0, static_cast<int>(std::floor(std::min(ca.y(), cb.y()))) - pad);
+  r.box.i1 = std::min(
+      grid.width,
+      static_cast<int>(std::floor(std::max(ca.x(), cb.x()))) + 2 + pad);
+  r.box.j1 = std::min(
+      grid.height,
+      static_cast<int>(std::floor(std::max(ca.y(), cb.y()))) + 2 + pad);
   if (r.box.empty()) return r;
   r.inside.assign(r.box.cells(), 0);
   for (int j = r.box.j0; j < r.box.j1; ++j)
@@ -219,8 +226,9 @@ struct Unknowns {
           }
         }
         if (!anchored)
-          throw Error("", "harmonic fill: a part of the region touches no "
-                          "fixed cell (the Laplace problem is singular)");
+          throw Error("",
+                      "harmonic fill: a part of the region touches no "
+                      "fixed cell (the Laplace problem is singular)");
       }
   }
 
@@ -351,8 +359,9 @@ std::size_t polar_harmonic_fill(TensorFrame& frame, const GridGeometry& grid,
           lifted[h] = lifted[g] + step;
           stack.push_back(h);
         } else if (std::abs(lifted[h] - lifted[g] - step) > 1e-6) {
-          *reason = "the doubled angle does not close up around the region's "
-                    "border (it winds, or jumps across a valley of small |T|)";
+          *reason =
+              "the doubled angle does not close up around the region's "
+              "border (it winds, or jumps across a valley of small |T|)";
           return 0;
         }
       }
@@ -530,8 +539,8 @@ struct WarpShape {
 // Method 1: the diffeomorphic warp V'(p) = V(p - a e phi(p)).
 bool warp_move(TensorField& field, std::size_t frame,
                const DegeneratePoint& point, const Eigen::Vector2d& target,
-               double keep_radius, const EditOptions& options,
-               EditOutcome& out, std::string* reason) {
+               double keep_radius, const EditOptions& options, EditOutcome& out,
+               std::string* reason) {
   const GridGeometry& grid = field.grid;
   TensorFrame& f = field.frames[frame];
   const double res = grid.resolution;
@@ -598,16 +607,15 @@ bool warp_move(TensorField& field, std::size_t frame,
 // Method 2: the linear model at the target, Laplacian fill around it, on
 // growing capsules.
 bool laplacian_move(TensorField& field, std::size_t frame,
-                    const DegeneratePoint& point,
-                    const Eigen::Vector2d& target, const Eigen::Matrix2d& jac,
-                    const EditOptions& options, EditOutcome& out,
-                    std::string* reason) {
+                    const DegeneratePoint& point, const Eigen::Vector2d& target,
+                    const Eigen::Matrix2d& jac, const EditOptions& options,
+                    EditOutcome& out, std::string* reason) {
   const GridGeometry& grid = field.grid;
   TensorFrame& f = field.frames[frame];
   const double res = grid.resolution;
   const Eigen::Vector2i core = block_corner(grid, target);
-  const double largest =
-      options.initial_margin + (options.max_iterations - 1) * options.margin_step;
+  const double largest = options.initial_margin +
+                         (options.max_iterations - 1) * options.margin_step;
   const std::vector<DegeneratePoint> around = detect_in_box(
       f, grid, capsule_region(grid, point.position, target, largest).box,
       options.detection);
@@ -626,7 +634,8 @@ bool laplacian_move(TensorField& field, std::size_t frame,
     }
     for (const DegeneratePoint& k : split.kept)
       if (blocks_overlap(block_corner(grid, k.position), core)) {
-        *reason = "the " + describe(k) + " lies within two cells of the "
+        *reason = "the " + describe(k) +
+                  " lies within two cells of the "
                   "target";
         return false;
       }
@@ -724,15 +733,15 @@ EditOutcome cancel_degenerate_pair(TensorField& field, std::size_t frame,
     return out;
   }
   std::string reason;
-  const double largest =
-      options.initial_margin + (options.max_iterations - 1) * options.margin_step;
+  const double largest = options.initial_margin +
+                         (options.max_iterations - 1) * options.margin_step;
   const std::vector<DegeneratePoint> around = detect_in_box(
       f, grid, capsule_region(grid, a.position, b.position, largest).box,
       options.detection);
   for (int it = 0; it < options.max_iterations; ++it) {
     const double margin = options.initial_margin + it * options.margin_step;
-    const EditRegion region = capsule_region(grid, a.position, b.position,
-                                             margin);
+    const EditRegion region =
+        capsule_region(grid, a.position, b.position, margin);
     out.iterations = it + 1;
     out.box = region.box;
     const std::vector<DegeneratePoint> before =
@@ -771,8 +780,8 @@ EditOutcome cancel_degenerate_pair(TensorField& field, std::size_t frame,
           out.reason.clear();
           return out;
         }
-        why[method] = std::to_string(extra) +
-                      " degenerate point(s) left in the region";
+        why[method] =
+            std::to_string(extra) + " degenerate point(s) left in the region";
       }
       restore_box(f, grid, region.box, saved);
     }

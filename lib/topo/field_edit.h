@@ -157,13 +157,13 @@ std::vector<DegeneratePoint> detect_in_box(const TensorFrame& frame,
                                            const DetectionOptions& options);
 
 struct EditOptions {
-  double initial_margin = 3.0;    // cells: the first region's margin
-  double margin_step = 3.0;       // cells added per retry
-  int max_iterations = 4;         // regions tried at most
+  double initial_margin = 3.0;     // cells: the first region's margin
+  double margin_step = 3.0;        // cells added per retry
+  int max_iterations = 4;          // regions tried at most
   double landing_tolerance = 1.0;  // cells: a moved point's error at most
-  double warp_front = 2.0;  // cells: phi's ramp ahead of a move's target
-  double warp_side = 4.0;   // cells: phi's ramp across a move (at least)
-  DetectionOptions detection;     // for verification (mask, region unused)
+  double warp_front = 2.0;         // cells: phi's ramp ahead of a move's target
+  double warp_side = 4.0;          // cells: phi's ramp across a move (at least)
+  DetectionOptions detection;      // for verification (mask, region unused)
 
   // Throws ts::Error("--<option>", ...) unless initial_margin >= 1.5,
   // margin_step > 0, 1 <= max_iterations <= 50, landing_tolerance > 0,
@@ -173,13 +173,13 @@ struct EditOptions {
 
 struct EditOutcome {
   bool done = false;
-  std::string reason;      // why not done (empty when done)
-  std::string method;      // done: "warp", "laplacian" or "polar"
-  CellBox box;             // bounding box of the last region tried
-  std::size_t cells = 0;   // cells changed by the last region tried
-  int iterations = 0;      // regions tried (a warp counts as one)
-  int points_before = 0;   // degenerate points in the last verification
-  int points_after = 0;    // domain, before and after the edit
+  std::string reason;     // why not done (empty when done)
+  std::string method;     // done: "warp", "laplacian" or "polar"
+  CellBox box;            // bounding box of the last region tried
+  std::size_t cells = 0;  // cells changed by the last region tried
+  int iterations = 0;     // regions tried (a warp counts as one)
+  int points_before = 0;  // degenerate points in the last verification
+  int points_after = 0;   // domain, before and after the edit
   Eigen::Vector2d landed = Eigen::Vector2d::Zero();  // move: new position
   double landing_error = 0.0;  // move: |landed - target| in cells
 };

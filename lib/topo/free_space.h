@@ -56,6 +56,11 @@ Grid2D<float> obstacle_distance(const FreeSpace& space);
 // the nearest occupied cell (exact; a search in square rings around p).
 // -1 without a map, without occupied cells, or for p outside the map.
 double local_feature_size(const FreeSpace& space, const Eigen::Vector2d& p);
+// The same value, searched within the bound that the distance transform
+// `distance` of obstacle_distance(space) gives (faster far from obstacles
+// when the transform is at hand anyway).
+double local_feature_size(const FreeSpace& space, const Grid2D<float>& distance,
+                          const Eigen::Vector2d& p);
 
 // Multi-source shortest paths through the known free cells (8-connected;
 // a diagonal step only when both cells it cuts past are free too, so paths

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "core/error.h"
 
@@ -44,6 +43,7 @@ SeparatrixTracer::SeparatrixTracer(const TensorField& field,
   bucket_w_ = std::max(1, static_cast<int>(std::ceil(grid_.width * res / bucket_size_)));
   bucket_h_ = std::max(1, static_cast<int>(std::ceil(grid_.height * res / bucket_size_)));
   buckets_.resize(static_cast<std::size_t>(bucket_w_) * bucket_h_);
+  visits_.assign(grid_.size(), Visit{});
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Eigen::Vector2d g = (points[k].position - grid_.origin) / bucket_size_;
     const int bi = std::clamp(static_cast<int>(std::floor(g.x())), 0, bucket_w_ - 1);
@@ -87,8 +87,9 @@ SeparatrixTrace SeparatrixTracer::trace(int from, double angle) const {
   const Eigen::Vector2d lo = grid_.origin, hi = grid_.max_corner();
   const double res = grid_.resolution;
   const double loop_arc = 4.0 * res;
-  // Field cell -> (arc length, direction) of the first visit.
-  std::unordered_map<long, std::pair<double, Eigen::Vector2d>> visited;
+  // Field cells visited by this trace (stamped with its number), with the
+  // arc length and direction of the first visit.
+  const int stamp = ++trace_count_;
   long last_cell = -1;
 
   auto direction = [&](const Eigen::Vector2d& q, const Eigen::Vector2d& ref) {
@@ -130,11 +131,12 @@ SeparatrixTrace SeparatrixTracer::trace(int from, double angle) const {
     const Eigen::Vector2i cell = grid_.world_to_cell(p);
     const long key = static_cast<long>(cell.y()) * grid_.width + cell.x();
     if (key != last_cell) {
-      const auto it = visited.find(key);
-      if (it == visited.end()) {
-        visited.emplace(key, std::make_pair(arc, d));
-      } else if (arc - it->second.first > loop_arc &&
-                 d.dot(it->second.second) > std::cos(M_PI / 4.0)) {
+      Visit& v = visits_[static_cast<std::size_t>(key)];
+      if (v.stamp != stamp) {
+        v = {stamp, static_cast<float>(arc), static_cast<float>(d.x()),
+             static_cast<float>(d.y())};
+      } else if (arc - v.arc > loop_arc &&
+                 d.x() * v.dx + d.y() * v.dy > std::cos(M_PI / 4.0)) {
         finish(EdgeEnd::kLoop);
         break;
       }

@@ -32,7 +32,7 @@
 
 #include "core/tensor_field.h"
 #include "core/topology.h"
-#include "field/field_sampler.h"
+#include "core/field_sampler.h"
 #include "topo/free_space.h"
 
 namespace ts {
@@ -64,7 +64,8 @@ class SeparatrixTracer {
                    const std::vector<DegeneratePoint>& points,
                    const FreeSpace& space, const TraceOptions& options);
 
-  // The separatrix leaving point `from` at angle `angle` (radians).
+  // The separatrix leaving point `from` at angle `angle` (radians). Not
+  // thread-safe: traces share the tracer's scratch grid of visited cells.
   SeparatrixTrace trace(int from, double angle) const;
 
  private:
@@ -83,6 +84,14 @@ class SeparatrixTracer {
   int bucket_w_ = 0, bucket_h_ = 0;
   double bucket_size_ = 0.0;
   std::vector<std::vector<int>> buckets_;
+  // Per field cell: the trace that last visited it, with the arc length
+  // (metres) and direction of that visit (loop detection without clearing).
+  struct Visit {
+    int stamp = 0;
+    float arc = 0.0f, dx = 0.0f, dy = 0.0f;
+  };
+  mutable std::vector<Visit> visits_;
+  mutable int trace_count_ = 0;
 };
 
 }  // namespace ts

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdint>
+#include <memory>
 #include <numeric>
 
 #include "core/atomic_file.h"
@@ -41,12 +43,58 @@ double directed_hausdorff(const std::vector<Eigen::Vector2d>& a,
   return worst;
 }
 
-// True when the symmetric Hausdorff distance of a and b is <= limit.
-bool within_hausdorff(const std::vector<Eigen::Vector2d>& a,
-                      const std::vector<Eigen::Vector2d>& b, double limit) {
-  return directed_hausdorff(a, b, limit) <= limit &&
-         directed_hausdorff(b, a, limit) <= limit;
-}
+// The segments of a polyline hashed into square buckets of side `limit`
+// (each segment into every bucket its box grown by `limit` touches), so a
+// point looks at the segments of its own bucket only.
+class SegmentIndex {
+ public:
+  SegmentIndex(const std::vector<Eigen::Vector2d>& line, double limit)
+      : line_(line), limit_(limit) {
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const Eigen::Vector2d lo = line[k - 1].cwiseMin(line[k]).array() - limit;
+      const Eigen::Vector2d hi = line[k - 1].cwiseMax(line[k]).array() + limit;
+      const std::int64_t x0 = cell(lo.x()), x1 = cell(hi.x());
+      const std::int64_t y0 = cell(lo.y()), y1 = cell(hi.y());
+      for (std::int64_t y = y0; y <= y1; ++y)
+        for (std::int64_t x = x0; x <= x1; ++x)
+          cells_.push_back({key(x, y), static_cast<int>(k)});
+    }
+    std::sort(cells_.begin(), cells_.end());
+  }
+  // True when p is within `limit` of the polyline.
+  bool near(const Eigen::Vector2d& p) const {
+    if (line_.size() == 1) return (p - line_[0]).norm() <= limit_;
+    const std::int64_t kp = key(cell(p.x()), cell(p.y()));
+    auto it = std::lower_bound(cells_.begin(), cells_.end(),
+                               std::make_pair(kp, 0));
+    for (; it != cells_.end() && it->first == kp; ++it)
+      if (point_segment_distance(p, line_[it->second - 1], line_[it->second]) <=
+          limit_)
+        return true;
+    return false;
+  }
+  // True when every point of `other` is near this polyline; the middle
+  // point first (the ends of two traces between the same points always
+  // agree, their middles do not when they differ).
+  bool covers(const std::vector<Eigen::Vector2d>& other) const {
+    if (other.empty()) return true;
+    if (!near(other[other.size() / 2])) return false;
+    for (const Eigen::Vector2d& p : other)
+      if (!near(p)) return false;
+    return true;
+  }
+
+ private:
+  std::int64_t cell(double v) const {
+    return static_cast<std::int64_t>(std::floor(v / limit_));
+  }
+  static std::int64_t key(std::int64_t x, std::int64_t y) {
+    return (x << 32) ^ (y & 0xffffffff);
+  }
+  const std::vector<Eigen::Vector2d>& line_;
+  double limit_;
+  std::vector<std::pair<std::int64_t, int>> cells_;  // (bucket, segment)
+};
 
 // Drops the interior points of straight runs (the cell-centre staircase of
 // a grid path keeps only its corners).
@@ -141,6 +189,28 @@ void remove_duplicates(std::vector<TopoEdge>& edges,
                        const std::vector<DegeneratePoint>& points,
                        const FreeSpace& space, double tolerance) {
   std::vector<bool> drop(edges.size(), false);
+  // Segment indices, built when an edge is first compared.
+  std::vector<std::unique_ptr<SegmentIndex>> index(edges.size());
+  auto middle_near = [&](const std::vector<Eigen::Vector2d>& a,
+                         const std::vector<Eigen::Vector2d>& b) {
+    const Eigen::Vector2d& p = a[a.size() / 2];
+    if (b.size() == 1) return (p - b[0]).norm() <= tolerance;
+    for (std::size_t k = 1; k < b.size(); ++k)
+      if (point_segment_distance(p, b[k - 1], b[k]) <= tolerance) return true;
+    return false;
+  };
+  auto within = [&](std::size_t x, std::size_t y) {
+    if (tolerance <= 0.0) return false;
+    // Cheap rejection first: the middle of each against the other.
+    if (!middle_near(edges[x].polyline, edges[y].polyline) ||
+        !middle_near(edges[y].polyline, edges[x].polyline))
+      return false;
+    for (std::size_t e : {x, y})
+      if (!index[e])
+        index[e] = std::make_unique<SegmentIndex>(edges[e].polyline, tolerance);
+    return index[x]->covers(edges[y].polyline) &&
+           index[y]->covers(edges[x].polyline);
+  };
   for (std::size_t x = 0; x < edges.size(); ++x) {
     if (drop[x]) continue;
     const TopoEdge& ex = edges[x];
@@ -148,15 +218,14 @@ void remove_duplicates(std::vector<TopoEdge>& edges,
       if (drop[y]) continue;
       const TopoEdge& ey = edges[y];
       if (ex.to < 0) {
-        if (ey.to < 0 && ey.from == ex.from && ey.end == ex.end &&
-            within_hausdorff(ex.polyline, ey.polyline, tolerance))
+        if (ey.to < 0 && ey.from == ex.from && ey.end == ex.end && within(x, y))
           drop[y] = true;
         continue;
       }
       const bool reversed = ey.from == ex.to && ey.to == ex.from;
       const bool same = ey.from == ex.from && ey.to == ex.to;
       if (!(reversed || same)) continue;
-      if (within_hausdorff(ex.polyline, ey.polyline, tolerance)) {
+      if (within(x, y)) {
         drop[y] = true;
         continue;
       }

@@ -11,8 +11,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/field_sampler.h"
 #include "core/parse.h"
-#include "field/field_sampler.h"
 #include "io/robot_profile.h"
 #include "io/tfield.h"
 #include "io/topology_json.h"
@@ -90,7 +90,8 @@ Eigen::Vector2d point_at_arc(const std::vector<Eigen::Vector2d>& line,
                              double s) {
   for (std::size_t k = 1; k < line.size(); ++k) {
     const double l = (line[k] - line[k - 1]).norm();
-    if (s <= l && l > 0.0) return line[k - 1] + (s / l) * (line[k] - line[k - 1]);
+    if (s <= l && l > 0.0)
+      return line[k - 1] + (s / l) * (line[k] - line[k - 1]);
     s -= l;
   }
   return line.back();
@@ -133,10 +134,10 @@ void check_grids(const GridGeometry& field, const GridGeometry& map,
     throw Error(map_source, s.str());
   }
   const Eigen::Vector2d offset = (map.origin - field.origin) / res;
-  if ((offset - offset.array().round().matrix()).cwiseAbs().maxCoeff() >
-      1e-6)
-    throw Error(map_source, "the floor map's origin is not on the field's "
-                            "cell lattice (mismatched grids)");
+  if ((offset - offset.array().round().matrix()).cwiseAbs().maxCoeff() > 1e-6)
+    throw Error(map_source,
+                "the floor map's origin is not on the field's "
+                "cell lattice (mismatched grids)");
   const Eigen::Vector2d flo = field.origin, fhi = field.max_corner();
   const Eigen::Vector2d mlo = map.origin, mhi = map.max_corner();
   if (!(mlo.x() < fhi.x() && mlo.y() < fhi.y() && flo.x() < mhi.x() &&
@@ -144,14 +145,29 @@ void check_grids(const GridGeometry& field, const GridGeometry& map,
     throw Error(map_source, "the floor map does not overlap the field");
 }
 
-// The obstacle clearance of the robot at p: lfs, +infinity where unknown
-// (no occupied cell, or outside the map).
+// The obstacle clearance of the robot at p: lfs (metres), +infinity where
+// it is unknown (no occupied cell, or p outside the map). clear() decides
+// "clearance >= need" from the distance transform where the value at the
+// centre of p's map cell settles it (lfs moves by at most half a cell
+// diagonal within a cell) and computes lfs exactly only otherwise.
 struct Clearance {
   const FreeSpace& space;
-  const Grid2D<float>& distance;
+  const Grid2D<float>& distance;  // cells, per map cell
+
   double at(const Eigen::Vector2d& p) const {
-    const double l = local_feature_size(space, distance, p);
+    const double l = local_feature_size(space, p);
     return l < 0.0 ? kInf : l;
+  }
+  bool clear(const Eigen::Vector2d& p, double need) const {
+    if (!space.has_map() || distance.size() == 0) return true;
+    const Eigen::Vector2i c = distance.world_to_cell(p);
+    if (!distance.inside(c.x(), c.y())) return true;
+    const double res = distance.resolution();
+    const double d = static_cast<double>(distance.at(c.x(), c.y())) * res;
+    const double slack = 0.7072 * res;
+    if (d - slack >= need) return true;
+    if (d + slack < need) return false;
+    return at(p) >= need;
   }
 };
 
@@ -175,7 +191,8 @@ class Simplifier {
       round_ = round;
       last_round_ = round + 1 == o_.max_rounds;
       graph_ = extract_topology(field_, 0, &map_, o_.topology, source_);
-      if (round == 0) report.before.nodes = static_cast<int>(graph_.points.size());
+      if (round == 0)
+        report.before.nodes = static_cast<int>(graph_.points.size());
       edited_.clear();
       used_.assign(graph_.points.size(), 0);
       did_ = false;
@@ -199,8 +216,8 @@ class Simplifier {
   }
   // In (or within two cells of) a region edited in this round.
   bool in_edited(const Eigen::Vector2d& p) const {
-    const Eigen::Vector2d c = (p - field_.grid.origin) / res_ -
-                              Eigen::Vector2d(0.5, 0.5);
+    const Eigen::Vector2d c =
+        (p - field_.grid.origin) / res_ - Eigen::Vector2d(0.5, 0.5);
     for (const CellBox& b : edited_)
       if (c.x() >= b.i0 - 2 && c.x() <= b.i1 + 1 && c.y() >= b.j0 - 2 &&
           c.y() <= b.j1 + 1)
@@ -254,14 +271,15 @@ class Simplifier {
   }
 
   // A move of node `id` to `target` for `rule`, recorded in `e`.
-  bool apply_move(int id, const Eigen::Vector2d& target,
-                  SimplifyReportEntry& e, const std::string& key,
-                  const std::string& what, SimplifyReport& report) {
+  bool apply_move(int id, const Eigen::Vector2d& target, SimplifyReportEntry& e,
+                  const std::string& key, const std::string& what,
+                  SimplifyReport& report) {
     const DegeneratePoint& p = graph_.points[id];
     e.has_target = true;
     e.target = target;
     e.numbers.emplace_back("move_m", (target - p.position).norm());
-    const EditOutcome out = move_degenerate_point(field_, 0, p, target, o_.edit);
+    const EditOutcome out =
+        move_degenerate_point(field_, 0, p, target, o_.edit);
     record_edit(e, out);
     if (!out.done) {
       refuse(e, key, "edit not verified: " + out.reason, report);
@@ -306,8 +324,7 @@ class Simplifier {
     std::vector<std::pair<int, int>> order(pairs.begin(), pairs.end());
     std::stable_sort(order.begin(), order.end(),
                      [&](const auto& x, const auto& y) {
-                       return dist[x.first][x.second] <
-                              dist[y.first][y.second];
+                       return dist[x.first][x.second] < dist[y.first][y.second];
                      });
     for (const auto& [w, t] : order) {
       const DegeneratePoint& pw = graph_.points[w];
@@ -322,8 +339,9 @@ class Simplifier {
       if (stale) {
         if (last_round_ && !settled_.count(key)) {
           SimplifyReportEntry e = entry("cancel", {w, t});
-          e.reason = "its shortest path crossed an edit of the last round "
-                     "(raise --max-rounds)";
+          e.reason =
+              "its shortest path crossed an edit of the last round "
+              "(raise --max-rounds)";
           report.operations.push_back(e);
           settled_.insert(key);
         }
@@ -336,8 +354,7 @@ class Simplifier {
       e.numbers.emplace_back("lfs_wedge_m", pw.lfs);
       e.numbers.emplace_back("lfs_trisector_m", pt.lfs);
       if (pw.lfs < 0.0 || pt.lfs < 0.0) {
-        refuse(e, key, "local feature size unknown (no occupied cell)",
-               report);
+        refuse(e, key, "local feature size unknown (no occupied cell)", report);
         continue;
       }
       const double sum = pw.lfs + pt.lfs;
@@ -348,7 +365,8 @@ class Simplifier {
                report);
         continue;
       }
-      const EditOutcome out = cancel_degenerate_pair(field_, 0, pw, pt, o_.edit);
+      const EditOutcome out =
+          cancel_degenerate_pair(field_, 0, pw, pt, o_.edit);
       record_edit(e, out);
       if (!out.done) {
         refuse(e, key, "edit not verified: " + out.reason, report);
@@ -386,8 +404,10 @@ class Simplifier {
       e.numbers.emplace_back("threshold_deg", o_.corner_angle);
       e.numbers.emplace_back("direction_deg", degrees(sector.direction));
       if (!(degrees(sector.angle) < o_.corner_angle)) {
-        refuse(e, key, "its separatrices meet at no less than the threshold: "
-               "not a sharp corner", report);
+        refuse(e, key,
+               "its separatrices meet at no less than the threshold: "
+               "not a sharp corner",
+               report);
         continue;
       }
       // Walk towards the corner until the first cell that is not free.
@@ -406,7 +426,7 @@ class Simplifier {
           apex_distance = s;
           break;
         }
-        if (clearance_.at(q) >= clearance && s <= o_.max_move) target = q;
+        if (s <= o_.max_move && clearance_.clear(q, clearance)) target = q;
       }
       if (!apex) {
         refuse(e, key, "no obstacle within --max-move towards the corner",
@@ -415,13 +435,11 @@ class Simplifier {
       }
       e.numbers.emplace_back("apex_distance_m", apex_distance);
       if (hit == SpaceClass::kUnknown) {
-        refuse(e, key, "the way to the corner runs into unknown space",
-               report);
+        refuse(e, key, "the way to the corner runs into unknown space", report);
         continue;
       }
       if ((target - p.position).norm() < res_) {
-        refuse(e, key, "already within one cell of its corner target",
-               report);
+        refuse(e, key, "already within one cell of its corner target", report);
         continue;
       }
       apply_move(p.id, target, e, key, "moved into the corner", report);
@@ -451,34 +469,37 @@ class Simplifier {
     return g;
   }
 
+  // The separatrix that leaves wedge p along its one ray and ends at another
+  // node (traced from p, or from that node and kept instead as the same
+  // separatrix), oriented from p; the shortest if several; null if none.
+  const std::vector<Eigen::Vector2d>* end_path(const DegeneratePoint& p) {
+    const Eigen::Vector2d ray(std::cos(p.separatrix_angles[0]),
+                              std::sin(p.separatrix_angles[0]));
+    double best = kInf;
+    end_path_.clear();
+    for (const TopoEdge& edge : graph_.edges) {
+      if (edge.end != EdgeEnd::kDegeneratePoint || edge.to == edge.from ||
+          (edge.from != p.id && edge.to != p.id))
+        continue;
+      std::vector<Eigen::Vector2d> line = oriented_polyline(edge, p.id);
+      // Its direction one cell out must be the ray's (within 30 degrees).
+      const Eigen::Vector2d d = point_at_arc(line, res_) - p.position;
+      if (d.norm() <= 0.0 || d.normalized().dot(ray) < std::cos(kPi / 6))
+        continue;
+      if (edge.length < best) {
+        best = edge.length;
+        end_path_ = std::move(line);
+      }
+    }
+    return std::isfinite(best) ? &end_path_ : nullptr;
+  }
+
   void dead_end_rule(SimplifyReport& report) {
     for (const DegeneratePoint& p : graph_.points) {
       if (p.winding != 1) continue;
       const std::string key = candidate_key("dead_end", {&p});
       if (!admit("dead_end", {p.id}, key, report)) continue;
       SimplifyReportEntry e = entry("dead_end", {p.id});
-      // The other nodes it is joined to, each by its shortest edge.
-      std::vector<const TopoEdge*> joins;
-      for (const TopoEdge& edge : graph_.edges) {
-        if (edge.to < 0 || edge.to == edge.from ||
-            (edge.from != p.id && edge.to != p.id))
-          continue;
-        const int other = edge.from == p.id ? edge.to : edge.from;
-        auto it = std::find_if(joins.begin(), joins.end(), [&](auto* j) {
-          return (j->from == p.id ? j->to : j->from) == other;
-        });
-        if (it == joins.end())
-          joins.push_back(&edge);
-        else if (edge.length < (*it)->length)
-          *it = &edge;
-      }
-      e.numbers.emplace_back("joined_points", joins.size());
-      if (joins.size() != 1) {
-        refuse(e, key, "not a dead end: joined to " +
-                           std::to_string(joins.size()) + " other points",
-               report);
-        continue;
-      }
       const double gain = gain_around(p);
       e.numbers.emplace_back("gain", gain);
       e.numbers.emplace_back("threshold", o_.gain_threshold);
@@ -490,8 +511,22 @@ class Simplifier {
         refuse(e, key, "information is left around it", report);
         continue;
       }
-      const std::vector<Eigen::Vector2d> line =
-          oriented_polyline(*joins[0], p.id);
+      // An end of the skeleton: one separatrix ray, and that separatrix
+      // reaches another point (the end path to retreat along).
+      e.numbers.emplace_back("separatrices", p.separatrix_angles.size());
+      if (p.separatrix_angles.size() != 1) {
+        refuse(e, key, "not a dead end: more than one separatrix", report);
+        continue;
+      }
+      const std::vector<Eigen::Vector2d>* path = end_path(p);
+      if (!path) {
+        refuse(e, key,
+               "not a dead end: its separatrix reaches no other "
+               "point",
+               report);
+        continue;
+      }
+      const std::vector<Eigen::Vector2d>& line = *path;
       const double length = polyline_length(line);
       const double s = length - o_.dead_end_keep * res_;
       e.numbers.emplace_back("end_path_m", length);
@@ -528,13 +563,21 @@ class Simplifier {
     return out;
   }
 
+  // The smallest clearance of p and the samples (exact, metres).
   double min_clearance(const Eigen::Vector2d& p,
-                       const std::vector<Eigen::Vector2d>& samples,
-                       const Eigen::Vector2d& shift) const {
-    double c = clearance_.at(p + shift);
-    for (const Eigen::Vector2d& s : samples)
-      c = std::min(c, clearance_.at(s + shift));
+                       const std::vector<Eigen::Vector2d>& samples) const {
+    double c = clearance_.at(p);
+    for (const Eigen::Vector2d& s : samples) c = std::min(c, clearance_.at(s));
     return c;
+  }
+  // Whether p and the samples, shifted by `shift`, are all collision-free.
+  bool collision_free(const Eigen::Vector2d& p,
+                      const std::vector<Eigen::Vector2d>& samples,
+                      const Eigen::Vector2d& shift, double need) const {
+    if (!clearance_.clear(p + shift, need)) return false;
+    for (const Eigen::Vector2d& s : samples)
+      if (!clearance_.clear(s + shift, need)) return false;
+    return true;
   }
 
   // After a move: the moved point's routing separatrices traced again.
@@ -555,8 +598,8 @@ class Simplifier {
     for (double angle : points[id].separatrix_angles) {
       const SeparatrixTrace t = tracer.trace(id, angle);
       if (!routing_end(t.end)) continue;
-      for (const Eigen::Vector2d& s : near_samples(t.polyline,
-                                                   o_.trisector_reach))
+      for (const Eigen::Vector2d& s :
+           near_samples(t.polyline, o_.trisector_reach))
         c = std::min(c, clearance_.at(s));
     }
     return c;
@@ -570,8 +613,7 @@ class Simplifier {
       if (!admit("trisector", {p.id}, key, report)) continue;
       SimplifyReportEntry e = entry("trisector", {p.id});
       const std::vector<Eigen::Vector2d> samples = trisector_samples(p.id);
-      const double now = min_clearance(p.position, samples,
-                                       Eigen::Vector2d::Zero());
+      const double now = min_clearance(p.position, samples);
       e.numbers.emplace_back("required_clearance_m", need);
       e.numbers.emplace_back("clearance_m", std::isfinite(now) ? now : -1.0);
       e.numbers.emplace_back("samples", samples.size());
@@ -587,28 +629,27 @@ class Simplifier {
       for (int dj = -r; dj <= r; ++dj)
         for (int di = -r; di <= r; ++di) {
           const Eigen::Vector2d q =
-              g.origin + Eigen::Vector2d(c0.x() + di + 1, c0.y() + dj + 1) *
-                             res_;
+              g.origin +
+              Eigen::Vector2d(c0.x() + di + 1, c0.y() + dj + 1) * res_;
           const double d = (q - p.position).norm();
           if (d <= o_.max_move && d >= res_) targets.emplace_back(d, q);
         }
-      std::stable_sort(targets.begin(), targets.end(),
-                       [](const auto& a, const auto& b) {
-                         return a.first < b.first;
-                       });
+      std::stable_sort(
+          targets.begin(), targets.end(),
+          [](const auto& a, const auto& b) { return a.first < b.first; });
       int attempts = 0;
       bool done = false;
       std::string last = "no collision-free position within --max-move";
       for (const auto& [d, q] : targets) {
         if (attempts >= o_.trisector_attempts) break;
         if (space_.classify(q) != SpaceClass::kFree) continue;
-        if (min_clearance(q, samples, Eigen::Vector2d::Zero()) < 0.0) continue;
-        if (min_clearance(p.position, samples, q - p.position) < need) continue;
+        if (!collision_free(p.position, samples, q - p.position, need))
+          continue;
         ++attempts;
         const TensorField saved = field_;
         // Its separatrices within the reach move rigidly with it.
-        const EditOutcome out = move_degenerate_point(field_, 0, p, q, o_.edit,
-                                                      o_.trisector_reach);
+        const EditOutcome out =
+            move_degenerate_point(field_, 0, p, q, o_.edit, o_.trisector_reach);
         record_edit(e, out);
         if (!out.done) {
           last = "edit not verified: " + out.reason;
@@ -658,10 +699,11 @@ class Simplifier {
   int round_ = 0;
   bool last_round_ = false;
   bool did_ = false;
-  std::vector<char> used_;             // node took part this round
-  std::vector<Eigen::Vector2d> moved_;  // where moved points are now
-  std::vector<CellBox> edited_;        // regions edited this round
-  std::set<std::string> settled_;      // refused candidates
+  std::vector<char> used_;                 // node took part this round
+  std::vector<Eigen::Vector2d> moved_;     // where moved points are now
+  std::vector<CellBox> edited_;            // regions edited this round
+  std::vector<Eigen::Vector2d> end_path_;  // scratch of end_path()
+  std::set<std::string> settled_;          // refused candidates
 };
 
 }  // namespace
@@ -694,8 +736,7 @@ void SimplifyOptions::validate() const {
         "must be in [1, 100]");
 }
 
-std::vector<double> skeleton_distances(const TopologyGraph& graph,
-                                       int source) {
+std::vector<double> skeleton_distances(const TopologyGraph& graph, int source) {
   const int n = static_cast<int>(graph.points.size());
   std::vector<std::vector<std::pair<int, double>>> adjacent(n);
   for (const TopoEdge& e : graph.edges) {
@@ -724,8 +765,7 @@ std::vector<double> skeleton_distances(const TopologyGraph& graph,
   return dist;
 }
 
-WedgeSector wedge_hyperbolic_sector(const TensorField& field,
-                                    std::size_t frame,
+WedgeSector wedge_hyperbolic_sector(const TensorField& field, std::size_t frame,
                                     const DegeneratePoint& wedge,
                                     double radius_cells) {
   WedgeSector out;
@@ -782,8 +822,9 @@ SimplifyResult simplify_topology(const TensorField& key, const FloorMap& map,
   for (std::size_t k = 0; k < f.t11.size() && !nonzero; ++k)
     nonzero = f.t11[k] != 0.0f || f.t12[k] != 0.0f;
   if (!nonzero)
-    throw Error(source, "the field is zero everywhere (no direction, no "
-                        "topology to simplify)");
+    throw Error(source,
+                "the field is zero everywhere (no direction, no "
+                "topology to simplify)");
   check_grids(key.grid, map.cells.geometry(), map_source);
 
   SimplifyResult result;
@@ -842,15 +883,15 @@ std::string simplify_topology_file(const SimplifyFiles& files,
     for (const TopoEdge& e : gains.edges)
       any = any || e.mean_gain >= 0.0 || !e.sample_gain.empty();
     if (!any)
-      throw Error(files.gain, "the topology graph has no gains (run "
-                              "info-gain on it first)");
+      throw Error(files.gain,
+                  "the topology graph has no gains (run "
+                  "info-gain on it first)");
   }
   SimplifyResult result =
       simplify_topology(key, map, files.gain.empty() ? nullptr : &gains,
                         options, files.input, files.map);
   result.field.provenance =
-      key.provenance.empty() ? provenance
-                             : provenance + " | " + key.provenance;
+      key.provenance.empty() ? provenance : provenance + " | " + key.provenance;
   SimplifyReport& report = result.report;
   report.input = files.input;
   report.map = files.map;

@@ -38,18 +38,24 @@
 // corner_clearance cells. Refused when the walk meets unknown space first,
 // finds nothing within max_move, or the target is within a cell of the
 // wedge. A wedge with one separatrix ray (the end of a skeleton branch)
-// is left to rule (b).
+// is left to rule (b). For a linear wedge A z + B conj(z) with three rays
+// the angle lies in (0, 90) degrees; rasterised right-angle room corners
+// measure just under 90 (89.7-89.9), so with the paper's threshold of 90
+// the end wedges of rectangular rooms are moved into a corner too (use
+// e.g. --corner-angle 85 to keep them).
 //
 // (b) Dead end (only with gains, e.g. topo.json written by info-gain): a
-// wedge joined to exactly one other node whose surroundings offer no more
-// information: the largest of the mean gains of the gain graph's edges at
-// the matching gain node (same type, within two cells) and of the sample
-// gains within gain_radius of the wedge is below gain_threshold (the
-// paper's termination threshold, 0.01). The wedge is moved along the
-// separatrix that joins it to its neighbour, to dead_end_keep cells short
-// of the neighbour, so the end path disappears. Refused without gain data
-// around the wedge, when the end path is shorter than that, or longer than
-// max_move.
+// wedge whose surroundings offer no more information, i.e. the largest of
+// the mean gains of the gain graph's edges at the matching gain node (same
+// type, within two cells) and of the sample gains within gain_radius of
+// the wedge is below gain_threshold (the paper's termination threshold,
+// 0.01), and that ends a branch of the skeleton: it has one separatrix ray,
+// and that separatrix (the end path) reaches another node. The wedge is
+// moved inward along it to dead_end_keep cells of arc short of that node,
+// so the end path (and the robot's U-turn at its end) disappears. Refused
+// without gain data around the wedge, when information is left, when the
+// wedge has more rays or its separatrix ends elsewhere, or when the end
+// path is already that short or longer than max_move.
 //
 // (c) Trisector. A trisector is in collision for the robot (a disc of
 // robot_radius) where its distance to the nearest occupied cell centre is
@@ -77,12 +83,12 @@
 namespace ts {
 
 struct SimplifyOptions {
-  TopologyOptions topology;  // the graph extracted every round
-  EditOptions edit;          // field edits and their verification
-  bool cancel = true;        // rule (d)
-  bool corner = true;        // rule (a)
-  bool trisector = true;     // rule (c); rule (b) is on iff gains are given
-  double corner_angle = 90.0;     // degrees: sharper wedges are moved (a)
+  TopologyOptions topology;    // the graph extracted every round
+  EditOptions edit;            // field edits and their verification
+  bool cancel = true;          // rule (d)
+  bool corner = true;          // rule (a)
+  bool trisector = true;       // rule (c); rule (b) is on iff gains are given
+  double corner_angle = 90.0;  // degrees: sharper wedges are moved (a)
   double corner_clearance = 1.5;  // cells to the nearest occupied centre
   double gain_threshold = 0.01;   // (b): gain below which nothing is left
   double gain_radius = 1.0;       // metres: (b) gain samples considered
@@ -116,22 +122,20 @@ SimplifyResult simplify_topology(const TensorField& key, const FloorMap& map,
 // Graph distance d_skel (metres) from node `source` to every node along
 // the edges joining two nodes (edge length = polyline length); +infinity
 // where unreachable.
-std::vector<double> skeleton_distances(const TopologyGraph& graph,
-                                       int source);
+std::vector<double> skeleton_distances(const TopologyGraph& graph, int source);
 
 // The hyperbolic sector of a wedge (rule (a)), from its separatrix angles
 // and the field sampled on a circle of radius_cells around it: a sector
 // between two consecutive rays is hyperbolic when the angle between the
 // major direction and the radial one passes through 90 degrees in it.
 struct WedgeSector {
-  bool found = false;     // exactly one hyperbolic sector
-  double width = 0.0;     // radians, counter-clockwise from ray `first`
-  double angle = 0.0;     // radians in [0, pi]: between its two rays
-  double direction = 0.0;  // radians: the middle of the sector
+  bool found = false;           // exactly one hyperbolic sector
+  double width = 0.0;           // radians, counter-clockwise from ray `first`
+  double angle = 0.0;           // radians in [0, pi]: between its two rays
+  double direction = 0.0;       // radians: the middle of the sector
   int first = -1, second = -1;  // indices into separatrix_angles
 };
-WedgeSector wedge_hyperbolic_sector(const TensorField& field,
-                                    std::size_t frame,
+WedgeSector wedge_hyperbolic_sector(const TensorField& field, std::size_t frame,
                                     const DegeneratePoint& wedge,
                                     double radius_cells = 1.5);
 

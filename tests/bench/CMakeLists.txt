@@ -31,3 +31,8 @@ add_executable(bench_topo_extract topo_extract_bench.cpp)
 target_link_libraries(bench_topo_extract PRIVATE ts_topo benchmark::benchmark)
 set_target_properties(bench_topo_extract PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_topo_simplify topo_simplify_bench.cpp)
+target_include_directories(bench_topo_simplify PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_topo_simplify PRIVATE ts_topo ts_field benchmark::benchmark)
+set_target_properties(bench_topo_simplify PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)

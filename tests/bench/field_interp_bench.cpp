@@ -32,7 +32,7 @@
 #include <cstring>
 #include <vector>
 
-#include "field/field_sampler.h"
+#include "core/field_sampler.h"
 #include "field/space_time.h"
 
 namespace {

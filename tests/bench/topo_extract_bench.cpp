@@ -79,18 +79,22 @@ void BM_TopoExtract(benchmark::State& state) {
                            static_cast<int>(state.range(1)));
   ts::TopologyOptions o;
   o.medial_axis = state.range(2) != 0;
-  std::size_t nodes = 0, edges = 0, repaired = 0;
+  ts::TopologyGraph g;
   for (auto _ : state) {
-    const ts::TopologyGraph g = ts::extract_topology(c.field, 0, &c.map, o);
-    nodes = g.points.size();
-    edges = g.edges.size();
-    repaired = 0;
-    for (const ts::TopoEdge& e : g.edges) repaired += e.end == ts::EdgeEnd::kRepaired;
+    g = ts::extract_topology(c.field, 0, &c.map, o);
     benchmark::DoNotOptimize(g.edges.data());
   }
-  state.counters["nodes"] = static_cast<double>(nodes);
-  state.counters["edges"] = static_cast<double>(edges);
-  state.counters["repaired"] = static_cast<double>(repaired);
+  state.counters["nodes"] = static_cast<double>(g.points.size());
+  state.counters["edges"] = static_cast<double>(g.edges.size());
+  std::map<ts::EdgeEnd, int> ends;
+  double length = 0.0;
+  for (const ts::TopoEdge& e : g.edges) {
+    ++ends[e.end];
+    length += e.length;
+  }
+  for (const auto& [end, count] : ends)
+    state.counters[ts::to_string(end)] = count;
+  state.counters["length_m"] = length;
 }
 BENCHMARK(BM_TopoExtract)
     ->Args({200, 160, 0})

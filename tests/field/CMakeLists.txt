@@ -1,3 +1,2 @@
 ts_test(field space_time_test.cpp ts_field)
-ts_test(field field_sampler_test.cpp ts_field)
 ts_test(field key_frame_test.cpp ts_field OpenMP::OpenMP_CXX)

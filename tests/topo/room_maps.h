@@ -1,6 +1,5 @@
 #pragma once
-// Generated floor maps of single empty rooms for the topology tests and the
-// topo-extract benchmark: a rectangle or an L-shape (the rectangle minus its
+// Generated floor maps of single empty rooms for the topology tests: a rectangle or an L-shape (the rectangle minus its
 // upper-right quarter), rotated about the map centre, with walls of a given
 // thickness (occupied) around the free interior and unknown space outside.
 // Optionally only the part x_room < cut of the room was "scanned": beyond
@@ -12,6 +11,7 @@
 #include <limits>
 #include <vector>
 
+#include "field/synthetic_floor.h"
 #include "io/floor_map.h"
 
 namespace ts::testing {
@@ -75,29 +75,20 @@ inline double polygon_distance(const std::vector<Eigen::Vector2d>& poly,
   return d;
 }
 
-// The map: a square grid centred on the origin holding the room and its
-// walls with a margin of 0.5 m; its origin is a multiple of the resolution.
+// The map (rasterised by field/synthetic_floor.h): a square grid centred on
+// the origin holding the room and its walls with a margin of 0.5 m.
 inline FloorMap room_map(const RoomSpec& r) {
   const std::vector<Eigen::Vector2d> poly = room_outline(r);
-  const double half = std::hypot(r.width, r.height) / 2 +
-                      r.wall_cells * r.resolution + 0.5;
-  const int n = 2 * static_cast<int>(std::ceil(half / r.resolution));
-  GridGeometry g;
-  g.width = g.height = n;
-  g.resolution = r.resolution;
-  g.origin = Eigen::Vector2d::Constant(-0.5 * n * r.resolution);
-  FloorMap map = make_floor_map(g, kCellUnknown);
   const double wall = r.wall_cells * r.resolution;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d q = map_to_room(r, g.cell_center(i, j));
-      if (q.x() >= r.scanned_up_to) continue;
-      if (inside_polygon(poly, q))
-        map.cells.at(i, j) = kCellFree;
-      else if (polygon_distance(poly, q) < wall)
-        map.cells.at(i, j) = kCellOccupied;
-    }
-  return map;
+  const double half = std::hypot(r.width, r.height) / 2 + wall + 0.5;
+  return rasterise(centred_grid(half, r.resolution),
+                   [&](const Eigen::Vector2d& p) {
+                     const Eigen::Vector2d q = map_to_room(r, p);
+                     if (q.x() >= r.scanned_up_to) return kCellUnknown;
+                     if (inside_polygon(poly, q)) return kCellFree;
+                     if (polygon_distance(poly, q) < wall) return kCellOccupied;
+                     return kCellUnknown;
+                   });
 }
 
 }  // namespace ts::testing

@@ -1,9 +1,9 @@
-// FieldSampler (field/field_sampler.h): bilinear interpolation between cell
+// FieldSampler (core/field_sampler.h): bilinear interpolation between cell
 // centres reproduces a linear field, linear interpolation in time between
 // frames, the clamping rules at the grid border and in time, and the major
 // eigenvector rule against the half-angle formula.
 
-#include "field/field_sampler.h"
+#include "core/field_sampler.h"
 
 #include <gtest/gtest.h>
 

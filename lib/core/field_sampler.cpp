@@ -1,4 +1,4 @@
-#include "field/field_sampler.h"
+#include "core/field_sampler.h"
 
 namespace ts {
 
