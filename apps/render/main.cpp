@@ -1,10 +1,11 @@
 // render: draws artifacts into a PNG. The first file is the base layer and
 // defines the picture (a floor map .yaml or a tensor field .tfield; north =
-// +y up); later files are drawn over it (tensor fields; later issues add
-// topology and paths). Prints a JSON summary of the picture.
+// +y up); later files are drawn over it (tensor fields, topology graphs;
+// later issues add paths). Prints a JSON summary of the picture.
 //
 //   render floor.yaml -o picture.png [--scale N]
 //   render key.tfield [--map floor.yaml] [--frame N] -o field.png
+//   render key.tfield topo.json --map floor.yaml -o topo.png
 
 #include <iostream>
 #include <vector>
@@ -34,14 +35,17 @@ int main(int argc, char** argv) {
                      "occupied black, unknown grey, north up) and tensor "
                      "fields (line integral convolution of the major "
                      "eigenvectors, tinted by anisotropy: red near degenerate "
-                     "points, blue where strongly anisotropic). The first "
+                     "points, blue where strongly anisotropic) and topology "
+                     "graphs (topo.json: wedges as green discs, trisectors as "
+                     "magenta triangles, separatrices orange, open edges "
+                     "blue and repaired ones purple, both dashed). The first "
                      "file is the base layer and defines the picture.");
   Options o;
   CLI::App& cli = tool.cli();
   cli.option_defaults()->always_capture_default();
   cli.add_option("inputs", o.inputs,
                  "Files to draw, base layer first (a floor map .yaml or a "
-                 ".tfield; later: .tfield layers over it)")
+                 ".tfield; later: .tfield or topo.json layers over it)")
       ->required();
   cli.add_option("-o,--output", o.output, "Picture (.png)")->required();
   cli.add_option("--scale", o.render.scale,

@@ -48,8 +48,7 @@ int main(int argc, char** argv) {
                  "Floor map .yaml (ROS map_server): free, occupied and "
                  "unknown space")
       ->required();
-  cli.add_option("-o,--output", o.output, "Topology graph (.json)")
-      ->required();
+  cli.add_option("-o,--output", o.output, "Topology graph (.json)")->required();
   cli.add_option("--frame", o.frame,
                  "Frame of the field to analyse (0-based; -1: the last, the "
                  "current key frame)");

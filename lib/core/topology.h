@@ -75,9 +75,9 @@ struct MedialAxisPoint {
 };
 
 struct TopologyGraph {
-  GridGeometry grid;        // the field's grid
-  double time = 0.0;        // seconds: the time of the frame analysed
-  int frame = 0;            // the frame index in its .tfield
+  GridGeometry grid;  // the field's grid
+  double time = 0.0;  // seconds: the time of the frame analysed
+  int frame = 0;      // the frame index in its .tfield
   std::vector<DegeneratePoint> points;
   std::vector<TopoEdge> edges;
   // Degenerate points detected outside the known free space (inside
@@ -88,7 +88,7 @@ struct TopologyGraph {
   // Optional (topo-extract --medial-axis): the medial axis of the free
   // space, for the conformity metric; empty when not computed.
   std::vector<MedialAxisPoint> medial_axis;
-  std::string provenance;   // tool and parameters that made it
+  std::string provenance;  // tool and parameters that made it
 };
 
 const char* to_string(DegenerateType type);

@@ -17,7 +17,9 @@ constexpr int kVersion = 1;
 
 double round_um(double v) { return std::round(v * 1e6) / 1e6; }
 
-Json point_json(const Eigen::Vector2d& p) { return Json::array({p.x(), p.y()}); }
+Json point_json(const Eigen::Vector2d& p) {
+  return Json::array({p.x(), p.y()});
+}
 Json rounded_points(const std::vector<Eigen::Vector2d>& points) {
   Json a = Json::array();
   for (const Eigen::Vector2d& p : points)
@@ -35,8 +37,9 @@ void validate_graph(const TopologyGraph& g, const std::string& source) {
   const GridGeometry& grid = g.grid;
   if (grid.width < 1 || grid.height < 1 || !(grid.resolution > 0.0) ||
       !std::isfinite(grid.resolution) || !grid.origin.allFinite())
-    throw Error(source, "grid: needs width, height >= 1, a positive "
-                        "resolution and a finite origin");
+    throw Error(source,
+                "grid: needs width, height >= 1, a positive "
+                "resolution and a finite origin");
   if (!std::isfinite(g.time)) throw Error(source, "time: must be finite");
   if (g.frame < 0) throw Error(source, "frame: must be >= 0");
   if (g.excluded_occupied < 0 || g.excluded_unknown < 0)
@@ -49,10 +52,10 @@ void validate_graph(const TopologyGraph& g, const std::string& source) {
       throw Error(source, at + ".id: expected " + std::to_string(k) +
                               " (ids are the node indices), got " +
                               std::to_string(p.id));
-    const bool ok = (p.type == DegenerateType::kWedge && p.winding == 1) ||
-                    (p.type == DegenerateType::kTrisector && p.winding == -1) ||
-                    (p.type == DegenerateType::kHigherOrder &&
-                     std::abs(p.winding) >= 2);
+    const bool ok =
+        (p.type == DegenerateType::kWedge && p.winding == 1) ||
+        (p.type == DegenerateType::kTrisector && p.winding == -1) ||
+        (p.type == DegenerateType::kHigherOrder && std::abs(p.winding) >= 2);
     if (!ok)
       throw Error(source, at + ": type " + to_string(p.type) +
                               " does not match winding " +
@@ -86,8 +89,7 @@ void validate_graph(const TopologyGraph& g, const std::string& source) {
     if (e.polyline.empty())
       throw Error(source, at + ".polyline: must hold at least one point");
     for (const Eigen::Vector2d& p : e.polyline)
-      if (!p.allFinite())
-        throw Error(source, at + ".polyline: must be finite");
+      if (!p.allFinite()) throw Error(source, at + ".polyline: must be finite");
     if (!(e.length >= 0.0) || !std::isfinite(e.length))
       throw Error(source, at + ".length: must be finite and >= 0");
     if (e.samples.size() != e.sample_gain.size())
@@ -163,7 +165,8 @@ std::vector<double> read_numbers(const nlohmann::json& v,
 int read_int(const JsonFields& f, const char* key) {
   const nlohmann::json& v = f.at(key);
   if (!v.is_number_integer())
-    throw Error(f.source(), f.name(key) + ": must be an integer, got " + v.dump());
+    throw Error(f.source(),
+                f.name(key) + ": must be an integer, got " + v.dump());
   return v.get<int>();
 }
 
@@ -176,13 +179,15 @@ DegeneratePoint read_node(const nlohmann::json& v, const std::string& source,
   DegeneratePoint p;
   p.id = read_int(f, "id");
   if (!parse_degenerate_type(f.string("type"), &p.type))
-    throw Error(source, at + ".type: expected wedge, trisector or "
-                             "higher_order, got " + f.at("type").dump());
+    throw Error(source, at +
+                            ".type: expected wedge, trisector or "
+                            "higher_order, got " +
+                            f.at("type").dump());
   p.winding = read_int(f, "winding");
   const std::vector<double> pos = f.numbers("position", 2);
   p.position = Eigen::Vector2d(pos[0], pos[1]);
-  p.separatrix_angles =
-      read_numbers(f.at("separatrix_angles"), source, at + ".separatrix_angles");
+  p.separatrix_angles = read_numbers(f.at("separatrix_angles"), source,
+                                     at + ".separatrix_angles");
   p.delta = f.number("delta");
   p.lfs = f.number("lfs");
   return p;
@@ -213,7 +218,8 @@ TopoEdge read_edge(const nlohmann::json& v, const std::string& source,
                         f.has("mean_gain") || f.has("cost");
   if (any_gain) {
     e.samples = read_points(f.at("samples"), source, at + ".samples");
-    e.sample_gain = read_numbers(f.at("sample_gain"), source, at + ".sample_gain");
+    e.sample_gain =
+        read_numbers(f.at("sample_gain"), source, at + ".sample_gain");
     e.mean_gain = f.number("mean_gain");
     e.cost = f.number("cost");
   }
@@ -266,16 +272,17 @@ void write_topology_json(std::ostream& out, const TopologyGraph& graph) {
 }
 
 void write_topology_json(const std::string& path, const TopologyGraph& graph) {
-  write_atomic(path, [&](std::ostream& out) { write_topology_json(out, graph); });
+  write_atomic(path,
+               [&](std::ostream& out) { write_topology_json(out, graph); });
 }
 
 TopologyGraph read_topology_json(std::istream& in, const std::string& source) {
-  const nlohmann::json doc =
-      parse_json_object(in, source, "a topology graph");
+  const nlohmann::json doc = parse_json_object(in, source, "a topology graph");
   const JsonFields f(doc, source);
   if (!f.has("format") || f.at("format") != kTopologyFormatTag)
-    throw Error(source, std::string("not a topology graph: expected \"format\": \"") +
-                            kTopologyFormatTag + "\"");
+    throw Error(source,
+                std::string("not a topology graph: expected \"format\": \"") +
+                    kTopologyFormatTag + "\"");
   f.reject_unknown({"format", "version", "grid", "time", "frame", "provenance",
                     "excluded_points", "nodes", "edges", "medial_axis"});
   if (read_int(f, "version") != kVersion)
@@ -302,11 +309,13 @@ TopologyGraph read_topology_json(std::istream& in, const std::string& source) {
   const nlohmann::json& nodes = f.at("nodes");
   if (!nodes.is_array()) throw Error(source, "nodes: must be an array");
   for (std::size_t k = 0; k < nodes.size(); ++k)
-    g.points.push_back(read_node(nodes[k], source, "nodes[" + std::to_string(k) + "]"));
+    g.points.push_back(
+        read_node(nodes[k], source, "nodes[" + std::to_string(k) + "]"));
   const nlohmann::json& edges = f.at("edges");
   if (!edges.is_array()) throw Error(source, "edges: must be an array");
   for (std::size_t k = 0; k < edges.size(); ++k)
-    g.edges.push_back(read_edge(edges[k], source, "edges[" + std::to_string(k) + "]"));
+    g.edges.push_back(
+        read_edge(edges[k], source, "edges[" + std::to_string(k) + "]"));
   if (f.has("medial_axis")) {
     const nlohmann::json& m = f.at("medial_axis");
     if (!m.is_array()) throw Error(source, "medial_axis: must be an array");
@@ -380,8 +389,7 @@ std::string topology_info(const TopologyGraph& g, const std::string& path) {
   Json by_end;
   for (EdgeEnd e : {EdgeEnd::kDegeneratePoint, EdgeEnd::kRepaired,
                     EdgeEnd::kObstacle, EdgeEnd::kUnknown, EdgeEnd::kBorder,
-                    EdgeEnd::kLoop, EdgeEnd::kZeroField,
-                    EdgeEnd::kLengthLimit})
+                    EdgeEnd::kLoop, EdgeEnd::kZeroField, EdgeEnd::kLengthLimit})
     by_end[to_string(e)] = ends[e];
   j["edge_ends"] = by_end;
   const std::vector<int> comp = node_components(g);

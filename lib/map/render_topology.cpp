@@ -40,13 +40,15 @@ void draw_polyline(cv::Mat& img, const Canvas& canvas,
   std::vector<double> arc{0.0};
   for (const Eigen::Vector2d& p : line) {
     px.push_back(canvas.world_to_pixel(p));
-    if (px.size() > 1) arc.push_back(arc.back() + (px.back() - px[px.size() - 2]).norm());
+    if (px.size() > 1)
+      arc.push_back(arc.back() + (px.back() - px[px.size() - 2]).norm());
   }
   const double total = arc.back();
   auto at = [&](double a, std::size_t& seg) {  // point at arc length a
     while (seg + 2 < arc.size() && arc[seg + 1] < a) ++seg;
     const double len = arc[seg + 1] - arc[seg];
-    const double t = len > 0.0 ? std::clamp((a - arc[seg]) / len, 0.0, 1.0) : 0.0;
+    const double t =
+        len > 0.0 ? std::clamp((a - arc[seg]) / len, 0.0, 1.0) : 0.0;
     return Eigen::Vector2d(px[seg] + t * (px[seg + 1] - px[seg]));
   };
   auto to_fixed = [](const Eigen::Vector2d& p) {
@@ -89,9 +91,8 @@ void draw_topology(Canvas& canvas, const TopologyGraph& graph) {
     const int x = static_cast<int>(std::floor(px.x()));
     const int y = static_cast<int>(std::floor(px.y()));
     if (x >= 0 && y >= 0 && x < image.width && y < image.height)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(kMedialAxisColour.b,
-                                          kMedialAxisColour.g,
-                                          kMedialAxisColour.r);
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(
+          kMedialAxisColour.b, kMedialAxisColour.g, kMedialAxisColour.r);
   }
   for (const TopoEdge& e : graph.edges) {
     if (e.end == EdgeEnd::kRepaired)
@@ -100,8 +101,7 @@ void draw_topology(Canvas& canvas, const TopologyGraph& graph) {
     else if (e.open())
       draw_polyline(img, canvas, e.polyline, kOpenEdgeColour, thickness, dash);
     else
-      draw_polyline(img, canvas, e.polyline, kSeparatrixColour, thickness,
-                    0.0);
+      draw_polyline(img, canvas, e.polyline, kSeparatrixColour, thickness, 0.0);
   }
   for (const DegeneratePoint& p : graph.points) {
     const Eigen::Vector2d c = canvas.world_to_pixel(p.position);
@@ -111,16 +111,17 @@ void draw_topology(Canvas& canvas, const TopologyGraph& graph) {
       for (int k = 0; k < 3; ++k) {
         const double a = M_PI / 2.0 + k * 2.0 * M_PI / 3.0;
         const double r = 1.25 * marker;
-        tri.emplace_back(
-            static_cast<int>(std::lround((c.x() + r * std::cos(a)) * (1 << kShift))),
-            static_cast<int>(std::lround((c.y() - r * std::sin(a)) * (1 << kShift))));
+        tri.emplace_back(static_cast<int>(std::lround(
+                             (c.x() + r * std::cos(a)) * (1 << kShift))),
+                         static_cast<int>(std::lround(
+                             (c.y() - r * std::sin(a)) * (1 << kShift))));
       }
       cv::fillConvexPoly(img, tri, bgr(kTrisectorColour), cv::LINE_AA, kShift);
       cv::polylines(img, tri, true, cv::Scalar(0, 0, 0), 1, cv::LINE_AA,
                     kShift);
     } else {
-      const Rgb& fill = p.type == DegenerateType::kWedge ? kWedgeColour
-                                                         : kHigherOrderColour;
+      const Rgb& fill =
+          p.type == DegenerateType::kWedge ? kWedgeColour : kHigherOrderColour;
       const cv::Point centre = fixed(canvas, p.position);
       const int r = static_cast<int>(std::lround(marker * (1 << kShift)));
       cv::circle(img, centre, r, bgr(fill), cv::FILLED, cv::LINE_AA, kShift);

@@ -1,9 +1,9 @@
 #include "topo/degenerate.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <Eigen/LU>
 #include <memory>
 #include <numeric>
 
@@ -14,6 +14,9 @@ namespace ts {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925;
+// |det J| <= kSingular |J|_F^2: a root too degenerate to be told from
+// rounding (an isolated zero of a linear field has 1/2 here at most).
+constexpr double kSingular = 1e-4;
 
 // One sample of the frame with its symbolic perturbation: the perturbed
 // value is (t11, t12)' = (a + eps g + eps^8, b + eps h + eps^4), 0 < eps
@@ -68,10 +71,21 @@ inline int sign_of(double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); }
 //   c0 = a_p b_q - a_q b_p, c1 = a_p h_q + g_p b_q - a_q h_p - g_q b_p,
 //   c2 = g_p h_q - g_q h_p,
 // and a crossing side has (b_p, h_p) != (b_q, h_q), so D' is never zero.
-inline int side_crossing(const Sample& p, const Sample& q) {
+//
+// A determinant |c0| <= kappa |tau_p| |tau_q| counts as zero: the two values
+// are collinear with the origin to within the rounding of float32 (a side
+// across a zero line of a field that only scales one tensor, tau = f c, as
+// two perpendicular walls give at any angle), and rounding must not decide
+// on which side of the origin the side passes. Such a side lies close to
+// the origin (two nearly equal directions cannot straddle t12 = 0 with
+// both |t12| above the zero tolerance), so only the degenerate crossings
+// are handed to the perturbation.
+inline int side_crossing(const Sample& p, const Sample& q, double kappa) {
   const int sp = lex_sign(p.b, p.h), sq = lex_sign(q.b, q.h);
   if (sp == sq) return 0;
-  int s = sign_of(p.a * q.b - q.a * p.b);  // difference of exact products
+  const double d = p.a * q.b - q.a * p.b;  // difference of exact products
+  const double mags = (p.a * p.a + p.b * p.b) * (q.a * q.a + q.b * q.b);
+  int s = d * d <= kappa * kappa * mags ? 0 : sign_of(d);
   if (s == 0) {
     const double x[4] = {p.a, p.g, q.a, q.g};
     const double y[4] = {q.h, q.b, p.h, p.b};
@@ -86,9 +100,9 @@ inline int side_crossing(const Sample& p, const Sample& q) {
   return s < 0 ? -1 : 0;             // positive to negative
 }
 
-int winding_of(const Sample c[4]) {
+int winding_of(const Sample c[4], double kappa) {
   int w = 0;
-  for (int k = 0; k < 4; ++k) w += side_crossing(c[k], c[(k + 1) & 3]);
+  for (int k = 0; k < 4; ++k) w += side_crossing(c[k], c[(k + 1) & 3], kappa);
   return w;
 }
 
@@ -171,8 +185,13 @@ bool bilinear_roots(const Bilinear& f, std::vector<Root>& roots) {
       u -= step.x();
       v -= step.y();
     }
-    const double det = f.jacobian(u, v).determinant();
-    if (det == 0.0 || !std::isfinite(det)) return false;
+    // A nearly singular Jacobian (relative to its size) makes the root a
+    // matter of rounding: the zero sets of the two channels nearly coincide
+    // (a zero line of tau = f c); such roots are not isolated.
+    const Eigen::Matrix2d jr = f.jacobian(u, v);
+    const double det = jr.determinant();
+    if (!std::isfinite(det) || std::abs(det) <= kSingular * jr.squaredNorm())
+      return false;
     // A double root of the quadratic shows twice; keep one.
     bool dup = false;
     for (const Root& r : roots)
@@ -278,8 +297,7 @@ bool consistent(int winding, const LinearClassification& c) {
     return c.delta > 0.0 &&
            (c.separatrix_angles.size() == 1 || c.separatrix_angles.size() == 3);
   }
-  if (winding == -1)
-    return c.delta < 0.0 && c.separatrix_angles.size() == 3;
+  if (winding == -1) return c.delta < 0.0 && c.separatrix_angles.size() == 3;
   return false;
 }
 
@@ -346,11 +364,11 @@ void DetectionOptions::validate() const {
 }
 
 int square_winding(const double t11[4], const double t12[4],
-                   const double g11[4], const double g12[4]) {
+                   const double g11[4], const double g12[4], double kappa) {
   Sample c[4];
   for (int k = 0; k < 4; ++k)
     c[k] = {t11[k], t12[k], g11 ? g11[k] : 0.0, g12 ? g12[k] : 0.0};
-  return winding_of(c);
+  return winding_of(c, kappa);
 }
 
 LinearClassification classify_jacobian(const Eigen::Matrix2d& j) {
@@ -448,8 +466,10 @@ std::vector<DegeneratePoint> detect_degenerate_points(
     x.a = raw(i, j, false);
     x.b = raw(i, j, true);
     // d tau / dz = (P + i Q) / 2 with P = a_x + b_y, Q = b_x - a_y.
-    const double p = derivative(i, j, false, true) + derivative(i, j, true, false);
-    const double q = derivative(i, j, true, true) - derivative(i, j, false, false);
+    const double p =
+        derivative(i, j, false, true) + derivative(i, j, true, false);
+    const double q =
+        derivative(i, j, true, true) - derivative(i, j, false, false);
     x.g = snap(static_cast<float>(-(p * p - q * q) / 4.0), g_tol);
     x.h = snap(static_cast<float>(-(p * q) / 2.0), g_tol);
     return x;
@@ -466,8 +486,7 @@ std::vector<DegeneratePoint> detect_degenerate_points(
   for (int j = j0; j < j1; ++j) {
     for (int i = i0; i < i1; ++i) {
       const std::size_t k[4] = {grid.index(i, j), grid.index(i + 1, j),
-                                grid.index(i + 1, j + 1),
-                                grid.index(i, j + 1)};
+                                grid.index(i + 1, j + 1), grid.index(i, j + 1)};
       // Fast rejection: a channel clearly of one sign at all four corners.
       if (one_sign(t11[k[0]], t11[k[1]], t11[k[2]], t11[k[3]]) ||
           one_sign(t12[k[0]], t12[k[1]], t12[k[2]], t12[k[3]]))
@@ -476,8 +495,8 @@ std::vector<DegeneratePoint> detect_degenerate_points(
         const auto& m = options.mask->data();
         if (!m[k[0]] || !m[k[1]] || !m[k[2]] || !m[k[3]]) continue;
       }
-      const Sample c[4] = {sample(i, j), sample(i + 1, j),
-                           sample(i + 1, j + 1), sample(i, j + 1)};
+      const Sample c[4] = {sample(i, j), sample(i + 1, j), sample(i + 1, j + 1),
+                           sample(i, j + 1)};
       // A perturbed channel of one sign on all four corners can neither
       // wind nor (see below) hold an isolated zero of the unperturbed one.
       int sa = 0, sb = 0;
@@ -486,7 +505,7 @@ std::vector<DegeneratePoint> detect_degenerate_points(
         sb += lex_sign(c[q].b, c[q].h);
       }
       if (std::abs(sa) == 4 || std::abs(sb) == 4) continue;
-      const int w = winding_of(c);
+      const int w = winding_of(c, options.zero_tolerance);
       const double a[4] = {c[0].a, c[1].a, c[2].a, c[3].a};
       const double b[4] = {c[0].b, c[1].b, c[2].b, c[3].b};
       const Bilinear f(a, b);
@@ -595,8 +614,7 @@ std::vector<DegeneratePoint> detect_degenerate_points(
       if (check_radius > 0.0)
         around = circle_angles(sampler, p.position, check_radius);
       if (consistent(p.winding, c) &&
-          (check_radius == 0.0 ||
-           around.size() == c.separatrix_angles.size()))
+          (check_radius == 0.0 || around.size() == c.separatrix_angles.size()))
         p.separatrix_angles = c.separatrix_angles;
       else
         p.separatrix_angles = check_radius > 0.0
@@ -609,8 +627,8 @@ std::vector<DegeneratePoint> detect_degenerate_points(
       double delta = 0.0;
       for (std::size_t x : members) delta += found[x].delta;
       p.delta = delta / static_cast<double>(members.size());
-      p.separatrix_angles = circle_angles(
-          sampler, p.position, extent + std::max(res, check_radius));
+      p.separatrix_angles = circle_angles(sampler, p.position,
+                                          extent + std::max(res, check_radius));
     }
     points.push_back(std::move(p));
   }

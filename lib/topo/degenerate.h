@@ -19,27 +19,30 @@
 //   tau' = tau + eps (g + i h) + eps^8 + i eps^4,   0 < eps infinitesimal,
 //
 // with g + i h = -(d tau / dz)^2 at that sample (d/dz = (d/dx - i d/dy) / 2,
-// central differences), so a sign of tau' is the sign of the first
+// central differences of the snapped values; |g|, |h| <= (zero_tolerance *
+// max|T|)^2 are zeros too), so a sign of tau' is the sign of the first
 // non-zero of (value, perturbation, constant), and the crossing of a side
 // is decided by the first non-zero coefficient of the perturbed determinant
 // (all of them exact: products of float32 values are exact in double, and
-// a sum of four is signed exactly). One value per sample, the same for
-// every square holding it, so neighbouring squares agree on their shared
+// a sum of four is signed exactly; a determinant below zero_tolerance *
+// |tau_p| |tau_q| counts as zero: values collinear with the origin to within
+// rounding, as across a zero line of tau = f c). One value per sample, the same
+// for every square holding it, so neighbouring squares agree on their shared
 // side: the index of any block of squares is the winding around its
 // outline, and every square has a well-defined index in {-1, 0, +1}.
-// Why this perturbation: on a line of zeros (t12 = 0 exactly along an
-// axis-aligned wall field, t11 changing sign across a corner bisector) the
-// sampled data cannot say which way the line field turns across the line.
-// g + i h is the doubled-angle vector of the line's normal (for t12 = 0:
-// -(t11_x - i t11_y)^2 / 4 ... i.e. h has the sign of t11_x t11_y), so the
-// perturbed field turns through the normal of the zero line, as a field
-// tangent to both walls of a corner does: the index sum of a closed room
-// stays +1, and the zero line leaves a point only where its normal turns
-// (where two corner bisectors meet: the wedges of a rectangle). It is
-// rotation-equivariant (it transforms like tau), and it moves a regular zero
-// (d tau / dz != 0) by an infinitesimal only. Where it vanishes too (a
-// constant field), the constant term decides. So floating-point noise never
-// decides the topology and exact zeros give a small, stable set of points.
+// Why this perturbation: on a line of zeros (t12 = 0 exactly in the field
+// of axis-aligned walls, t11 changing sign across a corner bisector) the
+// data cannot say which way the line field turns across the line. Where
+// t12 = 0, h = t11_x t11_y / 2, so the perturbed field turns through the
+// diagonal nearest the zero line's normal (exactly the normal for a corner
+// bisector), as a field tangent to both walls of a corner does: the index
+// sum of a closed room stays +1, and the zero line leaves a point only
+// where its normal turns (where two corner bisectors meet: the wedges of a
+// rectangle). It is rotation-equivariant (it transforms like tau), and it
+// moves a regular zero (d tau / dz != 0) by an infinitesimal only. Where it
+// vanishes too (a constant field), the constant term decides. So
+// floating-point noise never decides the topology, and exact zeros give a
+// small, stable set of points.
 //
 // Location (bilinear solve). Inside each square t11 = t12 = 0 is solved
 // exactly: eliminating the second cell coordinate leaves a quadratic in the
@@ -51,7 +54,9 @@
 // side, a line of zeros, a degenerate quadratic) the square contributes
 // |index| points: a root of the right sign on its closed outline if there is
 // one, else the minimiser of |T| in the square (Gauss-Newton from the
-// centre). Points are never snapped to a cell centre.
+// centre). Roots with |det J| <= 1e-4 |J|^2 count as not isolated (their
+// position and sign would be rounding). Points are never snapped to a cell
+// centre.
 //
 // Higher order. A square's index is at most 1 in size, so a zero of index
 // +-1 (winding +-2) of the sampled field shows as two same-sign points in
@@ -69,10 +74,11 @@
 // i.e. A e^{-i theta} + B e^{-3 i theta} is real and positive: Im(...) = 0
 // with Re(...) > 0 (3 rays for a trisector, 1 or 3 for a wedge). The rays
 // are found the same way on a circle around the point (the field sampled at
-// radius r: Im(tau e^{-2 i theta}) = 0, Re > 0; exact for a linear field at
-// any r) when the Jacobian disagrees with the index (a point on a line of
-// zeros, a merged higher-order point) or when the circle of
-// separatrix_check_radius cells has a different number of rays than the
+// radius r: Im(tau e^{-2 i theta}) = 0, Re > 0 and at least 1e-3 of the
+// circle's largest |tau|, so that a zero line crossing the circle is no ray;
+// exact for a linear field at any r) when the Jacobian disagrees with the index
+// (a point on a line of zeros, a merged higher-order point) or when the circle
+// of separatrix_check_radius cells has a different number of rays than the
 // linearisation: near the valleys of small |T| that corner bisectors make,
 // the field is far from linear within a cell, and a wedge whose Jacobian
 // shows a hyperbolic sector smaller than a cell gets extra rays that trace
@@ -135,9 +141,11 @@ std::vector<DegeneratePoint> detect_degenerate_points(
 // perturbation (g, h) (null: zero, only the constant term breaks ties); the
 // symbolic perturbation described above decides every tie. All values must
 // be float32 values (held in doubles) for the signs to be exact.
+// `kappa`: a side's determinant below kappa |tau_p| |tau_q| counts as zero
+// (detection passes zero_tolerance; 0 for exact arithmetic).
 int square_winding(const double t11[4], const double t12[4],
-                   const double g11[4] = nullptr,
-                   const double g12[4] = nullptr);
+                   const double g11[4] = nullptr, const double g12[4] = nullptr,
+                   double kappa = 0.0);
 
 // The linear classification of a degenerate point from the Jacobian
 // J = d(t11, t12) / d(x, y) (1/m): delta = det J and the major-field

@@ -10,9 +10,10 @@
 // a tensor is the paper's T' = alpha^-1(V').
 //
 // The region. An edit changes the field only on the cells of a region R:
-// the cells whose centres lie within `margin` cells of the segment joining
-// the points involved (a capsule; a disc around one point). Every cell
-// outside R keeps its value bit for bit.
+// for the Laplacian fills the cells whose centres lie within `margin` cells
+// of the segment joining the points involved (a capsule; a disc around one
+// point), for the warp move the support of its blend phi (below). Every
+// cell outside R keeps its value bit for bit.
 //
 // The Laplacian fill. On the cells of R that are not held fixed (see
 // below), t11 and t12 are replaced by the solution of the discrete Laplace
@@ -22,9 +23,11 @@
 // (Neumann). This is the limit of the paper's iterated Laplacian smoothing
 // "until each point inside the region becomes regular", solved in one
 // sparse Cholesky (LDL^T) factorisation per region rather than iterated.
-// A harmonic field joins the unchanged field continuously and has no more
-// zeros than its boundary data force: the winding of V around R is the sum
-// of the windings of the zeros inside, and a cancelled pair adds up to 0.
+// A harmonic field joins the unchanged field continuously and usually has
+// no more zeros than its boundary data force (the winding of V around R is
+// the sum of the windings of the zeros inside, and a cancelled pair adds
+// up to 0), but not always: a border whose direction folds strongly can
+// keep a pair. The polar fill below never leaves a zero inside.
 //
 // Points kept: any other degenerate point found inside the region before
 // the edit keeps the 4 x 4 cell centres around it (its own dual square and
@@ -34,15 +37,14 @@
 // Move (point p of winding w to target q, a = |q - p|, e = (q - p) / a).
 // First a warp: V'(x) = V(x - a e phi(x)), with phi = 1 on the segment p-q
 // and a plateau of two cells (or keep_radius) beyond q and across it (so
-// the 4 x 4 cells around q hold
-// the field around p shifted by a e: p's linear model, separatrix
-// directions included, now at q), falling smoothly (C1 smoothstep) to 0
-// over `warp_front` cells ahead of q, over max(warp_side cells, a / 2)
-// across and over 2 a + 2 cells behind p. The map x -> x - a e phi(x) has
-// the Jacobian determinant 1 - a (e . grad phi) >= 1 - 1.5 a / (2 a + 2
-// cells) > 0 (phi only rises along e behind p), and is the identity
-// outside phi's support, so it is a diffeomorphism of the plane: V' has
-// exactly the zeros of V, with p carried to q and every other zero carried
+// the 4 x 4 cells around q hold the field around p shifted by a e: p's
+// linear model, separatrix directions included, now at q), falling
+// smoothly (C1 smoothstep) to 0 over `warp_front` cells ahead of q, over
+// max(warp_side cells, a / 2) across and over 2 a + 2 cells behind p. The map x
+// -> x - a e phi(x) has the Jacobian determinant 1 - a (e . grad phi) >= 1
+// - 1.5 a / (2 a + 2 cells) > 0 (phi only rises along e behind p), and is the
+// identity outside phi's support, so it is a diffeomorphism of the plane: V'
+// has exactly the zeros of V, with p carried to q and every other zero carried
 // along if phi > 0 there. The warp is therefore used only when no other
 // point lies in its support (ahead of q the field is compressed, which is
 // how a wedge is moved up to a few cells from its neighbour). Otherwise

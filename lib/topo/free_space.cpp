@@ -51,8 +51,7 @@ Grid2D<float> obstacle_distance(const FreeSpace& space) {
           c.at(i, j) == static_cast<std::uint8_t>(SpaceClass::kOccupied) ? 0
                                                                          : 255;
   cv::Mat dist;
-  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE,
-                        CV_32F);
+  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   for (int j = 0; j < c.height(); ++j)
     for (int i = 0; i < c.width(); ++i) out.at(i, j) = dist.at<float>(j, i);
   return out;
@@ -64,13 +63,15 @@ double local_feature_size(const FreeSpace& space, const Eigen::Vector2d& p) {
   const Eigen::Vector2i cell = c.world_to_cell(p);
   if (!c.inside(cell.x(), cell.y())) return -1.0;
   const Eigen::Vector2d g = c.geometry().world_to_grid(p);  // cells
-  const std::uint8_t occupied = static_cast<std::uint8_t>(SpaceClass::kOccupied);
+  const std::uint8_t occupied =
+      static_cast<std::uint8_t>(SpaceClass::kOccupied);
   // Square rings of Chebyshev radius r around p's cell: every centre on
   // ring r is at least r - 0.5 cells from p, so the search stops once that
   // exceeds the best distance found.
   double best2 = kInf;  // squared, cells
   const int r_max = std::max(c.width(), c.height());
-  for (int r = 0; r <= r_max && (r < 1 || (r - 0.5) * (r - 0.5) <= best2); ++r) {
+  for (int r = 0; r <= r_max && (r < 1 || (r - 0.5) * (r - 0.5) <= best2);
+       ++r) {
     for (int j = cell.y() - r; j <= cell.y() + r; ++j) {
       if (j < 0 || j >= c.height()) continue;
       const bool edge_row = j == cell.y() - r || j == cell.y() + r;
@@ -117,7 +118,8 @@ namespace {
 // with pw = width + 2.
 std::vector<std::uint8_t> padded_free(const Grid2D<std::uint8_t>& c) {
   const int pw = c.width() + 2;
-  std::vector<std::uint8_t> free(static_cast<std::size_t>(pw) * (c.height() + 2), 0);
+  std::vector<std::uint8_t> free(
+      static_cast<std::size_t>(pw) * (c.height() + 2), 0);
   for (int j = 0; j < c.height(); ++j)
     for (int i = 0; i < c.width(); ++i)
       free[static_cast<std::size_t>(j + 1) * pw + i + 1] = is_free(c, i, j);
@@ -277,9 +279,10 @@ std::vector<SourcePair> adjacent_source_pairs(
     p.polyline.push_back(sources[p.b]);
     out.push_back(std::move(p));
   }
-  std::sort(out.begin(), out.end(), [](const SourcePair& x, const SourcePair& y) {
-    return std::tie(x.length, x.a, x.b) < std::tie(y.length, y.a, y.b);
-  });
+  std::sort(
+      out.begin(), out.end(), [](const SourcePair& x, const SourcePair& y) {
+        return std::tie(x.length, x.a, x.b) < std::tie(y.length, y.a, y.b);
+      });
   return out;
 }
 
@@ -298,8 +301,8 @@ std::vector<MedialAxisPoint> medial_axis(const FreeSpace& space,
     for (int i = 0; i < c.width(); ++i) {
       if (!skeleton.at<std::uint8_t>(j, i)) continue;
       const double d = distance.at(i, j);
-      out.push_back({c.cell_center(i, j),
-                     std::isfinite(d) ? d * c.resolution() : -1.0});
+      out.push_back(
+          {c.cell_center(i, j), std::isfinite(d) ? d * c.resolution() : -1.0});
     }
   return out;
 }

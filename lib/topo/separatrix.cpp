@@ -18,8 +18,7 @@ void TraceOptions::validate() const {
     throw Error("--polyline-spacing", "must be in (0, 10] cells");
 }
 
-SeparatrixTracer::SeparatrixTracer(const TensorField& field,
-                                   std::size_t frame,
+SeparatrixTracer::SeparatrixTracer(const TensorField& field, std::size_t frame,
                                    const std::vector<DegeneratePoint>& points,
                                    const FreeSpace& space,
                                    const TraceOptions& options)
@@ -40,14 +39,19 @@ SeparatrixTracer::SeparatrixTracer(const TensorField& field,
                     ? options.max_length
                     : 2.0 * (grid_.width + grid_.height) * res;
   bucket_size_ = capture_;
-  bucket_w_ = std::max(1, static_cast<int>(std::ceil(grid_.width * res / bucket_size_)));
-  bucket_h_ = std::max(1, static_cast<int>(std::ceil(grid_.height * res / bucket_size_)));
+  bucket_w_ = std::max(
+      1, static_cast<int>(std::ceil(grid_.width * res / bucket_size_)));
+  bucket_h_ = std::max(
+      1, static_cast<int>(std::ceil(grid_.height * res / bucket_size_)));
   buckets_.resize(static_cast<std::size_t>(bucket_w_) * bucket_h_);
   visits_.assign(grid_.size(), Visit{});
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const Eigen::Vector2d g = (points[k].position - grid_.origin) / bucket_size_;
-    const int bi = std::clamp(static_cast<int>(std::floor(g.x())), 0, bucket_w_ - 1);
-    const int bj = std::clamp(static_cast<int>(std::floor(g.y())), 0, bucket_h_ - 1);
+    const Eigen::Vector2d g =
+        (points[k].position - grid_.origin) / bucket_size_;
+    const int bi =
+        std::clamp(static_cast<int>(std::floor(g.x())), 0, bucket_w_ - 1);
+    const int bj =
+        std::clamp(static_cast<int>(std::floor(g.y())), 0, bucket_h_ - 1);
     buckets_[static_cast<std::size_t>(bj) * bucket_w_ + bi].push_back(
         static_cast<int>(k));
   }
@@ -93,8 +97,8 @@ SeparatrixTrace SeparatrixTracer::trace(int from, double angle) const {
   long last_cell = -1;
 
   auto direction = [&](const Eigen::Vector2d& q, const Eigen::Vector2d& ref) {
-    Eigen::Vector2d e = FieldSampler::major_eigenvector(
-        sampler_.tensor_in_frame(q, frame_));
+    Eigen::Vector2d e =
+        FieldSampler::major_eigenvector(sampler_.tensor_in_frame(q, frame_));
     if (e.dot(ref) < 0.0) e = -e;
     return e;
   };

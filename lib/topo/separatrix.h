@@ -30,9 +30,9 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/field_sampler.h"
 #include "core/tensor_field.h"
 #include "core/topology.h"
-#include "core/field_sampler.h"
 #include "topo/free_space.h"
 
 namespace ts {

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdint>
-#include <memory>
+#include <limits>
 #include <numeric>
 
 #include "core/atomic_file.h"
@@ -18,7 +17,8 @@
 namespace ts {
 namespace {
 
-double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+double point_segment_distance(const Eigen::Vector2d& p,
+                              const Eigen::Vector2d& a,
                               const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double l2 = ab.squaredNorm();
@@ -29,8 +29,7 @@ double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 // Largest distance from a point of `a` to the polyline `b`; stops early
 // (returning a value > limit) once it exceeds `limit`.
 double directed_hausdorff(const std::vector<Eigen::Vector2d>& a,
-                          const std::vector<Eigen::Vector2d>& b,
-                          double limit) {
+                          const std::vector<Eigen::Vector2d>& b, double limit) {
   double worst = 0.0;
   for (const Eigen::Vector2d& p : a) {
     double best = std::numeric_limits<double>::infinity();
@@ -43,58 +42,40 @@ double directed_hausdorff(const std::vector<Eigen::Vector2d>& a,
   return worst;
 }
 
-// The segments of a polyline hashed into square buckets of side `limit`
-// (each segment into every bucket its box grown by `limit` touches), so a
-// point looks at the segments of its own bucket only.
-class SegmentIndex {
- public:
-  SegmentIndex(const std::vector<Eigen::Vector2d>& line, double limit)
-      : line_(line), limit_(limit) {
-    for (std::size_t k = 1; k < line.size(); ++k) {
-      const Eigen::Vector2d lo = line[k - 1].cwiseMin(line[k]).array() - limit;
-      const Eigen::Vector2d hi = line[k - 1].cwiseMax(line[k]).array() + limit;
-      const std::int64_t x0 = cell(lo.x()), x1 = cell(hi.x());
-      const std::int64_t y0 = cell(lo.y()), y1 = cell(hi.y());
-      for (std::int64_t y = y0; y <= y1; ++y)
-        for (std::int64_t x = x0; x <= x1; ++x)
-          cells_.push_back({key(x, y), static_cast<int>(k)});
-    }
-    std::sort(cells_.begin(), cells_.end());
-  }
-  // True when p is within `limit` of the polyline.
-  bool near(const Eigen::Vector2d& p) const {
-    if (line_.size() == 1) return (p - line_[0]).norm() <= limit_;
-    const std::int64_t kp = key(cell(p.x()), cell(p.y()));
-    auto it = std::lower_bound(cells_.begin(), cells_.end(),
-                               std::make_pair(kp, 0));
-    for (; it != cells_.end() && it->first == kp; ++it)
-      if (point_segment_distance(p, line_[it->second - 1], line_[it->second]) <=
-          limit_)
-        return true;
-    return false;
-  }
-  // True when every point of `other` is near this polyline; the middle
-  // point first (the ends of two traces between the same points always
-  // agree, their middles do not when they differ).
-  bool covers(const std::vector<Eigen::Vector2d>& other) const {
-    if (other.empty()) return true;
-    if (!near(other[other.size() / 2])) return false;
-    for (const Eigen::Vector2d& p : other)
-      if (!near(p)) return false;
+// True when every point of `a` lies within `limit` of the polyline `b`.
+// Two traces of one streamline run along each other (the same way or
+// reversed), so each point is first sought near the segment that matched
+// the previous point (a window of 16 segments either way), and only then
+// along all of b.
+bool covers(const std::vector<Eigen::Vector2d>& b,
+            const std::vector<Eigen::Vector2d>& a, double limit) {
+  if (a.empty()) return true;
+  if (b.size() == 1) {
+    for (const Eigen::Vector2d& p : a)
+      if ((p - b[0]).norm() > limit) return false;
     return true;
   }
-
- private:
-  std::int64_t cell(double v) const {
-    return static_cast<std::int64_t>(std::floor(v / limit_));
+  const long m = static_cast<long>(b.size()) - 1;  // segments 1..m
+  auto near_segment = [&](const Eigen::Vector2d& p, long k) {
+    return point_segment_distance(p, b[k - 1], b[k]) <= limit;
+  };
+  auto find = [&](const Eigen::Vector2d& p, long hint) -> long {
+    constexpr long kWindow = 16;
+    for (long d = 0; d <= kWindow; ++d) {
+      if (hint + d <= m && near_segment(p, hint + d)) return hint + d;
+      if (d > 0 && hint - d >= 1 && near_segment(p, hint - d)) return hint - d;
+    }
+    for (long k = 1; k <= m; ++k)
+      if (near_segment(p, k)) return k;
+    return -1;
+  };
+  long hint = 1;
+  for (const Eigen::Vector2d& p : a) {
+    hint = find(p, hint);
+    if (hint < 0) return false;
   }
-  static std::int64_t key(std::int64_t x, std::int64_t y) {
-    return (x << 32) ^ (y & 0xffffffff);
-  }
-  const std::vector<Eigen::Vector2d>& line_;
-  double limit_;
-  std::vector<std::pair<std::int64_t, int>> cells_;  // (bucket, segment)
-};
+  return true;
+}
 
 // Drops the interior points of straight runs (the cell-centre staircase of
 // a grid path keeps only its corners).
@@ -133,8 +114,8 @@ bool encloses_anything(const std::vector<Eigen::Vector2d>& ring,
       const Eigen::Vector2d& p0 = ring[l];
       const Eigen::Vector2d& p1 = ring[k];
       if ((p0.y() > q.y()) != (p1.y() > q.y()) &&
-          q.x() < p0.x() + (q.y() - p0.y()) * (p1.x() - p0.x()) /
-                               (p1.y() - p0.y()))
+          q.x() <
+              p0.x() + (q.y() - p0.y()) * (p1.x() - p0.x()) / (p1.y() - p0.y()))
         in = !in;
     }
     return in;
@@ -160,8 +141,8 @@ bool encloses_anything(const std::vector<Eigen::Vector2d>& ring,
       const Eigen::Vector2d& p0 = ring[l];
       const Eigen::Vector2d& p1 = ring[k];
       if ((p0.y() > y) != (p1.y() > y))
-        xs.push_back(p0.x() + (y - p0.y()) * (p1.x() - p0.x()) /
-                                  (p1.y() - p0.y()));
+        xs.push_back(p0.x() +
+                     (y - p0.y()) * (p1.x() - p0.x()) / (p1.y() - p0.y()));
     }
     std::sort(xs.begin(), xs.end());
     for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
@@ -169,7 +150,8 @@ bool encloses_anything(const std::vector<Eigen::Vector2d>& ring,
       const double g0 = (xs[k] - c.origin().x()) / c.resolution() - 0.5;
       const double g1 = (xs[k + 1] - c.origin().x()) / c.resolution() - 0.5;
       const int i0 = std::max(0, static_cast<int>(std::floor(g0)) + 1);
-      const int i1 = std::min(c.width() - 1, static_cast<int>(std::ceil(g1)) - 1);
+      const int i1 =
+          std::min(c.width() - 1, static_cast<int>(std::ceil(g1)) - 1);
       for (int i = i0; i <= i1; ++i)
         if (c.at(i, j) != static_cast<std::uint8_t>(SpaceClass::kFree))
           return true;
@@ -189,8 +171,6 @@ void remove_duplicates(std::vector<TopoEdge>& edges,
                        const std::vector<DegeneratePoint>& points,
                        const FreeSpace& space, double tolerance) {
   std::vector<bool> drop(edges.size(), false);
-  // Segment indices, built when an edge is first compared.
-  std::vector<std::unique_ptr<SegmentIndex>> index(edges.size());
   auto middle_near = [&](const std::vector<Eigen::Vector2d>& a,
                          const std::vector<Eigen::Vector2d>& b) {
     const Eigen::Vector2d& p = a[a.size() / 2];
@@ -199,17 +179,16 @@ void remove_duplicates(std::vector<TopoEdge>& edges,
       if (point_segment_distance(p, b[k - 1], b[k]) <= tolerance) return true;
     return false;
   };
+  // The middle of each against the other first: the ends of two traces
+  // between the same points always agree, their middles do not when the
+  // traces differ.
   auto within = [&](std::size_t x, std::size_t y) {
     if (tolerance <= 0.0) return false;
+    const auto& px = edges[x].polyline;
+    const auto& py = edges[y].polyline;
     // Cheap rejection first: the middle of each against the other.
-    if (!middle_near(edges[x].polyline, edges[y].polyline) ||
-        !middle_near(edges[y].polyline, edges[x].polyline))
-      return false;
-    for (std::size_t e : {x, y})
-      if (!index[e])
-        index[e] = std::make_unique<SegmentIndex>(edges[e].polyline, tolerance);
-    return index[x]->covers(edges[y].polyline) &&
-           index[y]->covers(edges[x].polyline);
+    if (!middle_near(px, py) || !middle_near(py, px)) return false;
+    return covers(px, py, tolerance) && covers(py, px, tolerance);
   };
   for (std::size_t x = 0; x < edges.size(); ++x) {
     if (drop[x]) continue;
@@ -258,7 +237,8 @@ void repair(TopologyGraph& g, const FreeSpace& space) {
   std::vector<Eigen::Vector2d> sources;
   for (const DegeneratePoint& p : g.points) sources.push_back(p.position);
   const GeodesicVoronoi voronoi = geodesic_voronoi(space, sources);
-  std::vector<SourcePair> pairs = adjacent_source_pairs(voronoi, space, sources);
+  std::vector<SourcePair> pairs =
+      adjacent_source_pairs(voronoi, space, sources);
   // Kruskal over the components.
   std::vector<int> parent(components);
   std::iota(parent.begin(), parent.end(), 0);
@@ -378,8 +358,8 @@ std::string extract_topology_file(const std::string& input, int frame,
                         mhi = map.cells.geometry().max_corner();
   if (!(mlo.x() < fhi.x() && mlo.y() < fhi.y() && flo.x() < mhi.x() &&
         flo.y() < mhi.y()))
-    throw Error(map_path, "the floor map does not overlap the field of " +
-                              input);
+    throw Error(map_path,
+                "the floor map does not overlap the field of " + input);
   TopologyGraph g = extract_topology(field, k, &map, options, input);
   g.provenance = provenance;
   write_topology_json(output, g);

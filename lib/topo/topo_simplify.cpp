@@ -179,7 +179,7 @@ class Simplifier {
       : field_(field),
         map_(map),
         gains_(gains),
-        o_(options),
+        o_(synced(options)),
         source_(source),
         space_(map),
         distance_(obstacle_distance(space_)),
@@ -206,6 +206,12 @@ class Simplifier {
   }
 
  private:
+  // The edits verify with the detection the graph is extracted with.
+  static SimplifyOptions synced(SimplifyOptions o) {
+    o.edit.detection = o.topology.detection;
+    return o;
+  }
+
   // --- bookkeeping ---------------------------------------------------------
 
   // A point moved by an operation of this run (never operated on again).
@@ -689,7 +695,7 @@ class Simplifier {
   TensorField& field_;
   const FloorMap& map_;
   const TopologyGraph* gains_;
-  const SimplifyOptions& o_;
+  const SimplifyOptions o_;
   std::string source_;
   FreeSpace space_;
   Grid2D<float> distance_;

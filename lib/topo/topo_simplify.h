@@ -84,7 +84,7 @@ namespace ts {
 
 struct SimplifyOptions {
   TopologyOptions topology;    // the graph extracted every round
-  EditOptions edit;            // field edits and their verification
+  EditOptions edit;            // field edits; verified with topology.detection
   bool cancel = true;          // rule (d)
   bool corner = true;          // rule (a)
   bool trisector = true;       // rule (c); rule (b) is on iff gains are given

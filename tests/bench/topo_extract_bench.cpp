@@ -33,9 +33,12 @@ ts::FloorMap floor_plan(int w, int h) {
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       const bool border = i < 2 || j < 2 || i >= w - 2 || j >= h - 2;
-      const bool vwall = i % room < 2 && (j % room < 30 || j % room >= 30 + door);
-      const bool hwall = j % room < 2 && (i % room < 50 || i % room >= 50 + door);
-      if (border || (i > 2 && i < w - 2 && vwall) || (j > 2 && j < h - 2 && hwall))
+      const bool vwall =
+          i % room < 2 && (j % room < 30 || j % room >= 30 + door);
+      const bool hwall =
+          j % room < 2 && (i % room < 50 || i % room >= 50 + door);
+      if (border || (i > 2 && i < w - 2 && vwall) ||
+          (j > 2 && j < h - 2 && hwall))
         wall(i, j);
     }
   // A diagonal wall (about 27 degrees) in the first room.
@@ -109,7 +112,8 @@ void BM_Detect(benchmark::State& state) {
                            static_cast<int>(state.range(1)));
   std::size_t points = 0;
   for (auto _ : state) {
-    const auto p = ts::detect_degenerate_points(c.field.frames[0], c.field.grid);
+    const auto p =
+        ts::detect_degenerate_points(c.field.frames[0], c.field.grid);
     points = p.size();
     benchmark::DoNotOptimize(p.data());
   }

@@ -155,14 +155,17 @@ TEST(Degenerate, TwoOppositeZerosInOneSquareAreBothFound) {
   const GridGeometry& g = kGrid;
   const Eigen::Vector2d c0 = g.cell_center(i0, j0);
   const TensorFrame f = sample(g, [&](double x, double y) {
-    const double X = (x - c0.x()) / g.resolution, Y = (y - c0.y()) / g.resolution;
+    const double X = (x - c0.x()) / g.resolution,
+                 Y = (y - c0.y()) / g.resolution;
     return Eigen::Vector2d(X * Y - 0.2, X + Y - 1.0);
   });
   const std::vector<DegeneratePoint> p = detect_degenerate_points(f, g);
   ASSERT_EQ(p.size(), 2u);
   const double r = std::sqrt(0.2);
-  const Eigen::Vector2d w = c0 + g.resolution * Eigen::Vector2d((1 - r) / 2, (1 + r) / 2);
-  const Eigen::Vector2d t = c0 + g.resolution * Eigen::Vector2d((1 + r) / 2, (1 - r) / 2);
+  const Eigen::Vector2d w =
+      c0 + g.resolution * Eigen::Vector2d((1 - r) / 2, (1 + r) / 2);
+  const Eigen::Vector2d t =
+      c0 + g.resolution * Eigen::Vector2d((1 + r) / 2, (1 - r) / 2);
   // Ordered by the first cell coordinate within the square.
   EXPECT_EQ(p[0].type, DegenerateType::kWedge);
   EXPECT_EQ(p[1].type, DegenerateType::kTrisector);
@@ -186,18 +189,41 @@ TEST(Degenerate, ExactZeroLinesGiveNoSpuriousPoints) {
   // field has no zero at all there; unperturbed winding with wrapped angle
   // steps would see steps of exactly pi and decide them by rounding.
   const double x0 = kGrid.cell_center(13, 0).x();  // on a sample column
-  const TensorFrame column = sample(kGrid, [&](double x, double) {
-    return Eigen::Vector2d(x - x0, 0.0);
-  });
+  const TensorFrame column = sample(
+      kGrid, [&](double x, double) { return Eigen::Vector2d(x - x0, 0.0); });
   EXPECT_TRUE(detect_degenerate_points(column, kGrid).empty());
   const TensorFrame diagonal = sample(kGrid, [&](double x, double y) {
-    return Eigen::Vector2d(0.0, (x - kGrid.origin.x()) - (y - kGrid.origin.y()));
+    return Eigen::Vector2d(0.0,
+                           (x - kGrid.origin.x()) - (y - kGrid.origin.y()));
   });
   EXPECT_TRUE(detect_degenerate_points(diagonal, kGrid).empty());
   // Every square has a well-defined index: all zero here.
-  EXPECT_TRUE(detect_degenerate_points(column, kGrid, {nullptr, 0, 0, INT_MAX,
-                                                        INT_MAX, 0.0, 0.0})
+  EXPECT_TRUE(detect_degenerate_points(
+                  column, kGrid, {nullptr, 0, 0, INT_MAX, INT_MAX, 0.0, 0.0})
                   .empty());
+}
+
+TEST(Degenerate, RotatedZeroLinesOfOneScaledTensorGiveNoPoints) {
+  // tau = f(p) c with a fixed unit c: two perpendicular walls at any angle
+  // give this across their bisector. The values are collinear with the
+  // origin only up to float32 rounding, which must not decide anything:
+  // without the collinearity tolerance, rounding makes chains of pairs.
+  std::size_t spurious = 0;
+  for (double gamma : {0.3, 1.1, 2.0}) {
+    for (double line : {0.2, 0.9}) {
+      const Eigen::Vector2d n(std::cos(line), std::sin(line));
+      const TensorFrame f = sample(kGrid, [&](double x, double y) {
+        const double v = n.dot(Eigen::Vector2d(x, y) - kP0);
+        return Eigen::Vector2d(v * std::cos(gamma), v * std::sin(gamma));
+      });
+      EXPECT_TRUE(detect_degenerate_points(f, kGrid).empty())
+          << "gamma " << gamma << ", line " << line;
+      DetectionOptions exact;
+      exact.zero_tolerance = 0.0;
+      spurious += detect_degenerate_points(f, kGrid, exact).size();
+    }
+  }
+  EXPECT_GT(spurious, 0u);  // what the tolerance prevents
 }
 
 TEST(Degenerate, ZeroExactlyOnASampleIsFoundOnce) {
@@ -246,13 +272,16 @@ TEST(Degenerate, NoiseBelowTheZeroToleranceNeverDecidesTheTopology) {
 int boundary_winding(const TensorFrame& f, const GridGeometry& g) {
   std::vector<std::size_t> ring;
   for (int i = 0; i < g.width - 1; ++i) ring.push_back(g.index(i, 0));
-  for (int j = 0; j < g.height - 1; ++j) ring.push_back(g.index(g.width - 1, j));
-  for (int i = g.width - 1; i > 0; --i) ring.push_back(g.index(i, g.height - 1));
+  for (int j = 0; j < g.height - 1; ++j)
+    ring.push_back(g.index(g.width - 1, j));
+  for (int i = g.width - 1; i > 0; --i)
+    ring.push_back(g.index(i, g.height - 1));
   for (int j = g.height - 1; j > 0; --j) ring.push_back(g.index(0, j));
   double total = 0.0;
   for (std::size_t k = 0; k < ring.size(); ++k) {
     const std::size_t a = ring[k], b = ring[(k + 1) % ring.size()];
-    const double d = std::atan2(f.t12[b], f.t11[b]) - std::atan2(f.t12[a], f.t11[a]);
+    const double d =
+        std::atan2(f.t12[b], f.t11[b]) - std::atan2(f.t12[a], f.t11[a]);
     total += std::remainder(d, 2 * kPi);
   }
   return static_cast<int>(std::lround(total / (2 * kPi)));
@@ -337,7 +366,8 @@ TEST(Degenerate, RegionAndMaskRestrictTheSearch) {
   // position and rays to the bit.
   DetectionOptions left;
   left.i_end = 20;
-  const std::vector<DegeneratePoint> l = detect_degenerate_points(f, kGrid, left);
+  const std::vector<DegeneratePoint> l =
+      detect_degenerate_points(f, kGrid, left);
   ASSERT_EQ(l.size(), 1u);
   EXPECT_EQ(l[0].position, all[1].position);
   EXPECT_EQ(l[0].separatrix_angles, all[1].separatrix_angles);
@@ -348,7 +378,8 @@ TEST(Degenerate, RegionAndMaskRestrictTheSearch) {
     for (int di = -2; di <= 2; ++di) mask.at(cb.x() + di, cb.y() + dj) = 0;
   DetectionOptions masked;
   masked.mask = &mask;
-  const std::vector<DegeneratePoint> m = detect_degenerate_points(f, kGrid, masked);
+  const std::vector<DegeneratePoint> m =
+      detect_degenerate_points(f, kGrid, masked);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0].type, DegenerateType::kWedge);
 }

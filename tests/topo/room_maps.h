@@ -1,9 +1,10 @@
 #pragma once
-// Generated floor maps of single empty rooms for the topology tests: a rectangle or an L-shape (the rectangle minus its
-// upper-right quarter), rotated about the map centre, with walls of a given
-// thickness (occupied) around the free interior and unknown space outside.
-// Optionally only the part x_room < cut of the room was "scanned": beyond
-// it everything is unknown (a partial scan with one side open).
+// Generated floor maps of single empty rooms for the topology tests: a
+// rectangle or an L-shape (the rectangle minus its upper-right quarter),
+// rotated about the map centre, with walls of a given thickness (occupied)
+// around the free interior and unknown space outside. Optionally only the part
+// x_room < cut of the room was "scanned": beyond it everything is unknown (a
+// partial scan with one side open).
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -32,17 +33,20 @@ struct RoomSpec {
 // The interior outline in the room frame (counter-clockwise), centred on 0.
 inline std::vector<Eigen::Vector2d> room_outline(const RoomSpec& r) {
   const double a = r.width / 2, b = r.height / 2;
-  if (r.shape == RoomShape::kRectangle) return {{-a, -b}, {a, -b}, {a, b}, {-a, b}};
+  if (r.shape == RoomShape::kRectangle)
+    return {{-a, -b}, {a, -b}, {a, b}, {-a, b}};
   return {{-a, -b}, {a, -b}, {a, 0}, {0, 0}, {0, b}, {-a, b}};
 }
 
 // Room frame -> map frame.
-inline Eigen::Vector2d room_to_map(const RoomSpec& r, const Eigen::Vector2d& q) {
+inline Eigen::Vector2d room_to_map(const RoomSpec& r,
+                                   const Eigen::Vector2d& q) {
   const double t = r.rotation_deg * M_PI / 180.0;
   return {std::cos(t) * q.x() - std::sin(t) * q.y(),
           std::sin(t) * q.x() + std::cos(t) * q.y()};
 }
-inline Eigen::Vector2d map_to_room(const RoomSpec& r, const Eigen::Vector2d& p) {
+inline Eigen::Vector2d map_to_room(const RoomSpec& r,
+                                   const Eigen::Vector2d& p) {
   const double t = -r.rotation_deg * M_PI / 180.0;
   return {std::cos(t) * p.x() - std::sin(t) * p.y(),
           std::sin(t) * p.x() + std::cos(t) * p.y()};
@@ -54,13 +58,15 @@ inline bool inside_polygon(const std::vector<Eigen::Vector2d>& poly,
   for (std::size_t k = 0, l = poly.size() - 1; k < poly.size(); l = k++) {
     const Eigen::Vector2d &p0 = poly[l], &p1 = poly[k];
     if ((p0.y() > q.y()) != (p1.y() > q.y()) &&
-        q.x() < p0.x() + (q.y() - p0.y()) * (p1.x() - p0.x()) / (p1.y() - p0.y()))
+        q.x() <
+            p0.x() + (q.y() - p0.y()) * (p1.x() - p0.x()) / (p1.y() - p0.y()))
       in = !in;
   }
   return in;
 }
 
-inline double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+inline double segment_distance(const Eigen::Vector2d& p,
+                               const Eigen::Vector2d& a,
                                const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);

@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <map>
 #include <set>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
 #include "core/error.h"
 #include "field/key_frame.h"
@@ -64,12 +64,14 @@ std::string list_points(const std::vector<DegeneratePoint>& points) {
 // constraints, so the field is tangent to the loop through them and, if it
 // turns with the walls at every corner, Poincare-Hopf gives index +1
 // (winding sum +2) for the points inside.
-Grid2D<std::uint8_t> closed_room_mask(const FloorMap& map, const GridGeometry& field) {
+Grid2D<std::uint8_t> closed_room_mask(const FloorMap& map,
+                                      const GridGeometry& field) {
   Grid2D<std::uint8_t> mask(field, 0);
   const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
   for (int j = 0; j < field.height; ++j)
     for (int i = 0; i < field.width; ++i) {
-      const Eigen::Vector2i c = map.cells.world_to_cell(field.cell_center(i, j));
+      const Eigen::Vector2i c =
+          map.cells.world_to_cell(field.cell_center(i, j));
       if (!map.cells.inside(c.x(), c.y())) continue;
       const std::int8_t v = map.cells.at(c.x(), c.y());
       bool in = v == kCellFree;
@@ -127,11 +129,16 @@ TEST(TopoGraph, IndexSumInsideClosedEmptyRooms) {
     double w, h, rotation;
   };
   const std::vector<Case> cases = {
-      {RoomShape::kRectangle, 3.0, 3.0, 0.0},  {RoomShape::kRectangle, 4.0, 3.0, 0.0},
-      {RoomShape::kRectangle, 5.0, 3.0, 0.0},  {RoomShape::kLShape, 4.0, 4.0, 0.0},
-      {RoomShape::kLShape, 3.0, 3.0, 0.0},     {RoomShape::kRectangle, 3.0, 3.0, 17.0},
-      {RoomShape::kRectangle, 4.0, 3.0, 17.0}, {RoomShape::kRectangle, 5.0, 3.0, 17.0},
-      {RoomShape::kLShape, 4.0, 4.0, 17.0},    {RoomShape::kLShape, 3.0, 3.0, 17.0},
+      {RoomShape::kRectangle, 3.0, 3.0, 0.0},
+      {RoomShape::kRectangle, 4.0, 3.0, 0.0},
+      {RoomShape::kRectangle, 5.0, 3.0, 0.0},
+      {RoomShape::kLShape, 4.0, 4.0, 0.0},
+      {RoomShape::kLShape, 3.0, 3.0, 0.0},
+      {RoomShape::kRectangle, 3.0, 3.0, 17.0},
+      {RoomShape::kRectangle, 4.0, 3.0, 17.0},
+      {RoomShape::kRectangle, 5.0, 3.0, 17.0},
+      {RoomShape::kLShape, 4.0, 4.0, 17.0},
+      {RoomShape::kLShape, 3.0, 3.0, 17.0},
   };
   for (const Case& c : cases) {
     const Room r = make_room(c.shape, c.w, c.h, c.rotation);
@@ -145,7 +152,8 @@ TEST(TopoGraph, IndexSumInsideClosedEmptyRooms) {
     for (const DegeneratePoint& p : inside) sum += p.winding;
     std::string verdict = sum == 2 ? "index +1: ok" : "";
     if (c.rotation != 0.0) {
-      const int outline = outline_winding(r.field.frames[0], r.field.grid, mask);
+      const int outline =
+          outline_winding(r.field.frames[0], r.field.grid, mask);
       EXPECT_EQ(sum, outline) << describe(r.spec);
       if (sum != 2)
         verdict = "FAILS: the field itself winds " + std::to_string(outline) +
@@ -167,7 +175,8 @@ TEST(TopoGraph, IndexSumInsideClosedEmptyRooms) {
 // (rotated exactly): one every ~d_s along each wall with the wall's
 // direction, and one at each corner whose tangent bisects the turn. The
 // field is then exactly equivariant under rotation (up to sampling).
-TensorField analytic_room_field(const RoomSpec& spec, const GridGeometry& grid) {
+TensorField analytic_room_field(const RoomSpec& spec,
+                                const GridGeometry& grid) {
   const std::vector<Eigen::Vector2d> poly = testing::room_outline(spec);
   std::vector<KeyFrameConstraint> constraints;
   const std::size_t n = poly.size();
@@ -179,8 +188,10 @@ TensorField analytic_room_field(const RoomSpec& spec, const GridGeometry& grid) 
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector2d a = poly[k], b = poly[(k + 1) % n];
     const Eigen::Vector2d prev = poly[(k + n - 1) % n];
-    const Eigen::Vector2d e = (b - a).normalized(), ep = (a - prev).normalized();
-    const int m = std::max(1, static_cast<int>(std::lround((b - a).norm() / 0.2)));
+    const Eigen::Vector2d e = (b - a).normalized(),
+                          ep = (a - prev).normalized();
+    const int m =
+        std::max(1, static_cast<int>(std::lround((b - a).norm() / 0.2)));
     for (int s = 0; s < m; ++s) {
       KeyFrameConstraint c;
       c.position = testing::room_to_map(spec, a + (b - a) * (double(s) / m));
@@ -230,9 +241,10 @@ TEST(TopoGraph, RotationBy17DegreesKeepsTheDegeneratePoints) {
     for (const DegeneratePoint& p : pa) ++ca[p.type];
     for (const DegeneratePoint& p : pb) ++cb[p.type];
     std::printf("rotation (analytic constraints): %s:%s | 17 deg:%s\n",
-                describe(a).c_str(), list_points(pa).c_str(), list_points(pb).c_str());
-    EXPECT_EQ(ca, cb) << describe(a) << ":" << list_points(pa) << "\n17 deg:"
-                      << list_points(pb);
+                describe(a).c_str(), list_points(pa).c_str(),
+                list_points(pb).c_str());
+    EXPECT_EQ(ca, cb) << describe(a) << ":" << list_points(pa)
+                      << "\n17 deg:" << list_points(pb);
     int sum = 0;
     for (const DegeneratePoint& p : pa) sum += p.winding;
     EXPECT_EQ(sum, 2) << describe(a);
@@ -249,7 +261,8 @@ TEST(TopoGraph, RotationBy17DegreesKeepsTheDegeneratePoints) {
           k_best = static_cast<int>(k);
         }
       }
-      ASSERT_GE(k_best, 0) << describe(a) << ": unmatched " << to_string(q.type);
+      ASSERT_GE(k_best, 0) << describe(a) << ": unmatched "
+                           << to_string(q.type);
       used[k_best] = true;
       EXPECT_LT(best, 2 * grid.resolution)
           << describe(a) << ": " << to_string(q.type) << " at "
@@ -304,12 +317,14 @@ TEST(TopoGraph, RectangleGraphIsConnectedAndFollowsTheMedialAxis) {
   o.medial_axis = true;
   const TopologyGraph g = extract_topology(r.field, 0, &r.map, o);
   ASSERT_EQ(g.points.size(), 2u);
-  for (const DegeneratePoint& p : g.points) EXPECT_EQ(p.type, DegenerateType::kWedge);
+  for (const DegeneratePoint& p : g.points)
+    EXPECT_EQ(p.type, DegenerateType::kWedge);
   // Connected by tracing alone: one separatrix, traced (not repaired), the
   // duplicate traces from the other wedge and the extra rays removed.
   ASSERT_EQ(g.edges.size(), 1u);
   EXPECT_EQ(g.edges[0].end, EdgeEnd::kDegeneratePoint);
-  EXPECT_EQ(std::set<int>({g.edges[0].from, g.edges[0].to}), std::set<int>({0, 1}));
+  EXPECT_EQ(std::set<int>({g.edges[0].from, g.edges[0].to}),
+            std::set<int>({0, 1}));
   const std::vector<int> comp = node_components(g);
   EXPECT_EQ(comp, std::vector<int>({0, 0}));
   // Skeleton vs the analytic medial axis of the free interior, within
@@ -319,7 +334,8 @@ TEST(TopoGraph, RectangleGraphIsConnectedAndFollowsTheMedialAxis) {
     EXPECT_LT(rectangle_medial_axis_distance(4.0, 3.0, p.position), tol)
         << p.position.transpose();
   for (const Eigen::Vector2d& q : g.edges[0].polyline)
-    EXPECT_LT(rectangle_medial_axis_distance(4.0, 3.0, q), tol) << q.transpose();
+    EXPECT_LT(rectangle_medial_axis_distance(4.0, 3.0, q), tol)
+        << q.transpose();
   // The medial axis by thinning: Zhang-Suen erodes the branches to the
   // convex corners, leaving the central segment x in [-0.5, 0.5], y = 0,
   // with radius 1.5 m (+ half a cell: distances are to cell centres).
@@ -393,7 +409,8 @@ TEST(TopoGraph, RepairJoinsComponentsThroughFreeSpaceOnly) {
     EXPECT_EQ(e.polyline.back(), g.points[1].position);
     for (const Eigen::Vector2d& q : e.polyline)
       EXPECT_EQ(space.classify(q), SpaceClass::kFree);
-    const double straight = (g.points[0].position - g.points[1].position).norm();
+    const double straight =
+        (g.points[0].position - g.points[1].position).norm();
     EXPECT_GE(e.length, straight - 1e-9);
     EXPECT_LT(e.length, straight * 1.1);
   }
@@ -415,7 +432,8 @@ TEST(TopoGraph, RepairJoinsComponentsThroughFreeSpaceOnly) {
   const TopologyGraph gs = extract_topology(split.field, 0, &split.map, {});
   const double wall_x = split.map.cells.cell_center(mid.x(), 0).x();
   int left = 0, right = 0;
-  for (const DegeneratePoint& p : gs.points) (p.position.x() < wall_x ? left : right)++;
+  for (const DegeneratePoint& p : gs.points)
+    (p.position.x() < wall_x ? left : right)++;
   ASSERT_GT(left, 0);
   ASSERT_GT(right, 0);
   const std::vector<int> comp = node_components(gs);
@@ -427,7 +445,8 @@ TEST(TopoGraph, RepairJoinsComponentsThroughFreeSpaceOnly) {
   }
   for (std::size_t a = 0; a < gs.points.size(); ++a)
     for (std::size_t b = 0; b < gs.points.size(); ++b)
-      if ((gs.points[a].position.x() < wall_x) != (gs.points[b].position.x() < wall_x)) {
+      if ((gs.points[a].position.x() < wall_x) !=
+          (gs.points[b].position.x() < wall_x)) {
         EXPECT_NE(comp[a], comp[b]);
       }
 }
@@ -441,7 +460,8 @@ TEST(TopoGraph, LfsIsTheDistanceToTheNearestOccupiedCell) {
     for (int j = 0; j < r.map.cells.height(); ++j)
       for (int i = 0; i < r.map.cells.width(); ++i)
         if (r.map.cells.at(i, j) == kCellOccupied)
-          best = std::min(best, (r.map.cells.cell_center(i, j) - p.position).norm());
+          best = std::min(best,
+                          (r.map.cells.cell_center(i, j) - p.position).norm());
     EXPECT_NEAR(p.lfs, best, 1e-9);
   }
   // No map: unknown.

@@ -158,34 +158,42 @@ void expect_error(const std::function<void(nlohmann::json&)>& edit,
 TEST(TopologyJson, ReaderChecksNameTheKey) {
   expect_error([](nlohmann::json& d) { d["format"] = "something"; },
                "not a topology graph");
-  expect_error([](nlohmann::json& d) { d.erase("format"); }, "not a topology graph");
+  expect_error([](nlohmann::json& d) { d.erase("format"); },
+               "not a topology graph");
   expect_error([](nlohmann::json& d) { d["version"] = 2; }, "version");
   expect_error([](nlohmann::json& d) { d["grid"]["resolution"] = -1; }, "grid");
   expect_error([](nlohmann::json& d) { d.erase("edges"); }, "edges");
-  expect_error([](nlohmann::json& d) { d["nodes"][1]["id"] = 5; }, "nodes[1].id");
+  expect_error([](nlohmann::json& d) { d["nodes"][1]["id"] = 5; },
+               "nodes[1].id");
   expect_error([](nlohmann::json& d) { d["nodes"][0]["type"] = "saddle"; },
                "nodes[0].type");
   expect_error([](nlohmann::json& d) { d["nodes"][0]["winding"] = -1; },
                "does not match winding");
   expect_error([](nlohmann::json& d) { d["nodes"][0]["position"] = {1.0}; },
                "nodes[0].position");
-  expect_error([](nlohmann::json& d) { d["edges"][0]["to"] = 7; }, "edges[0].to");
+  expect_error([](nlohmann::json& d) { d["edges"][0]["to"] = 7; },
+               "edges[0].to");
   expect_error([](nlohmann::json& d) { d["edges"][0]["to"] = nullptr; },
                "edges[0].to");
-  expect_error([](nlohmann::json& d) { d["edges"][1]["to"] = 0; }, "edges[1].to");
+  expect_error([](nlohmann::json& d) { d["edges"][1]["to"] = 0; },
+               "edges[1].to");
   expect_error([](nlohmann::json& d) { d["edges"][1]["open"] = false; },
                "edges[1].open");
   expect_error([](nlohmann::json& d) { d["edges"][0]["end"] = "nowhere"; },
                "edges[0].end");
-  expect_error([](nlohmann::json& d) { d["edges"][0]["polyline"] = nlohmann::json::array(); },
-               "edges[0].polyline");
+  expect_error(
+      [](nlohmann::json& d) {
+        d["edges"][0]["polyline"] = nlohmann::json::array();
+      },
+      "edges[0].polyline");
   expect_error([](nlohmann::json& d) { d["edges"][1]["sample_gain"] = {0.5}; },
                "samples and sample_gain");
   expect_error([](nlohmann::json& d) { d["edges"][0]["mean_gain"] = 0.5; },
                "edges[0].samples");
   expect_error([](nlohmann::json& d) { d["edges"][0]["colour"] = "red"; },
                "unknown key 'edges[0].colour'");
-  expect_error([](nlohmann::json& d) { d["nodez"] = 1; }, "unknown key 'nodez'");
+  expect_error([](nlohmann::json& d) { d["nodez"] = 1; },
+               "unknown key 'nodez'");
   std::istringstream broken("{\"format\": \"tensorscan-topology\", ");
   EXPECT_THROW(read_topology_json(broken, "x.json"), Error);
   // The writer refuses what the reader would refuse.
@@ -225,8 +233,9 @@ TEST(TopologyJson, SniffingAndInfoSummary) {
   EXPECT_EQ(j["medial_axis_points"], 2);
   EXPECT_DOUBLE_EQ(j["total_length_m"].get<double>(), 1.5 + 1.6666666 + 2.0);
   // The atomic writer leaves nothing else behind.
-  EXPECT_EQ(testing::list_dir(dir.path()),
-            std::vector<std::string>({"broken.json", "camera.json", "topo.json"}));
+  EXPECT_EQ(
+      testing::list_dir(dir.path()),
+      std::vector<std::string>({"broken.json", "camera.json", "topo.json"}));
 }
 
 }  // namespace
