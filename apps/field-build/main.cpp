@@ -65,6 +65,10 @@ int main(int argc, char** argv) {
                  "A boundary sample becomes a constraint only if its tangent "
                  "fit has at least this coherence (lambda1 - lambda2) / "
                  "(lambda1 + lambda2) in [0, 1] (isolated specks have 0)");
+  cli.add_flag("--corner-own-wall", o.key.corner_own_wall,
+               "At a corner, give each boundary sample the tangent of its own "
+               "wall instead of the local fit that turns through the corner "
+               "(the default keeps the field generic at corners)");
   cli.add_option("--time", o.key.time, "Time of the key frame (s)");
   return tool.main(
       argc, argv, [&] { o.validate(); },

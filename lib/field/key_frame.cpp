@@ -250,7 +250,8 @@ constexpr double kRefineCells = 0.6;
 }  // namespace
 
 BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
-                                 int j, double radius_cells) {
+                                 int j, double radius_cells,
+                                 bool corner_own_wall) {
   const int r = static_cast<int>(std::floor(radius_cells + 1e-9));
   const double r2 = radius_cells * radius_cells + 1e-9;
   std::vector<Eigen::Vector2i> near;  // offsets of the boundary cells
@@ -286,7 +287,7 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
     double widest = 0.0;
     for (const Eigen::Vector2i& c : near)
       widest = std::max(widest, off_axis(c, centre, u));
-    if (widest <= kLineCells) return t;
+    if (widest <= kLineCells || !corner_own_wall) return t;
   }
   // Otherwise a corner (or a junction): the sample's own wall is the line
   // through it that holds the most cells within 0.75 cell (candidate
@@ -361,8 +362,8 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
   constraints.reserve(picked.size());
   for (std::uint32_t p : picked) {
     const Eigen::Vector2i c = cells[p];
-    const BoundaryTangent t =
-        boundary_tangent(boundary, c.x(), c.y(), radius_cells);
+    const BoundaryTangent t = boundary_tangent(
+        boundary, c.x(), c.y(), radius_cells, options.corner_own_wall);
     if (t.coherence == 0.0 || t.coherence < options.min_coherence) continue;
     KeyFrameConstraint k;
     k.position = boundary.cell_center(c.x(), c.y());
@@ -675,6 +676,7 @@ std::string build_key_frame_file(const std::string& input,
       {"cutoff_sigma2", options.cutoff},
       {"tangent_radius_m", std::max(res, options.effective_tangent_radius())},
       {"min_coherence", options.min_coherence},
+      {"corner_own_wall", options.corner_own_wall},
       {"constraints_path", with_csv ? nlohmann::ordered_json(constraints_output)
                                     : nlohmann::ordered_json(nullptr)}};
   return j.dump(2);

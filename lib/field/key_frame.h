@@ -25,7 +25,9 @@
 //      - if every cell of the disc lies within 1.5 cells of the disc's own
 //        principal axis, the disc holds one line (a wall, both faces of a
 //        thin wall, an arc, a wall cut short by the map's edge): that axis;
-//      - otherwise (a corner or junction) the sample's own wall: the line
+//      - otherwise (a corner or junction): by default still the disc's
+//        principal axis, so the tangents turn through the corner; with
+//        corner_own_wall the sample's own wall: the line
 //        through the sample that holds the most cells within 0.75 cell
 //        (candidate directions towards the farther half of the disc's
 //        cells, exact integer tests, the first found winning a tie), then
@@ -33,10 +35,10 @@
 //        cell of that axis, until that set stays the same.
 //     So the tangent follows the boundary geometry, not the grid axes (a
 //     wall at 17 degrees gets 17 degrees to the accuracy of its staircase,
-//     within about 1 degree at the default radius and 0.05 m cells), and a
-//     sample near a corner follows the wall that holds more of its disc
-//     rather than turning diagonal. It is a line direction (orientation-
-//     free).
+//     within about 1 degree at the default radius and 0.05 m cells); with
+//     corner_own_wall a sample near a corner follows the wall that holds
+//     more of its disc rather than turning diagonal. It is a line direction
+//     (orientation-free).
 //     The basis tensor T_i = [cos2θ sin2θ; sin2θ −cos2θ] is formed from the
 //     normalised vector (C_xx − C_yy, 2 C_xy) directly, so a wall along a
 //     grid axis gets t12 = 0 exactly (no rounding noise). The coherence
@@ -115,6 +117,13 @@ struct KeyFrameOptions {
   double cutoff = 30.0;
   // Samples whose tangent fit has a lower coherence carry no constraint.
   double min_coherence = 0.25;
+  // Tangent of a sample whose disc holds a corner (step 3): false (default)
+  // the disc's principal axis, so the tangents turn through the corner
+  // (diagonal at its apex), which keeps the field generic there and gives a
+  // rectangular room its two wedges, also when rotated (the topology of
+  // issue 5 relies on it); true: the sample's own wall, so the directions
+  // follow each wall right up to the corner (--corner-own-wall).
+  bool corner_own_wall = false;
   // Time of the key frame, seconds (the .tfield frame time).
   double time = 0.0;
 
@@ -155,7 +164,8 @@ struct BoundaryTangent {
   double coherence = 0.0;  // (λ1 − λ2) / (λ1 + λ2), 0 when undefined
 };
 BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
-                                 int j, double radius_cells);
+                                 int j, double radius_cells,
+                                 bool corner_own_wall = true);
 
 // The field grid for a map grid: resolution options.resolution (or the
 // map's), lower-left corner = the map's minus the margin rounded up to whole

@@ -274,7 +274,7 @@ std::vector<double> periodic_roots(const double* scan, const G& g,
     const double g0 = scan[k], g1 = scan[(k + 1) % kScan];
     if ((g0 >= 0.0) == (g1 >= 0.0)) continue;
     double lo = kTwoPi * k / kScan, hi = kTwoPi * (k + 1) / kScan, glo = g0;
-    for (int it = 0; it < 45; ++it) {
+    for (int it = 0; it < 32; ++it) {  // 1 degree / 2^32
       const double mid = 0.5 * (lo + hi);
       const double gm = g(mid);
       if ((gm >= 0.0) == (glo >= 0.0)) {

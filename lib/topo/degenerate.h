@@ -109,8 +109,10 @@ struct DetectionOptions {
   int j_end = INT_MAX;
   // Values with |t11| or |t12| <= zero_tolerance * max_cells |T| are exact
   // zeros (relative; the maximum is over the WHOLE frame, so region and
-  // full detections agree). 1e-6 is about 8 float32 ulps of the largest
-  // value: below it a value is rounding, not signal.
+  // full detections agree), and two samples whose values are collinear with
+  // the origin to within this (relative determinant) pass through it. 1e-6
+  // is about 8 float32 ulps of the largest value: below it a value is
+  // rounding, not signal.
   double zero_tolerance = 1e-6;
   // Same-sign points closer than this (cells) merge into one higher-order
   // point; 0: never merge.

@@ -38,7 +38,7 @@ SeparatrixTracer::SeparatrixTracer(const TensorField& field, std::size_t frame,
   max_length_ = options.max_length > 0.0
                     ? options.max_length
                     : 2.0 * (grid_.width + grid_.height) * res;
-  bucket_size_ = capture_;
+  bucket_size_ = capture_ + h_;
   bucket_w_ = std::max(
       1, static_cast<int>(std::ceil(grid_.width * res / bucket_size_)));
   bucket_h_ = std::max(
@@ -57,10 +57,15 @@ SeparatrixTracer::SeparatrixTracer(const TensorField& field, std::size_t frame,
   }
 }
 
-int SeparatrixTracer::captured(const Eigen::Vector2d& p, int exclude) const {
-  const Eigen::Vector2d g = (p - grid_.origin) / bucket_size_;
+int SeparatrixTracer::captured(const Eigen::Vector2d& a,
+                               const Eigen::Vector2d& b, int exclude) const {
+  // Buckets are capture + step wide, so the 3 x 3 buckets around the
+  // segment's middle hold every point within the capture radius of it.
+  const Eigen::Vector2d g = (0.5 * (a + b) - grid_.origin) / bucket_size_;
   const int bi = static_cast<int>(std::floor(g.x()));
   const int bj = static_cast<int>(std::floor(g.y()));
+  const Eigen::Vector2d ab = b - a;
+  const double l2 = ab.squaredNorm();
   int best = -1;
   double best_d = capture_;
   for (int j = bj - 1; j <= bj + 1; ++j) {
@@ -69,7 +74,10 @@ int SeparatrixTracer::captured(const Eigen::Vector2d& p, int exclude) const {
       if (i < 0 || i >= bucket_w_) continue;
       for (int k : buckets_[static_cast<std::size_t>(j) * bucket_w_ + i]) {
         if (k == exclude) continue;
-        const double d = (points_[k].position - p).norm();
+        const Eigen::Vector2d& q = points_[k].position;
+        const double t =
+            l2 > 0.0 ? std::clamp((q - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+        const double d = (q - (a + t * ab)).norm();
         if (d < best_d || (d == best_d && best >= 0 && k < best)) {
           best_d = d;
           best = k;
@@ -85,6 +93,7 @@ SeparatrixTrace SeparatrixTracer::trace(int from, double angle) const {
   const Eigen::Vector2d start = points_.at(from).position;
   Eigen::Vector2d d(std::cos(angle), std::sin(angle));
   Eigen::Vector2d p = start + h_ * d;
+  Eigen::Vector2d prev = start;  // the previous point: capture by segment
   out.polyline.push_back(start);
   double arc = h_, since_kept = h_;
   bool left_home = false;  // farther than 2 capture radii from `from`
@@ -124,7 +133,7 @@ SeparatrixTrace SeparatrixTracer::trace(int from, double angle) const {
       break;
     }
     if (!left_home && (p - start).norm() > 2.0 * capture_) left_home = true;
-    const int hit = captured(p, left_home ? -1 : from);
+    const int hit = captured(prev, p, left_home ? -1 : from);
     if (hit >= 0) {
       out.to = hit;
       out.end = EdgeEnd::kDegeneratePoint;
@@ -161,11 +170,12 @@ SeparatrixTrace SeparatrixTracer::trace(int from, double angle) const {
       finish(EdgeEnd::kZeroField);
       break;
     }
-    if (since_kept >= spacing_) {
+    if (since_kept + 0.5 * h_ >= spacing_) {  // steps are a little short of h
       out.polyline.push_back(p);
       since_kept = 0.0;
     }
     d = delta / len;
+    prev = p;
     p += delta;
     arc += len;
     since_kept += len;

@@ -14,17 +14,17 @@
 //  - kUnknown: it entered an unknown map cell or left the map (an open
 //    edge: it leads into unexplored space);
 //  - kBorder: it left the field's grid;
-//  - kDegeneratePoint: it came within the capture radius of another
-//    degenerate point, or back within it of its own point after having been
-//    farther than twice the radius from it; the polyline then ends exactly
-//    at that point;
+//  - kDegeneratePoint: its last step (the segment, so no step jumps over a
+//    point) came within the capture radius of another degenerate point, or
+//    back within it of its own point after having been farther than twice
+//    the radius from it; the polyline then ends exactly at that point;
 //  - kLoop: it re-entered a field cell it had passed more than 4 cells of
 //    arc earlier, heading the same way (within 45 degrees): a closed or
 //    spiralling streamline;
 //  - kZeroField: the field vanished (T = 0 exactly, no direction);
 //  - kLengthLimit: the arc length reached the maximum.
-// The polyline keeps a point every polyline_spacing cells of arc (and the
-// first and last points); the length is measured along that polyline.
+// The polyline keeps about one step point every polyline_spacing cells of
+// arc, and the first and last points; the length is measured along it.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -38,7 +38,9 @@
 namespace ts {
 
 struct TraceOptions {
-  double step = 0.5;              // RK4 step h, in field cells
+  // RK4 step h, in field cells: the key frames vary on the scale of sigma
+  // (>= 5 cells at the defaults), and captures test whole steps.
+  double step = 1.0;
   double capture_radius = 1.0;    // field cells
   double max_length = 0.0;        // metres; 0: 2 (width + height) cells
   double polyline_spacing = 1.0;  // field cells of arc between kept points
@@ -69,9 +71,10 @@ class SeparatrixTracer {
   SeparatrixTrace trace(int from, double angle) const;
 
  private:
-  // The point within the capture radius of p (nearest; -1 if none), never
-  // `exclude`.
-  int captured(const Eigen::Vector2d& p, int exclude) const;
+  // The point within the capture radius of the step a -> b (nearest to the
+  // segment; -1 if none), never `exclude`.
+  int captured(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+               int exclude) const;
 
   FieldSampler sampler_;
   std::size_t frame_;
@@ -80,7 +83,7 @@ class SeparatrixTracer {
   TraceOptions options_;
   GridGeometry grid_;
   double h_ = 0.0, capture_ = 0.0, max_length_ = 0.0, spacing_ = 0.0;
-  // Points bucketed by field cell (bucket side = capture radius).
+  // Points bucketed in squares of side capture radius + step.
   int bucket_w_ = 0, bucket_h_ = 0;
   double bucket_size_ = 0.0;
   std::vector<std::vector<int>> buckets_;

@@ -385,7 +385,11 @@ TEST(FarField, RotatedRoomHasADirectionEverywhereButAtDegeneratePoints) {
 
 TEST(NonGeneric, AxisAlignedRoomHasZeroT12AndAFlipAcrossTheBisector) {
   const FloorMap map = testing::room_map(6, 6, 0.0, 0.075, 0.05);
-  const KeyFrame key = build_key_frame(map, KeyFrameOptions{});
+  // With corner samples following their own wall, the fully non-generic
+  // case (by default the corner tangents turn and break it near corners).
+  KeyFrameOptions options;
+  options.corner_own_wall = true;
+  const KeyFrame key = build_key_frame(map, options);
   const GridGeometry& g = key.field.grid;
   const TensorFrame& f = key.field.frames[0];
   // Every constraint is exactly axis-aligned, (+-1, 0), also those next to

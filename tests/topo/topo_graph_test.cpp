@@ -122,8 +122,9 @@ TEST(TopoGraph, IndexSumInsideClosedEmptyRooms) {
   // the corner bisectors lines of zeros; the symbolic perturbation must
   // give index +1 (winding sum +2). The same rooms rotated by 17 degrees:
   // generic fields, whose count must equal the outline winding computed
-  // independently; whether that is +2 is a property of the field (see the
-  // printed report).
+  // independently, and be +2 too: field-build's corner tangents turn
+  // through each corner (with --corner-own-wall they would not, and the
+  // sign of ~1 degree staircase residuals would decide the turn).
   struct Case {
     RoomShape shape;
     double w, h, rotation;
@@ -155,6 +156,7 @@ TEST(TopoGraph, IndexSumInsideClosedEmptyRooms) {
       const int outline =
           outline_winding(r.field.frames[0], r.field.grid, mask);
       EXPECT_EQ(sum, outline) << describe(r.spec);
+      EXPECT_EQ(sum, 2) << describe(r.spec) << ":" << list_points(inside);
       if (sum != 2)
         verdict = "FAILS: the field itself winds " + std::to_string(outline) +
                   " x 2 pi along the walls' outline instead of 2: at corners "
