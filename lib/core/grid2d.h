@@ -53,6 +53,23 @@ struct GridGeometry {
   Eigen::Vector2d max_corner() const {
     return origin + Eigen::Vector2d(width, height) * resolution;
   }
+  // The grid of lattice cells [i0, i1) x [j0, j1) (whole numbers, cell i
+  // spanning [i, i+1) * resolution from the world origin), so that grids
+  // built this way at one resolution share one lattice. The origin
+  // i0 * resolution carries binary noise (-151 * 0.05 =
+  // -7.550000000000001); it is rounded to the nanometre, which keeps map
+  // files readable and is the same value for every grid of the lattice.
+  static GridGeometry from_lattice(double i0, double j0, double i1, double j1,
+                                   double resolution) {
+    const auto nanometres = [](double v) { return std::round(v * 1e9) / 1e9; };
+    GridGeometry g;
+    g.width = static_cast<int>(i1 - i0);
+    g.height = static_cast<int>(j1 - j0);
+    g.resolution = resolution;
+    g.origin = Eigen::Vector2d(nanometres(i0 * resolution),
+                               nanometres(j0 * resolution));
+    return g;
+  }
   bool same_as(const GridGeometry& o) const {
     return width == o.width && height == o.height &&
            resolution == o.resolution && origin == o.origin;

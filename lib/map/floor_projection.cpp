@@ -109,16 +109,7 @@ GridGeometry projection_grid(const octomap::OcTree& tree,
                             std::to_string(static_cast<long long>(j1 - j0)) +
                             " cells (more than 10^8); give tighter --bounds "
                             "or a coarser --resolution");
-  GridGeometry grid;
-  grid.width = static_cast<int>(i1 - i0);
-  grid.height = static_cast<int>(j1 - j0);
-  grid.resolution = r;
-  // i0 * r carries binary noise (-151 * 0.05 = -7.550000000000001); rounding
-  // to the nanometre keeps the map files readable and is still the same
-  // value for every map of the same lattice.
-  const auto nanometres = [](double v) { return std::round(v * 1e9) / 1e9; };
-  grid.origin = Eigen::Vector2d(nanometres(i0 * r), nanometres(j0 * r));
-  return grid;
+  return GridGeometry::from_lattice(i0, j0, i1, j1, r);
 }
 
 namespace {

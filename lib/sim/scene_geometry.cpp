@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/error.h"
+#include "core/geometry2d.h"
 #include "io/house_expo.h"
 
 namespace ts {
@@ -22,15 +23,6 @@ double side(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   const Eigen::Vector2d d = b - a;
   const double len = d.norm();
   return len > 0 ? cross(d, p - a) / len : 0.0;
-}
-
-double point_segment_distance(const Eigen::Vector2d& a,
-                              const Eigen::Vector2d& b,
-                              const Eigen::Vector2d& p) {
-  const Eigen::Vector2d d = b - a;
-  const double len2 = d.squaredNorm();
-  const double s = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0;
-  return (a + s * d - p).norm();
 }
 
 // Removes repeated and collinear consecutive vertices (convex pieces after
@@ -166,7 +158,7 @@ double distance_to_boundary(const Polygon2& poly, const Eigen::Vector2d& p) {
   const std::size_t n = poly.size();
   for (std::size_t k = 0; k < n; ++k)
     best =
-        std::min(best, point_segment_distance(poly[k], poly[(k + 1) % n], p));
+        std::min(best, point_segment_distance(p, poly[k], poly[(k + 1) % n]));
   return best;
 }
 
@@ -383,16 +375,8 @@ GridGeometry scene_grid(const Eigen::Vector2d& min, const Eigen::Vector2d& max,
     throw Error("",
                 "the scene's floor map would exceed 10^8 cells; use a "
                 "coarser --resolution");
-  GridGeometry g;
-  g.width = static_cast<int>(i1 - i0);
-  g.height = static_cast<int>(j1 - j0);
-  g.resolution = resolution;
-  // As map-project: i0 * r carries binary noise; the nanometre keeps the
-  // YAML readable and the lattice the same.
-  const auto nanometres = [](double v) { return std::round(v * 1e9) / 1e9; };
-  g.origin =
-      Eigen::Vector2d(nanometres(i0 * resolution), nanometres(j0 * resolution));
-  return g;
+  // The same lattice as map-project's maps.
+  return GridGeometry::from_lattice(i0, j0, i1, j1, resolution);
 }
 
 }  // namespace ts

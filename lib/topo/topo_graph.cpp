@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/geometry2d.h"
 #include "core/log.h"
 #include "core/parse.h"
 #include "io/tfield.h"
@@ -16,15 +17,6 @@
 
 namespace ts {
 namespace {
-
-double point_segment_distance(const Eigen::Vector2d& p,
-                              const Eigen::Vector2d& a,
-                              const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
 
 // Largest distance from a point of `a` to the polyline `b`; stops early
 // (returning a value > limit) once it exceeds `limit`.
