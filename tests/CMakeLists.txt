@@ -15,6 +15,7 @@ add_subdirectory(map)
 add_subdirectory(field)
 add_subdirectory(sim)
 add_subdirectory(topo)
+add_subdirectory(plan)
 add_subdirectory(tools)
 
 if(TS_BUILD_BENCHMARKS)

@@ -20,3 +20,7 @@ target_sources(ts_io PRIVATE constraints_csv.cpp)
 target_sources(ts_io PRIVATE topology_json.cpp)
 # topo-simplify's report (operations done and refused, counts)
 target_sources(ts_io PRIVATE simplify_report.cpp)
+# route-plan's route.json
+target_sources(ts_io PRIVATE route_json.cpp)
+# path-advect's events.json
+target_sources(ts_io PRIVATE path_events_json.cpp)

@@ -7,3 +7,7 @@ ts_module(map
 # the topology layer of render (topo.json): OpenCV drawing
 target_sources(ts_map PRIVATE render_topology.cpp)
 target_link_libraries(ts_map PRIVATE opencv_imgproc)
+# info-gain: entropy volume and view quality (dense voxel copy, ray marching)
+target_sources(ts_map PRIVATE view_quality.cpp)
+# info-gain: per-sample and per-edge gains of the topology graph
+target_sources(ts_map PRIVATE info_gain.cpp)

@@ -36,3 +36,17 @@ target_include_directories(bench_topo_simplify PRIVATE ${PROJECT_SOURCE_DIR}/tes
 target_link_libraries(bench_topo_simplify PRIVATE ts_topo ts_field benchmark::benchmark)
 set_target_properties(bench_topo_simplify PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_info_gain info_gain_bench.cpp)
+target_link_libraries(bench_info_gain PRIVATE ts_map ts_sim benchmark::benchmark)
+set_target_properties(bench_info_gain PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_route_plan route_plan_bench.cpp)
+target_include_directories(bench_route_plan PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_route_plan PRIVATE ts_plan benchmark::benchmark)
+set_target_properties(bench_route_plan PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_path_advect path_advect_bench.cpp)
+target_link_libraries(bench_path_advect PRIVATE ts_plan ts_field ts_sim ts_testing
+                      benchmark::benchmark)
+set_target_properties(bench_path_advect PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)

@@ -1,3 +1,6 @@
 ts_test(map floor_projection_test.cpp ts_map)
 ts_test(map map_build_test.cpp ts_map nlohmann_json::nlohmann_json)
 ts_test(map scan_insertion_test.cpp ts_map ts_io)
+ts_test(map view_quality_test.cpp ts_map)
+ts_test(map info_gain_test.cpp ts_map ts_sim nlohmann_json::nlohmann_json)
+ts_shell_test(map info_gain_cli_test.sh)

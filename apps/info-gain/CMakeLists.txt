@@ -1,0 +1,1 @@
+ts_tool(info-gain ts_map)

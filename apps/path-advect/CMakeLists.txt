@@ -1,0 +1,1 @@
+ts_tool(path-advect ts_plan)

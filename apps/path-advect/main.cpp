@@ -1,0 +1,139 @@
+// path-advect: the robot path advected through the sub-step field sequence
+// (§4.2 "Path generation by particle advection", "Path splitting at
+// degenerate points"; §6 "Handling of collisions", docking; DESIGN.md §5):
+// RK4 pathline over three sub-steps oriented to the heading, wedge stop
+// with slow-down, trisector docking, leaving along a routed branch, wall
+// retreat, blocking and the unknown-space look-ahead (lib/plan/path_advect.h
+// states every rule exactly). Writes the path as TUM, optionally the events
+// as JSON, and prints a JSON summary.
+//
+//   path-advect seq.tfield --map floor.yaml --pose x,y,yaw
+//       [--route route.json] [--robot fetch | --robot-radius r]
+//       [--events events.json] -o path.tum
+
+#include <iostream>
+
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "plan/path_advect.h"
+
+namespace {
+
+struct Options {
+  ts::PathAdvectFiles files;
+  std::string pose_text;  // "x,y,yaw" (m, m, rad)
+  ts::Pose2D pose;
+  bool radius_given = false;  // --robot-radius replaces the profile's
+  ts::PathAdvectOptions advect;
+
+  Options() { files.robot = "fetch"; }
+
+  void validate() {
+    const std::vector<double> v =
+        ts::parse_double_list(pose_text, "--pose", "x,y,yaw", 3);
+    pose = {v[0], v[1], v[2]};
+    if (radius_given)
+      files.robot.clear();
+    else if (files.robot.empty())
+      throw ts::Error("--robot", "must not be empty");
+    advect.validate();
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ts::app::Tool tool(
+      "path-advect",
+      "Advect the robot path through a sub-step tensor field sequence (paper "
+      "§4.2, §6): the major eigenvectors oriented to the heading (< 90 deg, "
+      "sign continuous at every RK4 stage), dp/ds = V(p; t_m + s / speed), "
+      "bilinear in space and linear in time, over --sub-steps sub-steps; "
+      "slow down and stop at the closest wedge ahead (wedge_stop), dock to a "
+      "trisector passed within --dock-distance (trisector_dock), leave a "
+      "trisector along the branch of --route, first move away along the wall "
+      "normal when nearer than --wall-clearance to a wall, never nearer than "
+      "the robot radius to an occupied cell (blocked), flag unknown space "
+      "the pathline reaches within --look-ahead-unknown (enters_unknown). "
+      "Writes the path (TUM: z = 0, yaw from the tangent), optionally the "
+      "events (JSON), and prints a JSON summary.");
+  Options o;
+  ts::PathAdvectOptions& a = o.advect;
+  CLI::App& cli = tool.cli();
+  cli.option_defaults()->always_capture_default();
+  cli.add_option("input", o.files.input,
+                 "Sub-step field sequence (.tfield, frames 0..K of "
+                 "field-interp)")
+      ->required();
+  cli.add_option("--map", o.files.map,
+                 "Floor map .yaml (ROS map_server): obstacles, free and "
+                 "unknown space")
+      ->required();
+  cli.add_option("--pose", o.pose_text,
+                 "Robot pose x,y,yaw (m, m, rad; floor frame)")
+      ->required();
+  cli.add_option("-o,--output", o.files.output,
+                 "Robot path (TUM trajectory: time x y 0 qx qy qz qw)")
+      ->required();
+  cli.add_option("--route", o.files.route,
+                 "Route plan (route.json of route-plan): leave along its "
+                 "branch");
+  cli.add_option("--events", o.files.events,
+                 "Events output (.json): wedge_stop, trisector_dock, "
+                 "route_branch, wall_retreat, blocked, enters_unknown, end");
+  CLI::Option* robot = cli.add_option(
+      "--robot", o.files.robot,
+      "Robot profile (name in data/robots or a .json path): its base radius "
+      "is the collision radius");
+  CLI::Option* radius = cli.add_option(
+      "--robot-radius", a.robot_radius,
+      "Collision radius (m), instead of the robot profile's base radius");
+  radius->excludes(robot);
+  cli.add_option("--speed", a.speed, "Robot speed (m/s; paper: 0.3)");
+  cli.add_option("--start-frame", a.start_frame,
+                 "Sub-step m to start at (frame index; -1: K / 2, the "
+                 "paper's middle frame)");
+  cli.add_option("--sub-steps", a.sub_steps,
+                 "Pathline length in sub-steps (paper: 3, the robot "
+                 "executes one)");
+  cli.add_option("--step", a.step, "RK4 step along the path (m)");
+  cli.add_option("--dock-distance", a.dock_distance,
+                 "Trisector docking distance (m; paper: 0.5)");
+  cli.add_option("--wedge-distance", a.wedge_distance,
+                 "A wedge the pathline passes this close to ends the path "
+                 "(m)");
+  cli.add_option("--slow-down-distance", a.slow_down_distance,
+                 "Arc length over which the robot decelerates uniformly "
+                 "before a stop (m)");
+  cli.add_option("--wall-clearance", a.wall_clearance,
+                 "Nearer than this to a known wall, first move away along "
+                 "its normal (m; paper: 0.3)");
+  cli.add_option("--look-ahead-unknown", a.look_ahead_unknown,
+                 "Flag unknown space the pathline reaches within this arc "
+                 "length (m; paper's look-at radius: 2)");
+  cli.add_option("--branch-leave-distance", a.branch_leave_distance,
+                 "Straight move along the routed branch out of a trisector "
+                 "(m)");
+  cli.add_option("--zero-tolerance", a.detection.zero_tolerance,
+                 "Degenerate point detection: values below this fraction of "
+                 "the frame's largest |T| are exact zeros (as topo-extract)");
+  cli.add_option("--merge-radius", a.detection.merge_radius,
+                 "Degenerate point detection: same-type points closer than "
+                 "this (cells) merge (as topo-extract)");
+  cli.add_option("--separatrix-check-radius",
+                 a.detection.separatrix_check_radius,
+                 "Degenerate point detection: radius of the separatrix check "
+                 "circle (cells; as topo-extract)");
+  return tool.main(
+      argc, argv,
+      [&] {
+        o.radius_given = radius->count() > 0;
+        o.validate();
+      },
+      [&] {
+        std::cout << ts::advect_path_file(o.files, o.pose, o.advect,
+                                          tool.provenance())
+                  << '\n';
+      });
+}

@@ -1,0 +1,1 @@
+ts_tool(route-plan ts_plan)

@@ -1,0 +1,8 @@
+# Local and global planning: path advection, wedges, trisectors, docking,
+# routing over the topology graph and termination (§4.2, §6).
+ts_module(plan PUBLIC ts_core ts_io ts_map ts_topo
+               PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+# route-plan: minimum-cost spanning tree, accessibility, termination
+target_sources(ts_plan PRIVATE route_plan.cpp)
+# path-advect: RK4 pathlines, wedge stop, docking, collision handling
+target_sources(ts_plan PRIVATE path_advect.cpp)

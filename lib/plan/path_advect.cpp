@@ -1,0 +1,915 @@
+#include "plan/path_advect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/field_sampler.h"
+#include "core/geometry2d.h"
+#include "core/parse.h"
+#include "io/floor_map.h"
+#include "io/path_events_json.h"
+#include "io/robot_profile.h"
+#include "io/route_json.h"
+#include "io/tfield.h"
+#include "io/tum_trajectory.h"
+#include "topo/free_space.h"
+
+namespace ts {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Cells of margin around a detection window: the central differences of the
+// symbolic perturbation and the separatrix check circle (1.5 cells) of the
+// squares searched then see the same samples as on the whole frame.
+constexpr int kWindowMargin = 4;
+// Bisection of a blocked segment stops at this length (metres).
+constexpr double kCutTolerance = 1e-4;
+// Path clearance is reported up to this distance (metres).
+constexpr double kClearanceReach = 1.0;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << v;
+  return s.str();
+}
+std::string fmt_point(const Eigen::Vector2d& p) {
+  return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")";
+}
+
+// Distance from p to the axis-aligned box [lo, hi]; `nearest` (optional)
+// receives the box point closest to p.
+double point_box_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
+                          const Eigen::Vector2d& hi,
+                          Eigen::Vector2d* nearest = nullptr) {
+  const Eigen::Vector2d c = p.cwiseMax(lo).cwiseMin(hi);
+  if (nearest) *nearest = c;
+  return (p - c).norm();
+}
+
+// True when the segment [a, b] meets the closed box [lo, hi] (slab clip).
+bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  double t0 = 0.0, t1 = 1.0;
+  const Eigen::Vector2d d = b - a;
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0.0) {
+      if (a[k] < lo[k] || a[k] > hi[k]) return false;
+      continue;
+    }
+    double u = (lo[k] - a[k]) / d[k], v = (hi[k] - a[k]) / d[k];
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Distance between the segment [a, b] and the box [lo, hi]: 0 when they
+// meet, else attained at an end point of the segment or a corner of the box
+// (two disjoint convex polygons are closest at a vertex of one of them).
+double segment_box_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                            const Eigen::Vector2d& lo,
+                            const Eigen::Vector2d& hi) {
+  if (segment_meets_box(a, b, lo, hi)) return 0.0;
+  double d =
+      std::min(point_box_distance(a, lo, hi), point_box_distance(b, lo, hi));
+  const Eigen::Vector2d corners[4] = {
+      lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+  for (const Eigen::Vector2d& c : corners)
+    d = std::min(d, point_segment_distance(c, a, b));
+  return d;
+}
+
+// The occupied cells of the floor map as squares, queried in local windows
+// (no whole-map transform: a call costs the cells within reach only).
+class Obstacles {
+ public:
+  explicit Obstacles(const FreeSpace& space) : classes_(space.classes()) {}
+
+  // Distance (metres) from the segment [a, b] (a point when a == b) to the
+  // nearest occupied cell square within `reach` metres of it; +infinity
+  // when there is none that near. `nearest`: for a point, the closest
+  // occupied point.
+  double clearance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                   double reach, Eigen::Vector2d* nearest = nullptr) const {
+    const GridGeometry& g = classes_.geometry();
+    const Eigen::Vector2d lo = a.cwiseMin(b).array() - reach;
+    const Eigen::Vector2d hi = a.cwiseMax(b).array() + reach;
+    const Eigen::Vector2i c0 = g.world_to_cell(lo), c1 = g.world_to_cell(hi);
+    const int i0 = std::max(0, c0.x()), j0 = std::max(0, c0.y());
+    const int i1 = std::min(g.width - 1, c1.x());
+    const int j1 = std::min(g.height - 1, c1.y());
+    const bool point = a == b;
+    const auto occupied = static_cast<std::uint8_t>(SpaceClass::kOccupied);
+    double best = kInf;
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        if (classes_.at(i, j) != occupied) continue;
+        const Eigen::Vector2d blo =
+            g.origin + Eigen::Vector2d(i, j) * g.resolution;
+        const Eigen::Vector2d bhi =
+            blo + Eigen::Vector2d::Constant(g.resolution);
+        Eigen::Vector2d q;
+        const double d = point ? point_box_distance(a, blo, bhi, &q)
+                               : segment_box_distance(a, b, blo, bhi);
+        if (d < best) {
+          best = d;
+          if (nearest && point) *nearest = q;
+        }
+      }
+    return best <= reach ? best : kInf;
+  }
+
+ private:
+  const Grid2D<std::uint8_t>& classes_;
+};
+
+// The largest |T| of a frame (the scale of detection's zero tolerance).
+double frame_scale(const TensorFrame& f) {
+  double m2 = 0.0;
+  for (std::size_t k = 0; k < f.t11.size(); ++k) {
+    const double a = f.t11[k], b = f.t12[k];
+    m2 = std::max(m2, a * a + b * b);
+  }
+  return std::sqrt(m2);
+}
+
+// The degenerate points of `frame` in the dual squares holding points of
+// [lo, hi] (metres), found on a copy of that window plus kWindowMargin
+// cells, with the zero tolerance rescaled so that the absolute tolerance is
+// the whole frame's (`scale` = its largest |T|): the same points as
+// detection on the whole frame, for the cost of the window.
+std::vector<DegeneratePoint> detect_in_window(const TensorFrame& frame,
+                                              const GridGeometry& grid,
+                                              double scale,
+                                              const Eigen::Vector2d& lo,
+                                              const Eigen::Vector2d& hi,
+                                              const DetectionOptions& det) {
+  if (grid.width < 2 || grid.height < 2) return {};
+  const Eigen::Vector2d glo = grid.world_to_grid(lo).array() - 0.5;
+  const Eigen::Vector2d ghi = grid.world_to_grid(hi).array() - 0.5;
+  const int si0 =
+      std::clamp(static_cast<int>(std::floor(glo.x())), 0, grid.width - 2);
+  const int sj0 =
+      std::clamp(static_cast<int>(std::floor(glo.y())), 0, grid.height - 2);
+  const int si1 =
+      std::clamp(static_cast<int>(std::floor(ghi.x())), 0, grid.width - 2);
+  const int sj1 =
+      std::clamp(static_cast<int>(std::floor(ghi.y())), 0, grid.height - 2);
+  const int wi0 = std::max(0, si0 - kWindowMargin);
+  const int wj0 = std::max(0, sj0 - kWindowMargin);
+  const int wi1 = std::min(grid.width - 1, si1 + 1 + kWindowMargin);
+  const int wj1 = std::min(grid.height - 1, sj1 + 1 + kWindowMargin);
+  GridGeometry wg;
+  wg.width = wi1 - wi0 + 1;
+  wg.height = wj1 - wj0 + 1;
+  wg.resolution = grid.resolution;
+  wg.origin = grid.origin + Eigen::Vector2d(wi0, wj0) * grid.resolution;
+  TensorFrame w;
+  w.t11.resize(wg.size());
+  w.t12.resize(wg.size());
+  double m2 = 0.0;
+  for (int j = 0; j < wg.height; ++j)
+    for (int i = 0; i < wg.width; ++i) {
+      const std::size_t from = grid.index(wi0 + i, wj0 + j);
+      const std::size_t to = wg.index(i, j);
+      w.t11[to] = frame.t11[from];
+      w.t12[to] = frame.t12[from];
+      const double a = w.t11[to], b = w.t12[to];
+      m2 = std::max(m2, a * a + b * b);
+    }
+  const double window_scale = std::sqrt(m2);
+  const double tol = det.zero_tolerance * scale;
+  // Every value at or below the tolerance: all zeros, no point.
+  if (!(window_scale > tol)) return {};
+  DetectionOptions o = det;
+  o.mask = nullptr;
+  o.zero_tolerance = tol / window_scale;
+  o.i_begin = si0 - wi0;
+  o.j_begin = sj0 - wj0;
+  o.i_end = si1 - wi0 + 1;
+  o.j_end = sj1 - wj0 + 1;
+  return detect_degenerate_points(w, wg, o);
+}
+
+// A point of the pathline: position and nominal arc length s (metres).
+struct Node {
+  Eigen::Vector2d p;
+  double s;
+};
+
+// The closest point to x on the segments either side of node n.
+struct Closest {
+  Eigen::Vector2d p;
+  double s = 0.0;
+  double distance = kInf;
+  std::size_t segment_end = 0;  // nodes before this index precede p
+};
+Closest closest_near(const std::vector<Node>& line, std::size_t n,
+                     const Eigen::Vector2d& x) {
+  Closest best;
+  best.p = line[n].p;
+  best.s = line[n].s;
+  best.distance = (line[n].p - x).norm();
+  best.segment_end = n;
+  for (std::size_t a : {n - 1, n}) {
+    if (n == 0 && a != n) continue;
+    const std::size_t b = a + 1;
+    if (b >= line.size()) continue;
+    const Eigen::Vector2d ab = line[b].p - line[a].p;
+    const double l2 = ab.squaredNorm();
+    if (l2 <= 0.0) continue;
+    const double u = std::clamp((x - line[a].p).dot(ab) / l2, 0.0, 1.0);
+    const Eigen::Vector2d q = line[a].p + u * ab;
+    const double d = (q - x).norm();
+    if (d < best.distance) {
+      best.distance = d;
+      best.p = q;
+      best.s = line[a].s + u * (line[b].s - line[a].s);
+      best.segment_end = u > 0.0 ? b : a;
+    }
+  }
+  return best;
+}
+
+// Oriented unit direction: `d` (or `ref` where d = 0) with the sign making
+// a non-negative dot product with `ref`.
+Eigen::Vector2d oriented(const Eigen::Vector2d& d, const Eigen::Vector2d& ref) {
+  if (d.x() == 0.0 && d.y() == 0.0) return ref;
+  return d.dot(ref) < 0.0 ? Eigen::Vector2d(-d) : d;
+}
+
+PathEvent make_event(PathEventType type, const Eigen::Vector2d& position,
+                     const Eigen::Vector2d& target, std::string detail,
+                     int point = -1) {
+  PathEvent e;
+  e.type = type;
+  e.position = position;
+  e.target = target;
+  e.point = point;
+  e.detail = std::move(detail);
+  return e;
+}
+
+}  // namespace
+
+void PathAdvectOptions::validate() const {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw Error(name, "must be a finite number > 0");
+  };
+  auto non_negative = [](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw Error(name, "must be a finite number >= 0");
+  };
+  positive(speed, "--speed");
+  if (start_frame < -1)
+    throw Error("--start-frame", "must be >= 0 (or -1: K / 2)");
+  if (sub_steps < 1 || sub_steps > 10000)
+    throw Error("--sub-steps", "must be in [1, 10000]");
+  positive(step, "--step");
+  if (step > 1.0) throw Error("--step", "must be <= 1 m");
+  non_negative(dock_distance, "--dock-distance");
+  non_negative(wall_clearance, "--wall-clearance");
+  non_negative(robot_radius, "--robot-radius");
+  non_negative(look_ahead_unknown, "--look-ahead-unknown");
+  non_negative(wedge_distance, "--wedge-distance");
+  non_negative(slow_down_distance, "--slow-down-distance");
+  non_negative(branch_leave_distance, "--branch-leave-distance");
+  detection.validate();
+  if (detection.mask)
+    throw Error("--detection",
+                "path advection takes no detection mask (the floor map "
+                "decides which points count)");
+}
+
+struct PathAdvector::Impl {
+  const TensorField& seq;
+  const FloorMap& map;
+  PathAdvectOptions options;
+  std::string source;
+  FieldSampler sampler;
+  FreeSpace space;
+  Obstacles obstacles;
+  std::vector<double> scales;  // per frame, the largest |T|
+  double sub_step = 0.0;       // seconds
+
+  Impl(const TensorField& s, const FloorMap& m, const PathAdvectOptions& o,
+       const std::string& src)
+      : seq(s),
+        map(m),
+        options(o),
+        source(src),
+        sampler(s, src),
+        space(m),
+        obstacles(space) {}
+
+  std::size_t nearest_frame(double t) const {
+    const std::vector<double>& times = seq.times;
+    const std::size_t k = static_cast<std::size_t>(
+        std::upper_bound(times.begin(), times.end(), t) - times.begin());
+    if (k == 0) return 0;
+    if (k == times.size()) return k - 1;
+    return t - times[k - 1] <= times[k] - t ? k - 1 : k;
+  }
+
+  bool in_map(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2i c = map.cells.world_to_cell(p);
+    return map.cells.inside(c.x(), c.y());
+  }
+
+  AdvectedPath advect(const Pose2D& start, const RoutePlan* route,
+                      int frame) const;
+};
+
+PathAdvector::PathAdvector(const TensorField& sequence, const FloorMap& map,
+                           const PathAdvectOptions& options,
+                           const std::string& source) {
+  options.validate();
+  sequence.validate(source);
+  if (sequence.frame_count() < 2)
+    throw Error(source, "the sequence has " +
+                            std::to_string(sequence.frame_count()) +
+                            " frame; path advection needs the sub-step "
+                            "frames 0..K of field-interp (at least two)");
+  const double span = sequence.times.back() - sequence.times.front();
+  if (!(span > 0.0))
+    throw Error(source, "the frame times do not increase (" +
+                            format_double(sequence.times.front()) + " .. " +
+                            format_double(sequence.times.back()) + " s)");
+  impl_ = std::make_unique<Impl>(sequence, map, options, source);
+  impl_->sub_step = span / static_cast<double>(sequence.frame_count() - 1);
+  impl_->scales.reserve(sequence.frame_count());
+  for (const TensorFrame& f : sequence.frames)
+    impl_->scales.push_back(frame_scale(f));
+}
+
+PathAdvector::~PathAdvector() = default;
+
+const PathAdvectOptions& PathAdvector::options() const {
+  return impl_->options;
+}
+
+AdvectedPath PathAdvector::advect(const Pose2D& start, const RoutePlan* route,
+                                  int start_frame) const {
+  return impl_->advect(start, route, start_frame);
+}
+
+AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
+                                        const RoutePlan* route,
+                                        int frame) const {
+  const PathAdvectOptions& o = options;
+  const int K = static_cast<int>(seq.frame_count()) - 1;
+  const int m =
+      frame >= 0 ? frame : (o.start_frame >= 0 ? o.start_frame : K / 2);
+  if (m > K)
+    throw Error("--start-frame", "sub-step " + std::to_string(m) +
+                                     " is out of range: the sequence has "
+                                     "frames 0.." +
+                                     std::to_string(K));
+  const Eigen::Vector2d p0 = start.position();
+  if (!p0.allFinite() || !std::isfinite(start.yaw))
+    throw Error("--pose", "the start pose must be finite");
+  // ----- the start -----
+  if (!in_map(p0)) {
+    const Eigen::Vector2d lo = map.cells.origin(),
+                          hi = map.cells.geometry().max_corner();
+    throw Error("--pose", "the start " + fmt_point(p0) +
+                              " is outside the floor map " + fmt_point(lo) +
+                              " .. " + fmt_point(hi));
+  }
+  {
+    const Eigen::Vector2i c = seq.grid.world_to_cell(p0);
+    if (!seq.grid.inside(c.x(), c.y()))
+      throw Error("--pose", "the start " + fmt_point(p0) +
+                                " is outside the grid of the field " + source);
+  }
+  if (space.classify(p0) == SpaceClass::kOccupied)
+    throw Error("--pose", "the start " + fmt_point(p0) +
+                              " lies in an occupied cell of the floor map");
+  Eigen::Vector2d wall_point = p0;
+  const double reach0 = std::max(o.robot_radius, o.wall_clearance);
+  const double c0 = obstacles.clearance(p0, p0, reach0, &wall_point);
+  if (c0 < o.robot_radius)
+    throw Error("--pose", "the start " + fmt_point(p0) + " is " + fmt(c0) +
+                              " m from an occupied cell, nearer than the "
+                              "robot radius " +
+                              fmt(o.robot_radius) + " m");
+  Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
+  bool leave = false;
+  if (route) {
+    if (route->terminate)
+      throw Error("route", "the route plan terminates the exploration (" +
+                               route->reason +
+                               "): there is no branch to "
+                               "follow");
+    if (route->branch < 0)
+      throw Error("route", "the route plan has no branch to follow (" +
+                               route->reason + ")");
+    heading = Eigen::Vector2d(std::cos(route->branch_angle),
+                              std::sin(route->branch_angle));
+    leave = route->trisector >= 0 && o.branch_leave_distance > 0.0;
+  }
+
+  const double t_m = seq.times[static_cast<std::size_t>(m)];
+  const double S = o.sub_steps * sub_step * o.speed;  // path arc length
+  const double s_probe =
+      std::max(S + o.slow_down_distance, std::max(S, o.look_ahead_unknown));
+  const double h_max = o.step;
+  const double res = map.cells.resolution();
+
+  AdvectedPath out;
+  out.start_frame = m;
+  out.start_time = t_m;
+  std::vector<PathEvent> start_events;
+  std::vector<Node> line{{p0, 0.0}};
+
+  // ----- rule 3: wall retreat -----
+  if (c0 < o.wall_clearance && c0 > 0.0 && std::isfinite(c0)) {
+    const Eigen::Vector2d n = (p0 - wall_point) / c0;
+    const double want = o.wall_clearance - c0;
+    const double inc = std::min(h_max, 0.5 * res);
+    double moved = 0.0, clear = c0;
+    Eigen::Vector2d at = p0;
+    while (moved < want - 1e-12) {
+      const double l = std::min(inc, want - moved);
+      const Eigen::Vector2d q = at + l * n;
+      if (!in_map(q) || space.classify(q) != SpaceClass::kFree) break;
+      const double cq = obstacles.clearance(q, q, reach0 + h_max);
+      if (!(cq > clear)) break;
+      if (obstacles.clearance(at, q, o.robot_radius) < o.robot_radius) break;
+      at = q;
+      moved += l;
+      clear = cq;
+    }
+    if (moved > 0.0) {
+      line.push_back({at, moved});
+      start_events.push_back(make_event(
+          PathEventType::kWallRetreat, p0, wall_point,
+          "moved " + fmt(moved) + " m along the wall normal: clearance " +
+              fmt(c0) + " -> " + fmt(std::min(clear, reach0)) + " m"));
+    }
+  }
+
+  // The end of the pathline by blocking: kBlocked event data.
+  bool blocked = false;
+  std::string blocked_detail;
+  Eigen::Vector2d blocked_wall = p0;
+  // Appends the straight move line.back() -> q unless it is blocked; on a
+  // block, appends the last safe point and sets `blocked`.
+  auto extend = [&](const Eigen::Vector2d& q, double s_q) {
+    const Node a = line.back();
+    auto safe = [&](const Eigen::Vector2d& x) {
+      return in_map(x) &&
+             !(obstacles.clearance(a.p, x, o.robot_radius) < o.robot_radius);
+    };
+    if (safe(q)) {
+      line.push_back({q, s_q});
+      return true;
+    }
+    double lo = 0.0, hi = 1.0;
+    const double len = (q - a.p).norm();
+    while ((hi - lo) * len > kCutTolerance) {
+      const double mid = 0.5 * (lo + hi);
+      (safe(a.p + mid * (q - a.p)) ? lo : hi) = mid;
+    }
+    const Eigen::Vector2d cut = a.p + lo * (q - a.p);
+    if (lo > 0.0) line.push_back({cut, a.s + lo * (s_q - a.s)});
+    blocked = true;
+    if (!in_map(a.p + hi * (q - a.p))) {
+      blocked_detail = "the path leaves the floor map at " + fmt_point(cut);
+      blocked_wall = cut;
+    } else {
+      obstacles.clearance(cut, cut, o.robot_radius + h_max, &blocked_wall);
+      blocked_detail = "cut at " + fmt_point(cut) +
+                       ": going on would bring the robot nearer than " +
+                       fmt(o.robot_radius) + " m to an occupied cell";
+    }
+    return false;
+  };
+
+  // ----- rule 4: leaving a trisector along the routed branch -----
+  if (route) {
+    Eigen::Vector2d end = line.back().p;
+    if (leave) {
+      const Eigen::Vector2d base = line.back().p;
+      const double s0 = line.back().s;
+      const int n = std::max(
+          1, static_cast<int>(std::ceil(o.branch_leave_distance / h_max)));
+      for (int k = 1; k <= n && !blocked; ++k) {
+        const double l = o.branch_leave_distance * k / n;
+        extend(base + l * heading, s0 + l);
+      }
+      end = line.back().p;
+    }
+    start_events.insert(
+        start_events.begin(),
+        make_event(PathEventType::kRouteBranch, p0, end,
+                   "branch along edge " + std::to_string(route->branch_edge) +
+                       " at " + fmt(route->branch_angle * 180.0 / M_PI) +
+                       " deg towards edge " +
+                       std::to_string(route->target_edge),
+                   route->trisector));
+  }
+
+  // ----- rules 1-2, 5, 8: the pathline (path and probe) by RK4 -----
+  {
+    Eigen::Vector2d ref = heading;
+    while (!blocked && line.back().s < s_probe - 1e-12) {
+      const Node a = line.back();
+      double h = std::min(h_max, s_probe - a.s);
+      if (a.s < S - 1e-12 && a.s + h > S) h = S - a.s;  // S is a node
+      const double t = t_m + a.s / o.speed, dt = h / o.speed;
+      auto dir = [&](const Eigen::Vector2d& p, double tt,
+                     const Eigen::Vector2d& r) {
+        return oriented(sampler.major_direction(p, tt), r);
+      };
+      const Eigen::Vector2d k1 = dir(a.p, t, ref);
+      const Eigen::Vector2d k2 = dir(a.p + 0.5 * h * k1, t + 0.5 * dt, k1);
+      const Eigen::Vector2d k3 = dir(a.p + 0.5 * h * k2, t + 0.5 * dt, k2);
+      const Eigen::Vector2d k4 = dir(a.p + h * k3, t + dt, k3);
+      const Eigen::Vector2d q =
+          a.p + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      if (!extend(q, a.s + h)) break;
+      ref = k4;
+    }
+  }
+  const bool probe_blocked_before_end = blocked;
+
+  // ----- rule 10: the first pathline point outside known space -----
+  int unknown_node = -1;
+  for (std::size_t n = 0; n < line.size(); ++n) {
+    if (line[n].s > o.look_ahead_unknown + 1e-12) break;
+    const SpaceClass c = space.classify(line[n].p);
+    if (c != SpaceClass::kFree && c != SpaceClass::kOccupied) {
+      unknown_node = static_cast<int>(n);
+      break;
+    }
+  }
+
+  // ----- rule 6: degenerate points near the pathline, per frame -----
+  // The nodes that wedge and dock tests look at: s <= S + slow-down.
+  std::size_t n_test = 0;
+  while (n_test < line.size() &&
+         line[n_test].s <= S + o.slow_down_distance + 1e-9)
+    ++n_test;
+  std::vector<std::size_t> node_frame(line.size());
+  for (std::size_t n = 0; n < line.size(); ++n)
+    node_frame[n] = nearest_frame(t_m + line[n].s / o.speed);
+  struct FramePoints {
+    bool used = false;
+    Eigen::Vector2d lo, hi;
+    std::vector<DegeneratePoint> points;
+  };
+  std::vector<FramePoints> frames(seq.frame_count());
+  for (std::size_t n = 0; n < n_test; ++n) {
+    FramePoints& f = frames[node_frame[n]];
+    if (!f.used) {
+      f.used = true;
+      f.lo = f.hi = line[n].p;
+    }
+    f.lo = f.lo.cwiseMin(line[n].p);
+    f.hi = f.hi.cwiseMax(line[n].p);
+  }
+  const double radius = std::max(o.dock_distance, o.wedge_distance) + res;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    FramePoints& f = frames[k];
+    if (!f.used) continue;
+    std::vector<DegeneratePoint> found = detect_in_window(
+        seq.frames[k], seq.grid, scales[k], f.lo.array() - radius,
+        f.hi.array() + radius, o.detection);
+    for (DegeneratePoint& p : found)
+      if (p.winding != 0 && space.classify(p.position) == SpaceClass::kFree)
+        f.points.push_back(p);
+  }
+  // Distance from node n to the nearest point of its frame with winding of
+  // sign `sign`; `at` receives that point's position.
+  auto distance_to = [&](std::size_t n, int sign, Eigen::Vector2d* at) {
+    double best = kInf;
+    for (const DegeneratePoint& p : frames[node_frame[n]].points) {
+      if ((p.winding > 0 ? 1 : -1) != sign) continue;
+      const double d = (p.position - line[n].p).norm();
+      if (d < best) {
+        best = d;
+        if (at) *at = p.position;
+      }
+    }
+    return best;
+  };
+  // The first approach-minimum (rules 7 and 9) among nodes [0, n_end):
+  // d[n] < limit, d[n] <= d[n - 1], a larger distance before, and d[n + 1]
+  // > d[n] (or n the last node when `last_counts`).
+  struct Minimum {
+    bool found = false;
+    Closest closest;
+    Eigen::Vector2d point;
+    double distance = kInf;
+  };
+  auto first_minimum = [&](int sign, double limit, std::size_t n_end,
+                           bool last_counts) {
+    Minimum best;
+    std::vector<double> d(n_end);
+    std::vector<Eigen::Vector2d> at(n_end);
+    for (std::size_t n = 0; n < n_end; ++n) d[n] = distance_to(n, sign, &at[n]);
+    double before = -kInf;  // largest distance before n
+    for (std::size_t n = 0; n < n_end; ++n) {
+      if (n > 0 && std::isfinite(d[n]) && d[n] < limit && d[n] <= d[n - 1] &&
+          before > d[n]) {
+        const bool last = n + 1 == n_end;
+        if ((!last && d[n + 1] > d[n]) || (last && last_counts)) {
+          best.found = true;
+          best.point = at[n];
+          best.closest = closest_near(line, n, at[n]);
+          best.distance = best.closest.distance;
+          return best;
+        }
+      }
+      before = std::max(before, d[n]);
+    }
+    return best;
+  };
+
+  // ----- rule 7: the closest wedge ahead -----
+  const bool line_ends_blocked =
+      probe_blocked_before_end && n_test == line.size();
+  const Minimum wedge =
+      first_minimum(+1, o.wedge_distance, n_test, line_ends_blocked);
+  // ----- the end of the path -----
+  double s_end = std::min(S, line.back().s);
+  PathEventType end_type = PathEventType::kEnd;
+  if (blocked && line.back().s <= S + 1e-12) end_type = PathEventType::kBlocked;
+  if (wedge.found && wedge.closest.s <= s_end + 1e-12) {
+    s_end = wedge.closest.s;
+    end_type = PathEventType::kWedgeStop;
+  }
+  // ----- rule 9: docking along the path (before its end) -----
+  std::size_t n_path = 0;
+  while (n_path < line.size() && line[n_path].s <= s_end + 1e-12) ++n_path;
+  const Minimum dock =
+      first_minimum(-1, o.dock_distance, std::min(n_path, n_test), false);
+  if (dock.found && dock.closest.s < s_end - 1e-12) {
+    s_end = dock.closest.s;
+    end_type = PathEventType::kTrisectorDock;
+  }
+
+  // ----- the path polyline -----
+  std::vector<Eigen::Vector2d> path;
+  std::vector<double> sigma;  // polyline arc length
+  auto push = [&](const Eigen::Vector2d& p) {
+    if (!path.empty() && (p - path.back()).norm() < 1e-9) return;
+    sigma.push_back(path.empty() ? 0.0
+                                 : sigma.back() + (p - path.back()).norm());
+    path.push_back(p);
+  };
+  for (const Node& n : line) {
+    if (n.s > s_end + 1e-12) break;
+    push(n.p);
+  }
+  // The end point inside a segment (wedge stop, dock, or S itself).
+  {
+    std::size_t k = 0;
+    while (k + 1 < line.size() && line[k + 1].s <= s_end + 1e-12) ++k;
+    if (k + 1 < line.size() && line[k].s < s_end - 1e-12) {
+      const double u = (s_end - line[k].s) / (line[k + 1].s - line[k].s);
+      push(line[k].p + u * (line[k + 1].p - line[k].p));
+    }
+  }
+  if (end_type == PathEventType::kWedgeStop) push(wedge.closest.p);
+  bool docked_at_point = false;
+  if (end_type == PathEventType::kTrisectorDock) {
+    push(dock.closest.p);
+    const Eigen::Vector2d a = path.back();
+    if (in_map(dock.point) &&
+        !(obstacles.clearance(a, dock.point, o.robot_radius) <
+          o.robot_radius)) {
+      push(dock.point);
+      docked_at_point = true;
+    }
+  }
+
+  // ----- timestamps (rule 7's slow-down before a stop) -----
+  // The arc length (polyline) of the stop point, or +inf without one.
+  double sigma_stop = kInf;
+  if (end_type == PathEventType::kTrisectorDock) {
+    sigma_stop = sigma.back();
+  } else if (wedge.found) {
+    // Polyline length of the pathline up to the stop point (it may lie in
+    // the probe beyond the path).
+    double acc = 0.0;
+    for (std::size_t n = 1; n < line.size(); ++n) {
+      if (line[n].s > wedge.closest.s) {
+        acc += (wedge.closest.p - line[n - 1].p).norm();
+        break;
+      }
+      acc += (line[n].p - line[n - 1].p).norm();
+    }
+    sigma_stop = acc;
+  }
+  const double D = o.slow_down_distance, v0 = o.speed;
+  // Travel time from arc length 0 to x at the profile.
+  auto travel = [&](double x) {
+    const double zone = sigma_stop - D;  // deceleration starts here
+    if (!(D > 0.0) || x <= zone) return x / v0;
+    const double before = std::max(0.0, zone);
+    const double d0 = sigma_stop - before, d1 = std::max(0.0, sigma_stop - x);
+    return before / v0 +
+           2.0 * std::sqrt(D) / v0 * (std::sqrt(d0) - std::sqrt(d1));
+  };
+  out.poses.resize(path.size());
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    Eigen::Vector2d tangent = heading;
+    if (k + 1 < path.size())
+      tangent = path[k + 1] - path[k];
+    else if (k > 0)
+      tangent = path[k] - path[k - 1];
+    Pose2D pose{path[k].x(), path[k].y(), std::atan2(tangent.y(), tangent.x())};
+    if (path.size() == 1) pose.yaw = start.yaw;
+    out.poses[k].time = t_m + travel(sigma[k]);
+    out.poses[k].pose = Pose3D::from_2d(pose);
+  }
+  out.length = sigma.back();
+  out.duration = out.poses.back().time - out.poses.front().time;
+  for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+    const Eigen::Vector2d u = path[k] - path[k - 1], v = path[k + 1] - path[k];
+    const double turn = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+    out.max_curvature = std::max(
+        out.max_curvature, std::abs(turn) / (0.5 * (u.norm() + v.norm())));
+  }
+  out.clearance = kInf;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const Eigen::Vector2d& b = k + 1 < path.size() ? path[k + 1] : path[k];
+    out.clearance = std::min(out.clearance,
+                             obstacles.clearance(path[k], b, kClearanceReach));
+  }
+  out.clearance = std::min(out.clearance, kClearanceReach);
+
+  // ----- events in time order -----
+  const double t_end = out.poses.back().time;
+  const Eigen::Vector2d p_end = path.back();
+  std::vector<PathEvent>& ev = out.events.events;
+  for (PathEvent e : start_events) {
+    e.time = t_m;
+    ev.push_back(e);
+  }
+  if (unknown_node >= 0) {
+    const Eigen::Vector2d target = line[unknown_node].p;
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < path.size(); ++k)
+      if ((path[k] - target).norm() < (path[best] - target).norm()) best = k;
+    PathEvent e = make_event(PathEventType::kEntersUnknown, path[best], target,
+                             "the pathline reaches unknown space " +
+                                 fmt(line[unknown_node].s) + " m ahead at " +
+                                 fmt_point(target));
+    e.time = out.poses[best].time;
+    ev.push_back(e);
+  }
+  PathEvent last;
+  switch (end_type) {
+    case PathEventType::kWedgeStop:
+      last = make_event(
+          end_type, p_end, wedge.point,
+          "stopped " + fmt(wedge.distance) + " m from the wedge at " +
+              fmt_point(wedge.point) + " (frame " +
+              std::to_string(node_frame[wedge.closest.segment_end]) +
+              "): replan");
+      break;
+    case PathEventType::kTrisectorDock:
+      last = make_event(
+          end_type, p_end, dock.point,
+          std::string(docked_at_point ? "docked at" : "stopped next to") +
+              " the trisector at " + fmt_point(dock.point) + " (passed at " +
+              fmt(dock.distance) + " m, frame " +
+              std::to_string(node_frame[dock.closest.segment_end]) +
+              "): choose a branch");
+      break;
+    case PathEventType::kBlocked:
+      last = make_event(end_type, p_end, blocked_wall, blocked_detail);
+      break;
+    default:
+      last = make_event(PathEventType::kEnd, p_end, p_end,
+                        "the path covers " + std::to_string(o.sub_steps) +
+                            " sub-step(s) from frame " + std::to_string(m));
+      break;
+  }
+  last.time = t_end;
+  ev.push_back(last);
+  std::stable_sort(
+      ev.begin(), ev.end(),
+      [](const PathEvent& a, const PathEvent& b) { return a.time < b.time; });
+
+  // ----- the executed part: a pose at the end of the first sub-step -----
+  const double t_exec = t_m + sub_step;
+  out.sub_step_end = out.poses.size() - 1;
+  for (std::size_t k = 0; k + 1 < out.poses.size(); ++k) {
+    if (out.poses[k].time == t_exec) {
+      out.sub_step_end = k;
+      break;
+    }
+    if (!(out.poses[k].time < t_exec && t_exec < out.poses[k + 1].time))
+      continue;
+    // The arc length where the time profile reaches t_exec (monotone).
+    double lo = sigma[k], hi = sigma[k + 1];
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (t_m + travel(mid) < t_exec ? lo : hi) = mid;
+    }
+    const double u = (0.5 * (lo + hi) - sigma[k]) / (sigma[k + 1] - sigma[k]);
+    const Eigen::Vector2d d = path[k + 1] - path[k];
+    const Eigen::Vector2d q = path[k] + u * d;
+    StampedPose at;
+    at.time = t_exec;
+    at.pose = Pose3D::from_2d({q.x(), q.y(), std::atan2(d.y(), d.x())});
+    out.poses.insert(out.poses.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                     at);
+    out.sub_step_end = k + 1;
+    break;
+  }
+  return out;
+}
+
+AdvectedPath advect_path(const TensorField& sequence, const FloorMap& map,
+                         const Pose2D& start, const RoutePlan* route,
+                         const PathAdvectOptions& options) {
+  return PathAdvector(sequence, map, options).advect(start, route);
+}
+
+std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
+                             PathAdvectOptions options,
+                             const std::string& provenance) {
+  if (!files.events.empty() && file_extension(files.events) != ".json")
+    throw Error(files.events, "the events output must be a .json file");
+  if (!files.events.empty() && files.events == files.output)
+    throw Error(files.events, "the events and the path need two files");
+  std::vector<std::string> outputs{files.output};
+  if (!files.events.empty()) outputs.push_back(files.events);
+  for (const std::string& out : outputs) {
+    check_not_input(out, {files.input, files.map});
+    if (!files.route.empty()) check_not_input(out, {files.route});
+  }
+  if (!files.robot.empty())
+    options.robot_radius = load_robot_profile(files.robot).base_radius;
+  options.validate();
+  const TensorField seq = read_tfield(files.input);
+  const FloorMap map = read_floor_map(files.map);
+  for (const std::string& out : outputs)
+    check_not_input(out, {resolve_beside(files.map, map.meta.image)});
+  RoutePlan route;
+  if (!files.route.empty()) route = read_route_json(files.route);
+  AdvectedPath path;
+  try {
+    path = PathAdvector(seq, map, options, files.input)
+               .advect(start, files.route.empty() ? nullptr : &route);
+  } catch (const Error& e) {
+    if (e.file() == "route") throw Error(files.route, e.what());
+    throw;
+  }
+  path.events.provenance = provenance;
+
+  // Both outputs are prepared before either is committed.
+  AtomicFile tum(files.output);
+  write_tum(tum.stream(), path.poses,
+            {"provenance: " + provenance,
+             "robot base path (z = 0, yaw from the tangent) from frame " +
+                 std::to_string(path.start_frame) +
+                 " at t = " + format_double(path.start_time) + " s"});
+  std::unique_ptr<AtomicFile> events;
+  if (!files.events.empty()) {
+    events = std::make_unique<AtomicFile>(files.events);
+    write_path_events_json(events->stream(), path.events);
+  }
+  tum.commit();
+  if (events) events->commit();
+
+  nlohmann::ordered_json j;
+  j["content"] = "robot_path";
+  j["output"] = files.output;
+  j["events_output"] = files.events.empty()
+                           ? nlohmann::ordered_json(nullptr)
+                           : nlohmann::ordered_json(files.events);
+  j["start_frame"] = path.start_frame;
+  j["start_time_s"] = path.start_time;
+  j["poses"] = path.poses.size();
+  j["sub_step_end"] = path.sub_step_end;
+  j["length_m"] = path.length;
+  j["duration_s"] = path.duration;
+  j["max_curvature"] = path.max_curvature;
+  j["clearance_m"] = path.clearance;
+  j["robot_radius_m"] = options.robot_radius;
+  j["end"] = to_string(path.events.events.back().type);
+  nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+  for (const PathEvent& e : path.events.events) {
+    const char* name = to_string(e.type);
+    counts[name] = counts.contains(name) ? counts[name].get<int>() + 1 : 1;
+  }
+  j["events"] = counts;
+  return j.dump(2);
+}
+
+}  // namespace ts
