@@ -16,6 +16,7 @@ add_subdirectory(field)
 add_subdirectory(sim)
 add_subdirectory(topo)
 add_subdirectory(plan)
+add_subdirectory(camera)
 add_subdirectory(tools)
 
 if(TS_BUILD_BENCHMARKS)

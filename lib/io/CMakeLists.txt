@@ -24,3 +24,5 @@ target_sources(ts_io PRIVATE simplify_report.cpp)
 target_sources(ts_io PRIVATE route_json.cpp)
 # path-advect's events.json
 target_sources(ts_io PRIVATE path_events_json.cpp)
+# traj-opt's report (energies, selected views, limits, measured speeds)
+target_sources(ts_io PRIVATE traj_opt_report.cpp)

@@ -50,3 +50,7 @@ target_link_libraries(bench_path_advect PRIVATE ts_plan ts_field ts_sim ts_testi
                       benchmark::benchmark)
 set_target_properties(bench_path_advect PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_traj_opt traj_opt_bench.cpp)
+target_link_libraries(bench_traj_opt PRIVATE ts_camera ts_sim benchmark::benchmark)
+set_target_properties(bench_traj_opt PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)

@@ -1,0 +1,1 @@
+ts_tool(traj-opt ts_camera)
