@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,6 +14,8 @@
 #include "io/camera_intrinsics.h"
 #include "io/format_table.h"
 #include "io/octomap_io.h"
+#include "io/path_events_json.h"
+#include "io/route_json.h"
 #include "io/scene_info.h"
 #include "io/tfield.h"
 #include "io/topology_json.h"
@@ -32,6 +35,17 @@ Json head(const std::string& path, FileFormat format) {
   j["path"] = path;
   j["format"] = format_name(format);
   return j;
+}
+
+// The "format" tag of a JSON object file ("" for none, or not JSON), which
+// tells the project's .json artifacts apart.
+std::string json_format_tag(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  const Json doc = Json::parse(in, nullptr, false);
+  if (!doc.is_object() || !doc.contains("format") || !doc["format"].is_string())
+    return "";
+  return doc["format"].get<std::string>();
 }
 
 Json provenance_json(const std::string& provenance) {
@@ -317,6 +331,26 @@ std::string known_extensions() {
   return out;
 }
 
+// events.json: the number of events of each type, in time order.
+Json path_events_json(const PathEvents& events, const std::string& path) {
+  Json j = head(path, FileFormat::kJson);
+  j["content"] = "path events";
+  j["events"] = events.events.size();
+  Json by_type = Json::object();
+  for (const PathEvent& e : events.events) {
+    const char* name = to_string(e.type);
+    by_type[name] = by_type.contains(name) ? by_type[name].get<int>() + 1 : 1;
+  }
+  j["by_type"] = by_type;
+  if (!events.events.empty()) {
+    j["first_time"] = events.events.front().time;
+    j["last_time"] = events.events.back().time;
+    j["last"] = to_string(events.events.back().type);
+  }
+  j["provenance"] = provenance_json(events.provenance);
+  return j;
+}
+
 Json artifact_json(const std::string& path) {
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) throw Error(path, "no such file or folder");
@@ -337,6 +371,13 @@ Json artifact_json(const std::string& path) {
       if (is_scene_info(path)) return scene_json(read_scene_info(path), path);
       if (is_topology_json(path))  // topo.json: "format": "tensorscan-topology"
         return Json::parse(topology_info(read_topology_json(path), path));
+      {
+        const std::string tag = json_format_tag(path);
+        if (tag == kRouteFormatTag)  // route.json of route-plan
+          return Json::parse(route_summary(read_route_json(path), path));
+        if (tag == "tensorscan-path-events")  // events.json of path-advect
+          return path_events_json(read_path_events_json(path), path);
+      }
       return intrinsics_json(read_intrinsics(path), path);
     case FileFormat::kPointCloud:
       return point_cloud_json(read_point_cloud(path), path);

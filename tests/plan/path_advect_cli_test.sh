@@ -29,6 +29,8 @@ awk '!/^#/ { if (NF != 8 || $4 != 0 || ($5 != 0 && $5 != -0) || ($6 != 0 && $6 !
      END { exit (bad || n < 2) }' "$WORK/path.tum" || fail "TUM lines are not 'time x y 0 0 0 qz qw'"
 [ "$(grep -v '^#' "$WORK/path.tum" | head -1 | cut -d' ' -f1)" = "2.000000000" ] || fail "the path does not start at t_m = 2 s"
 grep -q '"format": "tensorscan-path-events"' "$WORK/ev.json" || fail "no format tag in the events"
+# info recognises events.json by its format tag and counts the events.
+"$TS_BIN/info" "$WORK/ev.json" | jq -e --argjson n "$(jq ".events | length" "$WORK/ev.json")" '.content == "path events" and .events == $n and .events > 0' >/dev/null || fail "info on events.json"
 pass "good run: $(grep -v '^#' "$WORK/path.tum" | wc -l) poses, $(grep -o '"type":"[a-z_]*"' "$WORK/ev.json" | tr '\n' ' ')"
 # Deterministic: the same bytes again.
 "$TS_BIN/$T" -q "$SEQ" --map "$MAP" --pose $POSE --events "$WORK/ev2.json" -o "$WORK/path2.tum" >/dev/null || fail "second run failed"

@@ -76,6 +76,8 @@ jq -e '.terminate == false and .trisector == 0 and .branch_edge == 0 and .target
 jq -e '(.target_cost - 201.25 | fabs) < 1e-9 and .max_remaining_gain == 0.9' "$WORK/r1.out" >/dev/null || fail "costs 1: $(cat "$WORK/r1.out")"
 jq -e '.format == "tensorscan-route" and (.branches | length) == 3 and (.tree | length) == 6 and .branches[1].in_tree == false and .branches[1].cost == null' "$WORK/r1.json" >/dev/null || fail "route.json 1"
 jq -e '.provenance | startswith("route-plan ")' "$WORK/r1.json" >/dev/null || fail "no provenance"
+# info recognises route.json by its format tag.
+"$TS_BIN/info" "$WORK/r1.json" | jq -e '.target_edge == 3 and .branch_edge == 0' >/dev/null || fail "info on route.json"
 [ "$(ls -A "$WORK" | grep -c '\.tmp\.')" = 0 ] || fail "temporary file left"
 # Same inputs, same bytes (the provenance names the output: same path).
 cp "$WORK/r1.json" "$WORK/r1.first"
