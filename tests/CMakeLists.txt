@@ -17,6 +17,8 @@ add_subdirectory(sim)
 add_subdirectory(topo)
 add_subdirectory(plan)
 add_subdirectory(camera)
+add_subdirectory(recon)
+add_subdirectory(eval)
 add_subdirectory(tools)
 
 if(TS_BUILD_BENCHMARKS)

@@ -54,3 +54,14 @@ add_executable(bench_traj_opt traj_opt_bench.cpp)
 target_link_libraries(bench_traj_opt PRIVATE ts_camera ts_sim benchmark::benchmark)
 set_target_properties(bench_traj_opt PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_tsdf_fusion tsdf_fusion_bench.cpp)
+# Open3D directly too, for the stock integration (BM_Open3DStockIntegrate).
+find_package(Open3D REQUIRED)
+target_link_libraries(bench_tsdf_fusion PRIVATE ts_recon ts_sim ts_testing
+                      Open3D::Open3D benchmark::benchmark)
+set_target_properties(bench_tsdf_fusion PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_coverage coverage_bench.cpp)
+target_link_libraries(bench_coverage PRIVATE ts_eval ts_sim benchmark::benchmark)
+set_target_properties(bench_coverage PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)

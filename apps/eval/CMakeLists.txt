@@ -1,0 +1,1 @@
+ts_tool(eval ts_eval)

@@ -1,0 +1,1 @@
+ts_tool(recon-fuse ts_recon)

@@ -1,0 +1,228 @@
+#include "eval/metrics.h"
+
+#include <octomap/OcTree.h>
+#include <sys/stat.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "eval/coverage.h"
+#include "eval/path_metrics.h"
+#include "io/mesh.h"
+#include "io/octomap_io.h"
+#include "io/scene_info.h"
+#include "io/timeline_csv.h"
+#include "io/tum_trajectory.h"
+
+namespace ts {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+bool is_dir(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0;
+}
+
+// JSON has no infinity: non-finite numbers become null.
+Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json stats_json(const DistanceStats& s) {
+  Json j;
+  j["samples"] = s.samples;
+  j["area_m2"] = number(s.area_m2);
+  j["mean_m"] = number(s.mean);
+  j["rms_m"] = number(s.rms);
+  j["median_m"] = number(s.median);
+  j["p90_m"] = number(s.p90);
+  j["max_m"] = number(s.max);
+  j["within_fraction"] = number(s.within);
+  return j;
+}
+
+// Mean and maximum of one compute-time column of the timeline.
+Json time_stats(const std::vector<TimelineRow>& rows,
+                double TimelineRow::*field) {
+  double sum = 0.0, max = 0.0;
+  for (const TimelineRow& r : rows) {
+    sum += r.*field;
+    max = std::max(max, r.*field);
+  }
+  Json j;
+  j["mean_ms"] = rows.empty() ? 0.0 : sum / rows.size();
+  j["max_ms"] = max;
+  return j;
+}
+
+}  // namespace
+
+void EvalOptions::validate() const {
+  if (scene.empty()) throw Error("--scene", "is required");
+  if (run.empty()) throw Error("--run", "is required");
+  if (output.empty()) throw Error("--output", "is required");
+  if (!std::isfinite(robot_height) || robot_height < 0.0)
+    throw Error("--robot-height", "must be >= 0 (0: the scene's)");
+  if (coverage_tolerance < 0)
+    throw Error("--coverage-tolerance", "must be >= 0 voxels");
+  if (!(resample_dt > 0.0) || !std::isfinite(resample_dt))
+    throw Error("--resample-dt", "must be > 0 s");
+  if (!(mesh.spacing > 0.0) || !std::isfinite(mesh.spacing))
+    throw Error("--sample-spacing", "must be > 0 m");
+  if (!(mesh.threshold > 0.0) || !std::isfinite(mesh.threshold))
+    throw Error("--threshold", "must be > 0 m");
+  icp_options.validate();
+}
+
+std::string evaluate_run(const EvalOptions& o) {
+  o.validate();
+  // Inputs: every file is found and parsed before anything is computed.
+  const std::string scene_json =
+      is_dir(o.scene) ? o.scene + "/scene.json" : o.scene;
+  const SceneInfo scene = read_scene_info(scene_json);
+  const std::string scene_mesh = resolve_beside(scene_json, scene.mesh_file);
+  if (!is_dir(o.run)) throw Error(o.run, "run folder not found");
+  const std::string map_path = o.run + "/map.ot";
+  const std::string mesh_path = o.run + "/mesh.ply";
+  const std::string path_path = o.run + "/path.tum";
+  const std::string camera_path = o.run + "/camera.tum";
+  const std::string timeline_path = o.run + "/timeline.csv";
+  const std::string scans_path = o.run + "/scans";
+  for (const std::string& f :
+       {map_path, mesh_path, path_path, camera_path, timeline_path})
+    if (!exists(f)) throw Error(f, "missing from the run folder");
+  check_not_input(o.output, {scene_json, scene_mesh, map_path, mesh_path,
+                             path_path, camera_path, timeline_path});
+  AtomicFile out(o.output);  // a bad output folder fails before the work
+
+  const TriangleMesh truth_mesh = read_mesh(scene_mesh);
+  const OctreeFile map = read_octree(map_path);
+  const TriangleMesh fused = read_mesh(mesh_path);
+  const std::vector<StampedPose> path = read_tum(path_path);
+  const std::vector<StampedPose> camera = read_tum(camera_path);
+  const Timeline timeline = read_timeline(timeline_path);
+  const bool with_scans = o.icp && is_dir(scans_path);
+  std::optional<ScanLog> scans;
+  if (with_scans) scans = ScanLog::open(scans_path);
+
+  // Coverage of the final map.
+  SurfaceVoxelOptions sv;
+  sv.resolution = map.tree->getResolution();
+  sv.epsilon = scene.epsilon;
+  sv.robot_height = o.robot_height > 0.0 ? o.robot_height : scene.robot_height;
+  sv.start = scene.start.position();
+  GroundTruthSurface truth;
+  try {
+    truth = ground_truth_surface(truth_mesh, sv);
+  } catch (const Error& e) {
+    throw Error(scene_json, e.what());
+  }
+  CoverageCount cov;
+  try {
+    cov = surface_coverage(*map.tree, truth, o.coverage_tolerance);
+  } catch (const Error& e) {
+    throw Error(map_path, e.what());
+  }
+
+  const PathMetrics pm = path_metrics(path, o.resample_dt, path_path);
+  // Completeness over the reference inside the ground-truth voxels.
+  const double r = truth.resolution;
+  auto in_truth = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3i v(static_cast<int>(std::floor(p.x() / r)),
+                            static_cast<int>(std::floor(p.y() / r)),
+                            static_cast<int>(std::floor(p.z() / r)));
+    return std::binary_search(
+        truth.voxels.begin(), truth.voxels.end(), v,
+        [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+          return std::lexicographical_compare(a.data(), a.data() + 3, b.data(),
+                                              b.data() + 3);
+        });
+  };
+  const MeshComparison mc = compare_meshes(truth_mesh, fused, o.mesh, in_truth);
+
+  Json j;
+  j["format"] = "tensorscan-metrics";
+  j["version"] = 1;
+  j["provenance"] = o.provenance;
+  j["scene"] = o.scene;
+  j["run"] = o.run;
+  Json& c = j["coverage"];
+  c["rate"] = cov.rate();
+  c["observed_voxels"] = cov.observed;
+  c["ground_truth_voxels"] = cov.total;
+  c["resolution_m"] = r;
+  c["band_m"] = {sv.epsilon, sv.robot_height};
+  c["tolerance_voxels"] = o.coverage_tolerance;
+  Json& p = j["path"];
+  p["poses"] = pm.poses;
+  p["travel_m"] = pm.travel_m;
+  p["scanning_time_s"] = pm.duration_s;
+  p["mean_speed_mps"] = pm.mean_speed;
+  p["mean_abs_angular_acceleration_rad_s2"] = pm.mean_abs_angular_acceleration;
+  p["resample_dt_s"] = pm.resample_dt;
+  p["angular_samples"] = pm.angular_samples;
+  Json& cam = j["camera"];
+  cam["poses"] = camera.size();
+  cam["travel_m"] = path_length_3d(camera);
+  cam["duration_s"] =
+      camera.empty() ? 0.0 : camera.back().time - camera.front().time;
+  Json& rec = j["reconstruction"];
+  rec["threshold_m"] = mc.threshold;
+  rec["sample_spacing_m"] = o.mesh.spacing;
+  rec["accuracy"] = stats_json(mc.accuracy);
+  rec["completeness"] = stats_json(mc.completeness);
+  if (with_scans) {
+    const IcpResult icp = frame_to_model_icp(*scans, fused, o.icp_options);
+    Json& i = j["icp"];
+    i["frames"] = icp.frames;
+    i["mean_rmse_m"] = icp.mean_rmse;
+    i["max_rmse_m"] = icp.max_rmse;
+    i["mean_inlier_fraction"] = icp.mean_inlier_fraction;
+    i["mean_translation_m"] = icp.mean_translation;
+    i["mean_rotation_deg"] = icp.mean_rotation_deg;
+    i["max_correspondence_m"] = o.icp_options.max_correspondence;
+    i["pixel_stride"] = o.icp_options.pixel_stride;
+  } else {
+    j["icp"] = nullptr;
+  }
+  Json& t = j["timeline"];
+  const std::vector<TimelineRow>& rows = timeline.rows;
+  t["steps"] = rows.size();
+  Json times = Json::array(), coverage = Json::array(), entropy = Json::array(),
+       degenerate = Json::array(), wedges = Json::array(),
+       trisectors = Json::array();
+  for (const TimelineRow& row : rows) {
+    times.push_back(row.time_s);
+    coverage.push_back(row.coverage);
+    entropy.push_back(row.entropy_bits);
+    degenerate.push_back(row.degenerate_points);
+    wedges.push_back(row.wedges);
+    trisectors.push_back(row.trisectors);
+  }
+  t["time_s"] = times;
+  t["coverage"] = coverage;
+  t["entropy_bits"] = entropy;
+  t["degenerate_points"] = degenerate;
+  t["wedges"] = wedges;
+  t["trisectors"] = trisectors;
+  Json& ms = t["compute"];
+  ms["field"] = time_stats(rows, &TimelineRow::field_ms);
+  ms["path"] = time_stats(rows, &TimelineRow::path_ms);
+  ms["trajectory"] = time_stats(rows, &TimelineRow::trajectory_ms);
+  ms["other"] = time_stats(rows, &TimelineRow::other_ms);
+
+  const std::string text = j.dump();
+  out.stream() << text << '\n';
+  out.commit();
+  return text;
+}
+
+}  // namespace ts

@@ -1,0 +1,161 @@
+// timeline.csv (io/timeline_csv.h): exact round trip, the written text, and
+// the reader's and writer's error paths (header, field count, numbers,
+// order, ranges); the path writer is atomic.
+
+#include "io/timeline_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "support/test_support.h"
+
+namespace ts {
+namespace {
+
+std::vector<TimelineRow> sample() {
+  std::vector<TimelineRow> rows;
+  for (int t = 0; t < 12; ++t) {
+    TimelineRow r;
+    r.step = t;
+    r.time_s = 4.0 * (t + 1);
+    r.coverage = 1.0 - 1.0 / (t + 1.3);
+    r.entropy_bits = 1e5 / (t + 1) + 0.1;
+    r.travel_m = 1.2 * t + 1.0 / 3.0;
+    r.degenerate_points = 3 + t % 4;
+    r.wedges = 1 + t % 3;
+    r.trisectors = r.degenerate_points - r.wedges;
+    r.field_ms = 812.25 + t;
+    r.path_ms = 3.0e-3 * t;
+    r.trajectory_ms = 99.0 / 7.0;
+    r.other_ms = 1e-300;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string text(const std::vector<TimelineRow>& rows,
+                 const std::string& provenance = "explore 0.1.0 seed=1") {
+  std::ostringstream out;
+  write_timeline(out, rows, provenance);
+  return out.str();
+}
+
+Timeline parse(const std::string& s) {
+  std::istringstream in(s);
+  return read_timeline(in, "timeline.csv");
+}
+
+std::string error_of(const std::string& s) {
+  try {
+    parse(s);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "timeline.csv");
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << s;
+  return "";
+}
+
+TEST(TimelineCsv, RoundTripIsExact) {
+  const std::vector<TimelineRow> rows = sample();
+  const Timeline back = parse(text(rows));
+  EXPECT_EQ(back.provenance, "explore 0.1.0 seed=1");
+  ASSERT_EQ(back.rows.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const TimelineRow &a = rows[i], &b = back.rows[i];
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(a.time_s, b.time_s);
+    EXPECT_EQ(a.coverage, b.coverage);
+    EXPECT_EQ(a.entropy_bits, b.entropy_bits);
+    EXPECT_EQ(a.travel_m, b.travel_m);
+    EXPECT_EQ(a.degenerate_points, b.degenerate_points);
+    EXPECT_EQ(a.wedges, b.wedges);
+    EXPECT_EQ(a.trisectors, b.trisectors);
+    EXPECT_EQ(a.field_ms, b.field_ms);
+    EXPECT_EQ(a.path_ms, b.path_ms);
+    EXPECT_EQ(a.trajectory_ms, b.trajectory_ms);
+    EXPECT_EQ(a.other_ms, b.other_ms);
+  }
+  // Header only is a valid, empty timeline.
+  EXPECT_TRUE(parse(text({}, "")).rows.empty());
+}
+
+TEST(TimelineCsv, WrittenText) {
+  std::vector<TimelineRow> rows(1);
+  rows[0].time_s = 4;
+  rows[0].coverage = 0.25;
+  rows[0].degenerate_points = 5;
+  rows[0].wedges = 3;
+  rows[0].trisectors = 2;
+  rows[0].field_ms = 1.5;
+  EXPECT_EQ(text(rows, "p"),
+            "# provenance: p\n"
+            "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
+            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms\n"
+            "0,4,0.25,0,0,5,3,2,1.5,0,0,0\n");
+  EXPECT_EQ(std::string(timeline_header()),
+            "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
+            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms");
+}
+
+TEST(TimelineCsv, ReaderErrors) {
+  const std::string good = text(sample());
+  const std::string header = std::string(timeline_header()) + "\n";
+  EXPECT_NE(error_of("").find("no header"), std::string::npos);
+  EXPECT_NE(
+      error_of("time,coverage\n0,1\n").find("line 1: expected the header"),
+      std::string::npos);
+  EXPECT_NE(error_of(header + "0,4,0.5\n").find("line 2: expected 12"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,x\n").find("other_ms"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(header + "1,4,0.5,1,1,1,1,0,1,1,1,1\n").find("step must be 0"),
+      std::string::npos);
+  EXPECT_NE(error_of(header + "0,4,1.5,1,1,1,1,0,1,1,1,1\n").find("coverage"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(header + "0,4,0.5,1,1,-1,1,0,1,1,1,1\n").find("degenerate"),
+      std::string::npos);
+  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,-1,1,1,1\n").find("compute"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "0,8,0.5,1,1,1,1,0,1,1,1,1\n"
+                              "1,4,0.5,1,1,1,1,0,1,1,1,1\n")
+                .find("line 3: time_s 4 is before"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "\n").find("blank line"), std::string::npos);
+  // CRLF line ends are accepted.
+  std::string crlf;
+  for (char c : good) {
+    if (c == '\n') crlf += '\r';
+    crlf += c;
+  }
+  EXPECT_EQ(parse(crlf).rows.size(), sample().size());
+}
+
+TEST(TimelineCsv, WriterChecksAndIsAtomic) {
+  std::vector<TimelineRow> rows = sample();
+  rows[3].step = 7;
+  std::ostringstream out;
+  EXPECT_THROW(write_timeline(out, rows, ""), Error);
+  rows = sample();
+  rows[2].coverage = std::nan("");
+  EXPECT_THROW(write_timeline(out, rows, ""), Error);
+
+  testing::TempDir dir;
+  const std::string path = dir.file("timeline.csv");
+  write_timeline(path, sample(), "p");
+  const std::string before = testing::read_file(path);
+  EXPECT_EQ(read_timeline(path).rows.size(), sample().size());
+  EXPECT_THROW(write_timeline(path, rows, "p"), Error);
+  EXPECT_EQ(testing::read_file(path), before);  // untouched
+  EXPECT_EQ(testing::list_dir(dir.path()),
+            std::vector<std::string>{"timeline.csv"});
+  EXPECT_THROW(read_timeline(dir.file("missing.csv")), Error);
+}
+
+}  // namespace
+}  // namespace ts
