@@ -19,6 +19,7 @@ add_subdirectory(plan)
 add_subdirectory(camera)
 add_subdirectory(recon)
 add_subdirectory(eval)
+add_subdirectory(explore)
 add_subdirectory(tools)
 
 if(TS_BUILD_BENCHMARKS)

@@ -255,14 +255,22 @@ std::vector<Eigen::Vector3f> ScanLog::load_points(std::size_t index,
       points.push_back(cloud[k]);
     return points;
   }
-  const CameraIntrinsics& cam = intrinsics();
-  const DepthImage image = read_depth_png(entry.file);
+  return depth_points(read_depth_png(entry.file), intrinsics(), stride,
+                      entry.file);
+}
+
+std::vector<Eigen::Vector3f> depth_points(const DepthImage& image,
+                                          const CameraIntrinsics& cam,
+                                          int stride,
+                                          const std::string& source) {
+  if (stride < 1) throw Error(source, "the pixel stride must be >= 1");
   if (image.width != cam.width || image.height != cam.height)
-    throw Error(entry.file, "is " + std::to_string(image.width) + "x" +
-                                std::to_string(image.height) +
-                                " pixels, the camera intrinsics say " +
-                                std::to_string(cam.width) + "x" +
-                                std::to_string(cam.height));
+    throw Error(source, "is " + std::to_string(image.width) + "x" +
+                            std::to_string(image.height) +
+                            " pixels, the camera intrinsics say " +
+                            std::to_string(cam.width) + "x" +
+                            std::to_string(cam.height));
+  std::vector<Eigen::Vector3f> points;
   points.reserve(image.raw.size() / (static_cast<std::size_t>(stride) *
                                      static_cast<std::size_t>(stride)));
   for (int v = 0; v < image.height; v += stride) {

@@ -19,6 +19,7 @@
 
 #include "core/camera.h"
 #include "core/pose.h"
+#include "io/depth_image.h"
 
 namespace ts {
 
@@ -36,6 +37,17 @@ struct ScanLogOptions {
   std::optional<CameraIntrinsics> intrinsics;  // overrides intrinsics.json
   double association_tolerance = 0.02;         // seconds
 };
+
+// The points (camera frame, metres) of a depth image taken every `stride`
+// pixels in u and v (from pixel 0, 0): invalid pixels (0) and depths below
+// cam.min_range are dropped, depths beyond max_range kept (see load_points).
+// Throws ts::Error(source, ...) when the image size differs from the
+// intrinsics or stride < 1. explore back-projects its simulated frames with
+// it, so they enter the map exactly as map-build reads them from disk.
+std::vector<Eigen::Vector3f> depth_points(const DepthImage& image,
+                                          const CameraIntrinsics& cam,
+                                          int stride,
+                                          const std::string& source);
 
 class ScanLog {
  public:

@@ -47,7 +47,7 @@ std::vector<double> spread(double lo, double hi, int n) {
 
 }  // namespace
 
-std::vector<CandidateView> candidate_views(const RobotProfile& robot,
+std::vector<GainView> candidate_views(const RobotProfile& robot,
                                            const InfoGainOptions& options) {
   options.validate();
   std::vector<double> heights, pitches;
@@ -61,7 +61,7 @@ std::vector<CandidateView> candidate_views(const RobotProfile& robot,
     heights = {robot.mount.position.z()};
     pitches = {robot.mount.pitch};
   }
-  std::vector<CandidateView> views;
+  std::vector<GainView> views;
   for (int k = 0; k < options.yaws; ++k) {
     const double yaw = 2.0 * M_PI * k / options.yaws;
     for (double h : heights)
@@ -109,11 +109,11 @@ double mean_edge_gain(const std::vector<double>& g) {
 
 namespace {
 
-std::vector<Pose3D> view_poses(const std::vector<CandidateView>& views,
+std::vector<Pose3D> view_poses(const std::vector<GainView>& views,
                                const Eigen::Vector2d& p, double floor_z) {
   std::vector<Pose3D> poses;
   poses.reserve(views.size());
-  for (const CandidateView& v : views)
+  for (const GainView& v : views)
     poses.push_back(optical_pose(
         Eigen::Vector3d(p.x(), p.y(), floor_z + v.height), v.yaw, v.pitch));
   return poses;
@@ -122,7 +122,7 @@ std::vector<Pose3D> view_poses(const std::vector<CandidateView>& views,
 }  // namespace
 
 double point_gain(const EntropyVolume& volume, const CameraIntrinsics& camera,
-                  const std::vector<CandidateView>& views,
+                  const std::vector<GainView>& views,
                   const Eigen::Vector2d& p) {
   if (views.empty()) throw Error("", "point_gain needs at least one view");
   return best_view_qualities(volume, camera,
@@ -132,7 +132,7 @@ double point_gain(const EntropyVolume& volume, const CameraIntrinsics& camera,
 
 InfoGainSummary compute_info_gain(const EntropyVolume& volume,
                                   const CameraIntrinsics& camera,
-                                  const std::vector<CandidateView>& views,
+                                  const std::vector<GainView>& views,
                                   double sample_spacing, TopologyGraph* graph) {
   if (views.empty()) throw Error("", "info gain needs at least one view");
   // Distinct sample positions (edges sharing a node share its samples).
@@ -197,7 +197,7 @@ std::string info_gain_file(const std::string& map_path,
   view.robot_height =
       options.robot_height > 0.0 ? options.robot_height : robot.height;
   const EntropyVolume volume(*map.tree, view);
-  const std::vector<CandidateView> views = candidate_views(robot, options);
+  const std::vector<GainView> views = candidate_views(robot, options);
   log_debug("entropy volume " + std::to_string(volume.size().x()) + " x " +
             std::to_string(volume.size().y()) + " x " +
             std::to_string(volume.size().z()) + " voxels; " +

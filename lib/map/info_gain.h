@@ -53,7 +53,7 @@ struct InfoGainOptions {
 // A candidate view at a floor point: the optical centre stands above the
 // point at `height` metres over the floor, looking along yaw (world) and
 // pitch (+ = down).
-struct CandidateView {
+struct GainView {
   double height = 0.0;
   double yaw = 0.0;
   double pitch = 0.0;
@@ -69,7 +69,7 @@ struct CandidateView {
 //    and likewise `pitches` pitches over [min_pitch, max_pitch]. The camera
 //    stands above the point; the arm's reach (the workspace radius) is the
 //    business of traj-opt, which places real camera poses.
-std::vector<CandidateView> candidate_views(const RobotProfile& robot,
+std::vector<GainView> candidate_views(const RobotProfile& robot,
                                            const InfoGainOptions& options);
 
 // Samples along a polyline (metres): n + 1 points evenly spaced in arc
@@ -86,7 +86,7 @@ double mean_edge_gain(const std::vector<double>& sample_gain);
 // The gain of one floor point: the best view quality over `views` with the
 // optical centre at (p, floor_z + height). `camera` needs a valid range.
 double point_gain(const EntropyVolume& volume, const CameraIntrinsics& camera,
-                  const std::vector<CandidateView>& views,
+                  const std::vector<GainView>& views,
                   const Eigen::Vector2d& p);
 
 struct InfoGainSummary {
@@ -107,7 +107,7 @@ struct InfoGainSummary {
 // for invalid spacing, no views, or an invalid camera range.
 InfoGainSummary compute_info_gain(const EntropyVolume& volume,
                                   const CameraIntrinsics& camera,
-                                  const std::vector<CandidateView>& views,
+                                  const std::vector<GainView>& views,
                                   double sample_spacing, TopologyGraph* graph);
 
 // The info-gain tool in one call: reads the OctoMap (.ot/.bt) and

@@ -111,6 +111,35 @@ Eigen::Isometry3d world_to_floor_transform(const MapBuildOptions& options) {
   return t;
 }
 
+void set_sensor_model(octomap::OcTree& tree, const OctreeParams& p) {
+  tree.setProbHit(p.prob_hit);
+  tree.setProbMiss(p.prob_miss);
+  tree.setClampingThresMin(p.clamp_min);
+  tree.setClampingThresMax(p.clamp_max);
+}
+
+double octomap_max_range(const OctreeParams& params, double camera_max_range) {
+  // OctoMap's convention: a negative maxrange means unlimited.
+  const double max_range =
+      params.max_range < 0.0 ? camera_max_range : params.max_range;
+  return max_range > 0.0 ? max_range : -1.0;
+}
+
+void insert_frame(octomap::OcTree& tree,
+                  const std::vector<Eigen::Vector3f>& points,
+                  const Eigen::Isometry3d& camera_to_floor, double max_range) {
+  octomap::Pointcloud cloud;
+  cloud.reserve(points.size());
+  for (const Eigen::Vector3f& q : points) {
+    const Eigen::Vector3d w = camera_to_floor * q.cast<double>();
+    cloud.push_back(static_cast<float>(w.x()), static_cast<float>(w.y()),
+                    static_cast<float>(w.z()));
+  }
+  const Eigen::Vector3d o = camera_to_floor.translation();
+  insert_scan(tree, cloud, octomap::point3d(o.x(), o.y(), o.z()), max_range,
+              /*lazy_eval=*/true);
+}
+
 MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
                              octomap::OcTree& tree) {
   const OctreeParams& p = options.octree;
@@ -120,16 +149,9 @@ MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
                                     " m, the options " +
                                     format_double(p.resolution) + " m");
   if (options.stride < 1) throw Error("--stride", "must be >= 1");
-  tree.setProbHit(p.prob_hit);
-  tree.setProbMiss(p.prob_miss);
-  tree.setClampingThresMin(p.clamp_min);
-  tree.setClampingThresMax(p.clamp_max);
-
-  // OctoMap's convention: a negative maxrange means unlimited.
-  double max_range = p.max_range;
-  if (max_range < 0.0)
-    max_range = log.has_intrinsics() ? log.intrinsics().max_range : 0.0;
-  const double octomap_max_range = max_range > 0.0 ? max_range : -1.0;
+  set_sensor_model(tree, p);
+  const double max_range = octomap_max_range(
+      p, log.has_intrinsics() ? log.intrinsics().max_range : 0.0);
   const Eigen::Isometry3d world_to_floor = world_to_floor_transform(options);
 
   MapBuildSummary summary;
@@ -139,7 +161,6 @@ MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
     if (e.time >= options.from && e.time < options.until) ++in_window;
   Progress progress("inserting frames", in_window);
   const auto start = std::chrono::steady_clock::now();
-  octomap::Pointcloud cloud;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const ScanEntry& e = entries[i];
     if (!(e.time >= options.from && e.time < options.until)) {
@@ -154,20 +175,10 @@ MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
     }
     const std::vector<Eigen::Vector3f> points =
         log.load_points(i, options.stride);
-    const Eigen::Isometry3d camera_to_floor =
-        world_to_floor * e.camera_to_world.isometry();
-    cloud.clear();
-    cloud.reserve(points.size());
-    for (const Eigen::Vector3f& q : points) {
-      const Eigen::Vector3d w = camera_to_floor * q.cast<double>();
-      cloud.push_back(static_cast<float>(w.x()), static_cast<float>(w.y()),
-                      static_cast<float>(w.z()));
-    }
-    const Eigen::Vector3d o = camera_to_floor.translation();
     // lazy_eval: inner nodes are updated once after the last frame (below)
     // instead of after every voxel update; the leaves are the same.
-    insert_scan(tree, cloud, octomap::point3d(o.x(), o.y(), o.z()),
-                octomap_max_range, /*lazy_eval=*/true);
+    insert_frame(tree, points, world_to_floor * e.camera_to_world.isometry(),
+                 max_range);
     ++summary.frames_used;
     summary.points_inserted += points.size();
     log_debug(e.file + ": " + std::to_string(points.size()) + " points");

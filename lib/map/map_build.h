@@ -99,6 +99,26 @@ Eigen::Matrix3d up_axis_rotation(const std::string& axis);
 // The world -> floor transform of `options` (up axis or explicit).
 Eigen::Isometry3d world_to_floor_transform(const MapBuildOptions& options);
 
+// Sets the sensor model of `params` (hit / miss probabilities, clamping) on
+// `tree`.
+void set_sensor_model(octomap::OcTree& tree, const OctreeParams& params);
+
+// The range handed to OctoMap (metres; -1 = unlimited) for `params` and a
+// camera whose max_range is `camera_max_range` (metres, 0 = none): see
+// OctreeParams::max_range.
+double octomap_max_range(const OctreeParams& params, double camera_max_range);
+
+// Inserts one frame: `points` in the camera frame (metres, e.g. from
+// ScanLog::load_points or depth_points), moved by `camera_to_floor` into
+// the tree's floor frame, cast from the camera centre with OctoMap's lazy
+// update (call tree.updateInnerOccupancy() and tree.prune() after the last
+// frame, as insert_scans does). `max_range` as octomap_max_range returns.
+// insert_scans and explore share it, so that a map explore builds frame by
+// frame equals the one map-build builds from the logged scans.
+void insert_frame(octomap::OcTree& tree,
+                  const std::vector<Eigen::Vector3f>& points,
+                  const Eigen::Isometry3d& camera_to_floor, double max_range);
+
 // Inserts every pose-carrying frame of `log` within [from, until) into
 // `tree`, in timestamp order, with the sensor model of options.octree (set
 // on `tree`; its resolution must equal options.octree.resolution), the pixel

@@ -40,6 +40,10 @@ add_executable(bench_info_gain info_gain_bench.cpp)
 target_link_libraries(bench_info_gain PRIVATE ts_map ts_sim benchmark::benchmark)
 set_target_properties(bench_info_gain PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_traj_opt traj_opt_bench.cpp)
+target_link_libraries(bench_traj_opt PRIVATE ts_camera ts_sim benchmark::benchmark)
+set_target_properties(bench_traj_opt PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)
 add_executable(bench_route_plan route_plan_bench.cpp)
 target_include_directories(bench_route_plan PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_route_plan PRIVATE ts_plan benchmark::benchmark)
@@ -49,10 +53,6 @@ add_executable(bench_path_advect path_advect_bench.cpp)
 target_link_libraries(bench_path_advect PRIVATE ts_plan ts_field ts_sim ts_testing
                       benchmark::benchmark)
 set_target_properties(bench_path_advect PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                      ${PROJECT_BINARY_DIR}/bench)
-add_executable(bench_traj_opt traj_opt_bench.cpp)
-target_link_libraries(bench_traj_opt PRIVATE ts_camera ts_sim benchmark::benchmark)
-set_target_properties(bench_traj_opt PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
 add_executable(bench_tsdf_fusion tsdf_fusion_bench.cpp)
 # Open3D directly too, for the stock integration (BM_Open3DStockIntegrate).

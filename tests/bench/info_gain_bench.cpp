@@ -156,7 +156,7 @@ void BM_InfoGainGraph(benchmark::State& state) {
   const ts::EntropyVolume volume(full ? *s.full : *s.tree, o.view);
   const ts::RobotProfile robot =
       ts::load_robot_profile(state.range(0) ? "fetch" : "turtlebot");
-  const std::vector<ts::CandidateView> views = ts::candidate_views(robot, o);
+  const std::vector<ts::GainView> views = ts::candidate_views(robot, o);
   ts::InfoGainSummary summary;
   for (auto _ : state) {
     ts::TopologyGraph g = s.graph;
@@ -243,12 +243,12 @@ void BM_Views(benchmark::State& state) {
   const Setup& s = setup();
   const ts::InfoGainOptions o = gain_options();
   const ts::EntropyVolume volume(*s.tree, o.view);
-  const std::vector<ts::CandidateView> views =
+  const std::vector<ts::GainView> views =
       ts::candidate_views(ts::load_robot_profile("fetch"), o);
   std::vector<ts::Pose3D> poses;
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d p = s.graph.edges[k].polyline.front();
-    for (const ts::CandidateView& cv : views)
+    for (const ts::GainView& cv : views)
       poses.push_back(
           ts::optical_pose({p.x(), p.y(), cv.height}, cv.yaw, cv.pitch));
   }

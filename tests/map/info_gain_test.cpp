@@ -59,7 +59,7 @@ TEST(EdgeGain, TrapezoidalMeanAndCappedCost) {
 TEST(CandidateViews, FromTheRobotProfiles) {
   InfoGainOptions o;
   const RobotProfile turtle = load_robot_profile("turtlebot");
-  const std::vector<CandidateView> t = candidate_views(turtle, o);
+  const std::vector<GainView> t = candidate_views(turtle, o);
   ASSERT_EQ(t.size(), 8u);
   for (int k = 0; k < 8; ++k) {
     EXPECT_DOUBLE_EQ(t[k].height, 0.30);
@@ -69,7 +69,7 @@ TEST(CandidateViews, FromTheRobotProfiles) {
   const RobotProfile fetch = load_robot_profile("fetch");
   EXPECT_EQ(candidate_views(fetch, o).size(), 8u * 1 * 3);  // the default
   o.heights = 2;
-  const std::vector<CandidateView> f = candidate_views(fetch, o);
+  const std::vector<GainView> f = candidate_views(fetch, o);
   ASSERT_EQ(f.size(), 8u * 2 * 3);
   // Heights 0.4 and 1.5 m; pitches -30, 15 and 60 degrees; yaw outermost.
   EXPECT_NEAR(f[0].height, 0.4, 1e-12);
@@ -81,7 +81,7 @@ TEST(CandidateViews, FromTheRobotProfiles) {
   o.heights = 1;
   o.pitches = 1;
   o.yaws = 4;
-  const std::vector<CandidateView> one = candidate_views(fetch, o);
+  const std::vector<GainView> one = candidate_views(fetch, o);
   ASSERT_EQ(one.size(), 4u);
   EXPECT_NEAR(one[0].height, 0.95, 1e-12);
   EXPECT_NEAR(one[0].pitch, M_PI / 12, 1e-12);
@@ -147,7 +147,7 @@ TEST(InfoGain, HalfKnownGraph) {
   CameraIntrinsics cam;
   cam.min_range = 0.5;
   cam.max_range = 4.0;
-  const std::vector<CandidateView> views = candidate_views(turtle, o);
+  const std::vector<GainView> views = candidate_views(turtle, o);
   TopologyGraph g = hand_graph();
   const InfoGainSummary s = compute_info_gain(volume, cam, views, 0.5, &g);
   EXPECT_EQ(s.edges, 3);
@@ -296,7 +296,7 @@ TEST(InfoGain, GeneratedSceneObservedAndNot) {
   ASSERT_GT(g.edges.size(), 20u);
   InfoGainOptions o;
   o.view.robot_height = 1.5;
-  const std::vector<CandidateView> views =
+  const std::vector<GainView> views =
       candidate_views(load_robot_profile("turtlebot"), o);
   CameraIntrinsics cam;
   cam.min_range = 0.5;

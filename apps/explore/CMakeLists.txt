@@ -1,0 +1,1 @@
+ts_tool(explore ts_explore)

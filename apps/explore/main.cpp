@@ -1,0 +1,140 @@
+// explore: the closed loop of the paper (Algorithm 1) in simulation. A robot
+// explores and reconstructs a scene it has never seen, guided by the
+// time-varying tensor field of its own partial map (lib/explore/explore.h).
+//
+//   explore [--scene SCENE_DIR|mesh [--start x,y,yaw]] [--robot fetch]
+//           [--log-steps DIR] -o RUN_DIR
+//
+// Ctrl-C finishes the current time step and writes a consistent run folder.
+
+#include <csignal>
+#include <iostream>
+
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/parse.h"
+#include "explore/explore.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_interrupt(int) { g_stop.store(true); }
+
+struct Options {
+  ts::ExploreOptions run;
+  std::string start;  // "x,y,yaw"
+  std::string interp = "spacetime";
+
+  void validate() {
+    if (!start.empty()) {
+      const std::vector<double> v =
+          ts::parse_double_list(start, "--start", "x,y,yaw", 3);
+      run.start = ts::Pose2D{v[0], v[1], v[2]};
+      run.has_start = true;
+    }
+    if (interp == "spacetime")
+      run.interp.method = ts::InterpMethod::kSpaceTime;
+    else if (interp == "linear")
+      run.interp.method = ts::InterpMethod::kLinear;
+    else
+      throw ts::Error("--interp",
+                      "must be spacetime or linear, got '" + interp + "'");
+    run.validate();
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ts::app::Tool tool(
+      "explore",
+      "Autonomous exploration and reconstruction in simulation (the paper's "
+      "Algorithm 1): after a 360-degree turn at the start, every time step "
+      "projects the OctoMap onto the floor, builds the key-frame tensor "
+      "field with topological control, interpolates the smooth sequence "
+      "T^{t-1} -> T^t, extracts its topology and gains, routes at "
+      "trisectors, advects the robot path over sub-steps m..K, optimises "
+      "the camera trajectory under it and integrates the simulated scans "
+      "into the OctoMap and the TSDF, until the termination rule fires or a "
+      "budget ends. Without --scene it explores a built-in medium scene "
+      "(fixed seed) with the fetch robot. Writes the run folder and prints "
+      "its JSON summary.");
+  Options o;
+  ts::ExploreOptions& r = o.run;
+  CLI::App& cli = tool.cli();
+  cli.option_defaults()->always_capture_default();
+  cli.add_option("-o,--output", r.output, "Run folder to write")->required();
+  cli.add_option("--scene", r.scene,
+                 "Scene folder (scene-gen, HouseExpo) or mesh file; default: "
+                 "the built-in scene");
+  cli.add_option("--preset", r.preset,
+                 "Built-in scene preset (small, medium, large, office)");
+  cli.add_option("--scene-seed", r.scene_seed, "Built-in scene seed");
+  cli.add_option("--start", o.start,
+                 "Start pose x,y,yaw (m, m, rad; floor frame); required for "
+                 "a mesh, overrides scene.json");
+  cli.add_option("--robot", r.robot,
+                 "Robot profile (fetch: eye-in-hand; turtlebot: fixed "
+                 "camera) or .json path");
+  cli.add_option("--camera", r.camera, "Camera profile (default: the robot's)");
+  cli.add_flag("--force", r.force, "Replace an existing run folder / log");
+  cli.add_option("--log-steps", r.log_steps,
+                 "Folder for every time step's stage inputs and outputs (the "
+                 "replay Makefile's input)");
+  cli.add_flag("--save-scans", r.save_scans,
+               "Write the scans (TUM RGB-D) into RUN_DIR/scans");
+  cli.add_option("--time-step", r.time_step,
+                 "Time step between key frames (s; paper: 4)");
+  cli.add_option("--sub-steps", r.sub_steps, "Sub-steps K (paper: 10)");
+  cli.add_option("--start-frame", r.start_frame,
+                 "Sub-step m the path starts at (-1: K / 2)");
+  cli.add_option("--speed", r.robot_speed, "Robot speed (m/s; paper: 0.3)");
+  cli.add_option("--turn-speed", r.turn_speed,
+                 "Angular speed of the initial 360-degree turn (deg/s)");
+  cli.add_option("--scan-rate", r.scan_rate,
+                 "Frames per second along the camera trajectory");
+  cli.add_option("--map-stride", r.map_stride,
+                 "Depth pixel stride of the OctoMap insertion (1: full "
+                 "resolution)");
+  cli.add_flag("!--no-noise", r.noise, "Exact depths (no sensor noise)");
+  cli.add_option("--seed", r.seed, "Depth noise seed");
+  cli.add_option("--max-steps", r.max_steps, "Step budget (0: none)");
+  cli.add_option("--max-time", r.max_time,
+                 "Simulated robot time budget (s; 0: none)");
+  cli.add_option("--max-wall", r.max_wall, "Wall-clock budget (s; 0: none)");
+  cli.add_option("--stuck-steps", r.stuck_steps,
+                 "Stop (\"stuck\") when the robot stayed within "
+                 "--stuck-distance of its position this many steps ago all "
+                 "that time (0: never)");
+  cli.add_option("--stuck-distance", r.stuck_distance, "See --stuck-steps (m)");
+  cli.add_option("--interp", o.interp,
+                 "Field sequence: spacetime (eq. 4-5) or linear (Fig. 14)");
+  cli.add_flag("!--no-global-routing", r.global_routing,
+               "Ignore the route plan at trisectors (Fig. 16, Table 1)");
+  cli.add_flag("!--no-topo-control", r.topo_control,
+               "Skip topological control of the key frames (Fig. 17)");
+  cli.add_flag("--fixed-camera", r.fixed_camera,
+               "Camera fixed at the robot's mount pose (Fig. 18)");
+  cli.add_flag("!--no-smoothing", r.smoothing,
+               "Camera trajectory without the speed smoothing terms "
+               "(Fig. 18)");
+  cli.add_option("--voxel", r.octree.resolution, "OctoMap voxel size (m)");
+  cli.add_option("--traj-samples", r.traj_samples,
+                 "traj-opt: path samples S per time step (paper: 10)");
+  cli.add_option("--traj-candidates", r.traj_candidates,
+                 "traj-opt: candidate views C per sample (paper: 10)");
+  cli.add_option("--fuse-every", r.fuse_every,
+                 "Fuse every n-th frame into the TSDF (mesh.ply)");
+  cli.add_option("--tsdf-voxel", r.tsdf.voxel_size, "TSDF voxel size (m)");
+  cli.add_option("--tsdf-truncation", r.tsdf.truncation,
+                 "TSDF truncation distance (m)");
+  std::signal(SIGINT, on_interrupt);
+  return tool.main(
+      argc, argv, [&] { o.validate(); },
+      [&] {
+        const ts::ExploreSummary s =
+            ts::run_explore(o.run, tool.provenance(), &g_stop);
+        std::cout << s.to_json() << '\n';
+      });
+}

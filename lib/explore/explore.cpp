@@ -1,0 +1,830 @@
+#include "explore/explore.h"
+
+#include <octomap/OcTree.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "core/parse.h"
+#include "eval/metrics.h"
+#include "explore/explore_pictures.h"
+#include "explore/explore_stages.h"
+#include "explore/run_folder.h"
+#include "explore/step_log.h"
+#include "io/camera_intrinsics.h"
+#include "io/camera_profile.h"
+#include "io/mesh.h"
+#include "io/octomap_io.h"
+#include "io/robot_profile.h"
+#include "io/scan_log.h"
+#include "io/scan_log_write.h"
+#include "io/scene_info.h"
+#include "io/tfield.h"
+#include "io/timeline_csv.h"
+#include "io/topology_json.h"
+#include "io/tum_trajectory.h"
+#include "plan/path_advect.h"
+#include "sim/depth_sim.h"
+#include "sim/scan_sim.h"
+#include "sim/scene_gen.h"
+
+namespace ts {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start)
+      .count();
+}
+
+void require(bool ok, const std::string& option, const std::string& what) {
+  if (!ok) throw Error(option, what);
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+// ---------------------------------------------------------------------------
+// The scene.
+
+struct SceneData {
+  std::string description;  // for the summary
+  std::string source;       // the file errors about the scene name
+  TriangleMesh mesh;
+  std::optional<FloorMap> ground_truth;  // floor map (scene folders)
+  std::optional<Scene> generated;        // the built-in scene, to be saved
+  bool has_folder = false;               // a scene folder with scene.json
+  Pose2D start;
+};
+
+bool is_folder(const std::string& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec);
+}
+
+SceneData load_scene(const ExploreOptions& o, double robot_height) {
+  SceneData s;
+  if (o.scene.empty()) {
+    SceneOptions so;
+    so.seed = o.scene_seed;
+    so.robot_height = robot_height;
+    Scene scene = generate_scene(parse_preset(o.preset), so);
+    s.description =
+        "built-in " + o.preset + " seed " + std::to_string(o.scene_seed);
+    s.source = "--preset";
+    s.mesh = scene.mesh;
+    s.ground_truth = scene.floor_map;
+    s.start = scene.info.start;
+    s.generated = std::move(scene);
+  } else if (!fs::exists(o.scene)) {
+    throw Error(o.scene, "no such scene folder or mesh file");
+  } else if (is_folder(o.scene)) {
+    const std::string info_path = o.scene + "/scene.json";
+    s.description = o.scene;
+    if (fs::exists(info_path)) {
+      const SceneInfo info = read_scene_info(info_path);
+      s.source = info_path;
+      s.mesh = read_mesh(o.scene + "/" + info.mesh_file);
+      s.ground_truth = read_floor_map(o.scene + "/" + info.floor_map_file);
+      s.start = info.start;
+      s.has_folder = true;
+    } else {
+      s.source = o.scene;
+      if (!o.has_start)
+        throw Error(o.scene,
+                    "holds no scene.json, so there is no start pose: give "
+                    "--start x,y,yaw");
+      s.mesh = read_mesh(scene_mesh_path(o.scene));
+    }
+  } else {
+    s.source = o.scene;
+    s.description = o.scene;
+    if (!o.has_start)
+      throw Error(o.scene,
+                  "a mesh has no start pose: give --start x,y,yaw (floor "
+                  "frame, metres and radians)");
+    s.mesh = read_mesh(o.scene);
+  }
+  if (o.has_start) {
+    s.start = o.start;
+    s.source = "--start";
+  }
+  return s;
+}
+
+// The start must be a free cell of the ground truth with the base disc
+// clear of every occupied cell centre.
+void check_start(const SceneData& s, double base_radius) {
+  if (!s.ground_truth) return;
+  const Grid2D<std::int8_t>& cells = s.ground_truth->cells;
+  const Eigen::Vector2d p = s.start.position();
+  const Eigen::Vector2i c = cells.world_to_cell(p);
+  std::ostringstream where;
+  where << "the start pose (" << format_double(s.start.x) << ", "
+        << format_double(s.start.y) << ")";
+  if (!cells.inside(c.x(), c.y()) || cells.at(c.x(), c.y()) == kCellUnknown)
+    throw Error(s.source, where.str() + " lies outside the scene's floor");
+  const int r = static_cast<int>(std::ceil(base_radius / cells.resolution()));
+  for (int j = c.y() - r; j <= c.y() + r; ++j)
+    for (int i = c.x() - r; i <= c.x() + r; ++i) {
+      if (!cells.inside(i, j) || cells.at(i, j) != kCellOccupied) continue;
+      if ((cells.cell_center(i, j) - p).norm() < base_radius)
+        throw Error(
+            s.source,
+            where.str() + " lies in an obstacle: the robot base (radius " +
+                format_double(base_radius) + " m) overlaps an occupied cell");
+    }
+}
+
+// A pose as it reads back from a TUM file (9 decimals, normalised
+// quaternion): what map-build and the other tools see of it.
+StampedPose tum_round_trip(const StampedPose& pose) {
+  std::stringstream s;
+  write_tum(s, {pose});
+  return read_tum(s, "pose").front();
+}
+Pose3D tum_round_trip(const Pose3D& pose) {
+  return tum_round_trip(StampedPose{0.0, pose}).pose;
+}
+
+// The graph as topo.json holds it (polylines and samples rounded to
+// 1e-6 m): what info-gain, route-plan and topo-simplify read of it.
+TopologyGraph json_round_trip(const TopologyGraph& graph) {
+  std::stringstream s;
+  write_topology_json(s, graph);
+  return read_topology_json(s, "topology");
+}
+
+CameraIntrinsics intrinsics_round_trip(const CameraIntrinsics& cam) {
+  std::stringstream s;
+  write_intrinsics(s, cam);
+  return read_intrinsics(s, "intrinsics");
+}
+
+double yaw_of(const Pose3D& pose) {
+  const Eigen::Vector3d x = pose.rotation * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+// path-advect's RK4 step: the largest length <= 0.05 m that divides the
+// robot's run of one sub-step, so that a pathline pose falls on every
+// sub-step's end (the robot runs whole sub-steps, Algorithm 1).
+double advect_step_length(const ExploreOptions& o) {
+  const double run = o.robot_speed * o.time_step / o.sub_steps;  // metres
+  return run / std::ceil(run / 0.05 - 1e-9);
+}
+
+// Appends the poses of `more` later than the last of `to` (a segment starts
+// where the one before ended).
+void append_after(std::vector<StampedPose>& to,
+                  const std::vector<StampedPose>& more) {
+  for (const StampedPose& p : more)
+    if (to.empty() || p.time >= to.back().time + 1e-6) to.push_back(p);
+}
+
+double path_length(const std::vector<StampedPose>& path) {
+  double l = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k)
+    l += (path[k].pose.translation - path[k - 1].pose.translation).norm();
+  return l;
+}
+
+// ---------------------------------------------------------------------------
+// The loop.
+
+class Explorer {
+ public:
+  Explorer(const ExploreOptions& o, const std::string& provenance)
+      : o_(o), provenance_(provenance) {}
+
+  ExploreSummary run(const std::atomic<bool>* stop);
+
+ private:
+  void prepare();
+  void scan_segment(const std::vector<StampedPose>& camera, double t0,
+                    double t1, std::vector<StampedPose>* frames);
+  double frame_time(std::uint64_t k) const {
+    return std::round(static_cast<double>(k) * (1e6 / o_.scan_rate)) / 1e6;
+  }
+  void initial_turn();
+  bool time_step(int t);  // false: stop (reason set)
+  void refresh_measures();
+  void write_outputs();
+
+  const ExploreOptions& o_;
+  std::string provenance_;
+  Clock::time_point wall_start_ = Clock::now();
+
+  RobotProfile robot_;
+  CameraProfile camera_;
+  CameraIntrinsics intrinsics_;  // as the scan folder's intrinsics.json
+  bool fixed_camera_ = false;
+  SceneData scene_;
+  std::unique_ptr<DepthSimulator> sim_;
+  std::unique_ptr<octomap::OcTree> tree_;
+  double max_range_ = -1.0;
+  Eigen::Isometry3d world_to_floor_ = Eigen::Isometry3d::Identity();
+
+  std::unique_ptr<RunFolder> run_;
+  std::unique_ptr<StepLog> log_;
+  std::unique_ptr<TumRgbdWriter> scans_;  // run's scans/ or the log's
+
+  // State.
+  Pose2D pose_;
+  double tau_ = 0.0;  // robot time at the start of the current step
+  std::uint64_t next_frame_ = 0;
+  std::vector<StampedPose> path_, camera_path_;
+  TensorField prev_key_;
+  bool has_prev_key_ = false;
+  TopologyGraph gains_;  // the last step's graph with gains (rule (b))
+  bool has_gains_ = false;
+  FloorMap floor_;
+  TensorField last_key_;
+  TopologyGraph last_graph_;
+  std::vector<TimelineRow> rows_;
+  std::vector<Eigen::Vector2d> step_positions_;  // at the end of every step
+  StageContext stages_;
+  // Stage options with the robot profile's height and radius.
+  ProjectionOptions projection_;
+  SimplifyOptions simplify_;
+  InterpOptions interp_;
+  PathAdvectOptions advect_;
+  double coverage_ = 0.0, entropy_ = 0.0;  // of the map as it is now
+  // How the last sub-step ended (the routing rule of time_step).
+  bool moved_ = true;
+  bool last_routed_ = false;
+  PathEventType last_end_ = PathEventType::kEnd;
+  // Wall-clock totals of the parts of "other" (logged with -v).
+  double render_ms_ = 0, insert_ms_ = 0, tsdf_ms_ = 0, write_ms_ = 0,
+         volume_ms_ = 0, coverage_ms_ = 0;
+  ExploreSummary summary_;
+};
+
+void Explorer::prepare() {
+  // Every output folder is checked (and its temporary folder made) before
+  // anything else; a later failure removes the temporary folders again.
+  if (!o_.log_steps.empty() && fs::absolute(o_.log_steps).lexically_normal() ==
+                                   fs::absolute(o_.output).lexically_normal())
+    throw Error(o_.log_steps, "--log-steps must differ from the run folder");
+  run_ = std::make_unique<RunFolder>(o_.output, o_.force, "run.json");
+  if (!o_.log_steps.empty())
+    log_ = std::make_unique<StepLog>(o_.log_steps, o_.force, provenance_);
+  robot_ = load_robot_profile(o_.robot);
+  camera_ = load_camera_profile(o_.camera.empty() ? robot_.camera : o_.camera);
+  intrinsics_ = intrinsics_round_trip(camera_.intrinsics);
+  fixed_camera_ = o_.fixed_camera || robot_.mounting == CameraMounting::kFixed;
+  scene_ = load_scene(o_, robot_.height);
+  check_start(scene_, robot_.base_radius);
+  const std::vector<std::string> comment = {"provenance: " + provenance_};
+  if (log_)
+    scans_ = std::make_unique<TumRgbdWriter>(log_->file("scans"), intrinsics_,
+                                             false, comment);
+  else if (o_.save_scans)
+    scans_ = std::make_unique<TumRgbdWriter>(run_->file("scans"), intrinsics_,
+                                             false, comment);
+  sim_ = std::make_unique<DepthSimulator>(scene_.mesh, camera_);
+  tree_ = std::make_unique<octomap::OcTree>(o_.octree.resolution);
+  set_sensor_model(*tree_, o_.octree);
+  max_range_ = octomap_max_range(o_.octree, intrinsics_.max_range);
+  world_to_floor_ = world_to_floor_transform(MapBuildOptions{});
+  pose_ = scene_.start;
+  projection_ = o_.projection;
+  projection_.robot_height = robot_.height;
+  simplify_ = o_.simplify;
+  simplify_.robot_radius = robot_.base_radius;
+  interp_ = o_.interp;
+  interp_.sub_steps = o_.sub_steps;
+  interp_.time_step = o_.time_step;
+  advect_.speed = o_.robot_speed;
+  advect_.robot_radius = robot_.base_radius;
+  advect_.step = advect_step_length(o_);
+  advect_.validate();
+  stages_.robot = robot_;
+  stages_.camera = camera_;
+  stages_.intrinsics = intrinsics_;
+  stages_.gain = make_gain_state(robot_, 0.01);
+  stages_.cam = make_camera_state(robot_, fixed_camera_, o_.smoothing,
+                                  o_.traj_samples, o_.traj_candidates);
+  stages_.measure =
+      make_measure_state(scene_.mesh, scene_.start, o_.octree.resolution,
+                         projection_.epsilon, robot_.height, o_.tsdf);
+  summary_.output = o_.output;
+  summary_.log_steps = o_.log_steps;
+  summary_.scene = scene_.description;
+  summary_.robot = robot_.name;
+}
+
+// Frames k with frame_time(k) in [t0, t1), at the camera poses of `camera`
+// (interpolated), rendered, inserted into the map and logged.
+void Explorer::scan_segment(const std::vector<StampedPose>& camera, double t0,
+                            double t1, std::vector<StampedPose>* frames) {
+  for (;; ++next_frame_) {
+    const double t = frame_time(next_frame_);
+    if (!(t < t1)) break;
+    if (t < t0) continue;
+    const Pose3D pose = tum_round_trip(interpolate_pose(camera, t));
+    FrameNoise noise;
+    noise.enabled = o_.noise;
+    noise.seed = o_.seed;
+    noise.frame = next_frame_;
+    auto c0 = Clock::now();
+    const DepthImage depth = sim_->render(pose, noise);
+    render_ms_ += ms_since(c0);
+    c0 = Clock::now();
+    insert_frame(*tree_,
+                 depth_points(depth, intrinsics_, o_.map_stride, "scan"),
+                 world_to_floor_ * pose.isometry(), max_range_);
+    insert_ms_ += ms_since(c0);
+    c0 = Clock::now();
+    if (next_frame_ % static_cast<std::uint64_t>(o_.fuse_every) == 0)
+      integrate_frame(*stages_.measure, depth, intrinsics_, pose);
+    tsdf_ms_ += ms_since(c0);
+    c0 = Clock::now();
+    if (scans_) scans_->add(t, pose, depth);
+    write_ms_ += ms_since(c0);
+    if (frames) frames->push_back({t, pose});
+    ++summary_.frames;
+  }
+  tree_->updateInnerOccupancy();
+  tree_->prune();
+}
+
+void Explorer::initial_turn() {
+  // A full turn on the spot at the camera's angular speed limit, sampled
+  // every 0.1 s for the interpolation of the frames.
+  const double omega = o_.turn_speed * kPi / 180.0;  // rad/s
+  const double duration = 2.0 * kPi / omega;
+  const int n = static_cast<int>(std::ceil(duration / 0.1));
+  std::vector<StampedPose> base, camera;
+  for (int k = 0; k <= n; ++k) {
+    const double t = duration * k / n;
+    Pose2D b = scene_.start;
+    b.yaw = scene_.start.yaw + omega * t;
+    base.push_back({t, Pose3D::from_2d(b)});
+    camera.push_back({t, camera_to_world(b, robot_.mount)});
+  }
+  std::vector<StampedPose> frames;
+  scan_segment(camera, 0.0, duration, &frames);
+  path_.insert(path_.end(), base.begin(), base.end());
+  camera_path_.insert(camera_path_.end(), camera.begin(), camera.end());
+  tau_ = duration;
+  pose_ = scene_.start;
+  refresh_measures();
+  if (log_) log_->initial_scan(base, camera, frames, duration);
+}
+
+bool Explorer::time_step(int t) {
+  const int K = o_.sub_steps, m = o_.effective_start_frame();
+  const double dt = o_.time_step / K;
+  const double tau_next = tau_ + (K - m) * dt;
+  TimelineRow row;
+  row.step = t;
+  StepFiles files;  // what the step log keeps
+  files.step = t;
+  files.tau = tau_;
+  files.tau_next = tau_next;
+  files.pose = pose_;
+  if (log_) log_->write_map(t, *tree_);
+
+  // Field: floor projection, key frame, topological control, sequence,
+  // topology (DESIGN.md §1, map-project .. topo-extract).
+  auto start = Clock::now();
+  floor_ = project_floor(*tree_, projection_);
+  KeyFrameOptions key_options = o_.key;
+  key_options.time = tau_next - m * dt;
+  files.key_time = key_options.time;
+  KeyFrame key_frame = build_key_frame(floor_, key_options, provenance_,
+                                       "the map of step " + std::to_string(t));
+  TensorField key = key_frame.field;
+  if (o_.topo_control) {
+    SimplifyResult simplified = simplify_topology(
+        key_frame.field, floor_, has_gains_ ? &gains_ : nullptr, simplify_);
+    key = std::move(simplified.field);
+    key.provenance = provenance_;
+  }
+  TensorField prev = has_prev_key_ ? prev_key_ : key;
+  if (!has_prev_key_) {
+    prev.times[0] = tau_ - m * dt;
+    files.first_prev_time = prev.times[0];
+  }
+  TensorField seq = interpolate_key_frames(prev, key, interp_);
+  seq.provenance = provenance_;
+  TopologyGraph graph = extract_topology(seq, K, &floor_, o_.topology);
+  graph.provenance = provenance_;
+  graph = json_round_trip(graph);
+  row.field_ms = ms_since(start);
+
+  // Path: gains of the graph's edges, then for every sub-step s = m..K-1
+  // the route at the robot's pose (termination rule) and the pathline from
+  // frame s, of which the robot runs the part up to frame s + 1 (Algorithm
+  // 1, lines 3-7).
+  start = Clock::now();
+  TopologyGraph graph_raw;  // before info-gain, for the step log
+  if (log_) graph_raw = graph;
+  score_graph(*stages_.gain, intrinsics_, graph);
+  graph = json_round_trip(graph);
+  PathAdvector advector(seq, floor_, advect_);
+  std::vector<StampedPose> base;  // the executed path of the step
+  PathEvents events;              // the events of the executed parts
+  bool terminate = false;
+  std::vector<SubStepFiles> subs;
+  for (int s = m; s < K; ++s) {
+    SubStepFiles sub;
+    sub.sub_step = s;
+    sub.pose = pose_;
+    sub.route = route_at(*stages_.gain, graph, floor_, pose_);
+    if (sub.route.terminate) {
+      terminate = true;
+      subs.push_back(std::move(sub));
+      break;
+    }
+    // The route steers where the robot must choose: at a trisector (§4.2)
+    // and where the last pathline ended it (a wedge stop, a dock, a block,
+    // or no motion at all); elsewhere the field alone leads, oriented by the
+    // heading. Without global routing, a robot stopped at a wedge or a
+    // block turns round and follows the field the other way.
+    // When the route itself led nowhere (the robot stood still although
+    // it was routed: the branch runs straight into a wedge stop), the next
+    // sub-step turns round without it, out of the deadlock.
+    const bool stopped = !moved_ && last_end_ != PathEventType::kEnd;
+    const bool deadlock = stopped && last_routed_;
+    const bool routed = o_.global_routing && sub.route.branch >= 0 &&
+                        !deadlock && (sub.route.trisector >= 0 || stopped);
+    if (!routed && stopped &&
+        (deadlock || last_end_ != PathEventType::kTrisectorDock)) {
+      pose_.yaw = std::remainder(pose_.yaw + kPi, 2.0 * kPi);
+      sub.pose = pose_;
+    }
+    sub.routed = routed;
+    last_routed_ = routed;
+    const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
+    sub.end_time = t_end;
+    try {
+      AdvectedPath a = advector.advect(pose_, routed ? &sub.route : nullptr, s);
+      sub.path = a.poses;
+      sub.events = a.events;
+    } catch (const Error& e) {
+      // The pose admits no pathline (too near an obstacle the newest scans
+      // revealed): the robot waits for this sub-step.
+      log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+                ": no path: " + e.message());
+      sub.path = {
+          {seq.times[static_cast<std::size_t>(s)], Pose3D::from_2d(pose_)}};
+      sub.events.events.clear();
+    }
+    // The executed part: poses up to the next frame's time, TUM-rounded.
+    for (const StampedPose& p : sub.path) {
+      if (p.time > t_end + 1e-9) break;
+      const StampedPose q = tum_round_trip(p);
+      if (!base.empty() && q.time < base.back().time + 1e-6) continue;
+      base.push_back(q);
+    }
+    // How the pathline ended (a wedge stop, a dock or a block, also
+    // beyond the part run, where it slows the robot down; else kEnd; no
+    // pathline at all counts as blocked).
+    last_end_ =
+        sub.path.size() > 1 ? PathEventType::kEnd : PathEventType::kBlocked;
+    for (const PathEvent& e : sub.events.events) {
+      if (e.time <= t_end + 1e-9) events.events.push_back(e);
+      if (e.type == PathEventType::kWedgeStop ||
+          e.type == PathEventType::kTrisectorDock ||
+          e.type == PathEventType::kBlocked)
+        last_end_ = e.type;
+    }
+    const Eigen::Vector2d before = pose_.position();
+    const Pose3D& end = base.back().pose;
+    pose_ = Pose2D{end.translation.x(), end.translation.y(), yaw_of(end)};
+    // Less than half the nominal run of a sub-step: the robot has come to
+    // (or near) a halt, where the route must steer.
+    moved_ = (pose_.position() - before).norm() > 0.5 * o_.robot_speed * dt;
+    subs.push_back(std::move(sub));
+  }
+  if (!terminate && base.back().time < tau_next - 1e-6)
+    base.push_back({tau_next, base.back().pose});  // waits to the step's end
+  row.path_ms = ms_since(start);
+
+  // Camera trajectory under the path, scans along it into the map and the
+  // TSDF.
+  std::vector<StampedPose> camera, frames;
+  if (!terminate) {
+    start = Clock::now();
+    std::string note;
+    camera =
+        camera_trajectory(*stages_.cam, robot_, camera_, base, events, &note);
+    if (!note.empty())
+      log_warning("step " + std::to_string(t) + ": camera at its ready pose (" +
+                  note + ")");
+    row.trajectory_ms = ms_since(start);
+    start = Clock::now();
+    scan_segment(camera, tau_, tau_next, &frames);
+    append_after(path_, base);
+    append_after(camera_path_, camera);
+    tau_ = tau_next;
+  } else {
+    start = Clock::now();
+  }
+  row.time_s = tau_;
+  row.travel_m = path_length(path_);
+  for (const DegeneratePoint& p : graph.points) {
+    if (p.type == DegenerateType::kWedge) ++row.wedges;
+    if (p.type == DegenerateType::kTrisector) ++row.trisectors;
+  }
+  row.degenerate_points = row.wedges + row.trisectors;
+  if (!terminate) refresh_measures();
+  row.coverage = coverage_;
+  row.entropy_bits = entropy_;
+  row.other_ms = ms_since(start);
+
+  if (log_) {
+    files.floor = &floor_;
+    files.key_raw = &key_frame.field;
+    files.key = &key;
+    files.seq = &seq;
+    files.graph_raw = &graph_raw;
+    files.graph = &graph;
+    files.subs = &subs;
+    files.path = &base;
+    files.events = &events;
+    files.camera = &camera;
+    files.frames = &frames;
+    files.terminated = terminate;
+    log_->write_step(files);
+  }
+  rows_.push_back(row);
+  prev_key_ = std::move(key);
+  has_prev_key_ = true;
+  gains_ = graph;
+  has_gains_ = graph_has_gains(graph);
+  last_key_ = prev_key_;
+  last_graph_ = std::move(graph);
+  summary_.steps = t + 1;
+  if (terminate) {
+    summary_.stop_reason = "terminated";
+    summary_.terminated = true;
+    return false;
+  }
+  // Stuck: over the last stuck_steps steps the robot stayed within
+  // stuck_distance of where it was (it may jitter on the spot).
+  step_positions_.push_back(pose_.position());
+  if (o_.stuck_steps > 0 &&
+      static_cast<int>(step_positions_.size()) > o_.stuck_steps) {
+    const Eigen::Vector2d from =
+        step_positions_[step_positions_.size() - 1 - o_.stuck_steps];
+    double farthest = 0.0;
+    for (std::size_t k = step_positions_.size() - o_.stuck_steps;
+         k < step_positions_.size(); ++k)
+      farthest = std::max(farthest, (step_positions_[k] - from).norm());
+    if (farthest < o_.stuck_distance) {
+      summary_.stop_reason = "stuck";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The entropy volumes of the next step's planning and the measures of the
+// map as it is now.
+void Explorer::refresh_measures() {
+  auto c0 = Clock::now();
+  entropy_ = refresh_gain_volume(*stages_.gain, *tree_);
+  refresh_camera_volume(*stages_.cam, *tree_);
+  volume_ms_ += ms_since(c0);
+  c0 = Clock::now();
+  coverage_ = coverage(*stages_.measure, *tree_);
+  coverage_ms_ += ms_since(c0);
+  log_debug("totals: render " + format_double(std::round(render_ms_)) +
+            " ms, octomap " + format_double(std::round(insert_ms_)) +
+            " ms, tsdf " + format_double(std::round(tsdf_ms_)) +
+            " ms, scan files " + format_double(std::round(write_ms_)) +
+            " ms, volumes " + format_double(std::round(volume_ms_)) +
+            " ms, coverage " + format_double(std::round(coverage_ms_)) + " ms");
+}
+
+void Explorer::write_outputs() {
+  const std::string comment = "provenance: " + provenance_;
+  write_octree(run_->file("map.ot"), *tree_, provenance_);
+  write_tum(run_->file("path.tum"), path_, {comment});
+  write_tum(run_->file("camera.tum"), camera_path_, {comment});
+  write_timeline(run_->file("timeline.csv"), rows_, provenance_);
+  write_fused_mesh(*stages_.measure, run_->file("mesh.ply"), provenance_);
+  if (!last_key_.frames.empty()) {
+    const std::vector<std::uint8_t> png =
+        summary_picture(floor_, last_key_, last_graph_, path_);
+    write_atomic(run_->file("summary.png"), [&](std::ostream& out) {
+      out.write(reinterpret_cast<const char*>(png.data()),
+                static_cast<std::streamsize>(png.size()));
+    });
+  }
+  const std::vector<std::uint8_t> png = coverage_picture(rows_);
+  write_atomic(run_->file("coverage.png"), [&](std::ostream& out) {
+    out.write(reinterpret_cast<const char*>(png.data()),
+              static_cast<std::streamsize>(png.size()));
+  });
+  if (scene_.generated)
+    write_scene_folder(*scene_.generated, run_->file("scene"), false, "obj",
+                       provenance_, {});
+  if (scans_) scans_->commit();
+  // metrics.json: eval's metrics of the run folder as it stands (needs a
+  // scene folder for the ground truth: none for a bare mesh).
+  const std::string scene_dir =
+      scene_.generated ? run_->file("scene")
+                       : (scene_.has_folder ? o_.scene : std::string());
+  if (!scene_dir.empty()) {
+    EvalOptions e;
+    e.scene = scene_dir;
+    e.run = run_->temp();
+    e.output = run_->file("metrics.json");
+    e.provenance = provenance_;
+    // The metrics name the folders as they will be, not the temporary ones.
+    nlohmann::json metrics = nlohmann::json::parse(evaluate_run(e));
+    metrics["run"] = o_.output;
+    metrics["scene"] = scene_.generated ? o_.output + "/scene" : o_.scene;
+    write_atomic(e.output,
+                 [&](std::ostream& out) { out << metrics.dump() << '\n'; });
+  }
+  summary_.wall_time_s = ms_since(wall_start_) / 1000.0;
+  nlohmann::json run = nlohmann::json::parse(summary_.to_json());
+  run["provenance"] = provenance_;
+  run["wall_time_s"] = summary_.wall_time_s;
+  run["mean_step_ms"] = {{"field", summary_.field_ms},
+                         {"path", summary_.path_ms},
+                         {"trajectory", summary_.trajectory_ms},
+                         {"other", summary_.other_ms}};
+  run["realtime_factor"] = summary_.wall_time_s > 0
+                               ? summary_.robot_time_s / summary_.wall_time_s
+                               : 0.0;
+  write_atomic(run_->file("run.json"),
+               [&](std::ostream& out) { out << run.dump(2) << '\n'; });
+  if (log_) {
+    StepLogParams p;
+    p.sub_steps = o_.sub_steps;
+    p.start_frame = o_.effective_start_frame();
+    p.time_step = o_.time_step;
+    p.map_stride = o_.map_stride;
+    p.advect_step = advect_.step;
+    p.robot = o_.robot;
+    p.robot_height = robot_.height;
+    p.robot_speed = o_.robot_speed;
+    p.interp =
+        o_.interp.method == InterpMethod::kLinear ? "linear" : "spacetime";
+    p.topo_control = o_.topo_control;
+    p.global_routing = o_.global_routing;
+    p.fixed_camera = fixed_camera_;
+    p.smoothing = o_.smoothing;
+    p.traj_samples = o_.traj_samples;
+    p.traj_candidates = o_.traj_candidates;
+    log_->commit(p);
+  }
+  run_->commit();
+}
+
+ExploreSummary Explorer::run(const std::atomic<bool>* stop) {
+  prepare();
+  log_info("exploring " + scene_.description + " with " + robot_.name +
+           (fixed_camera_ ? " (fixed camera)" : "") + " from (" +
+           format_double(pose_.x) + ", " + format_double(pose_.y) + ")");
+  initial_turn();
+  Progress progress("time step", static_cast<std::size_t>(o_.max_steps), 1);
+  for (int t = 0;; ++t) {
+    if (o_.max_steps > 0 && t >= o_.max_steps) {
+      summary_.stop_reason = "step budget";
+      break;
+    }
+    if (o_.max_time > 0 && tau_ >= o_.max_time) {
+      summary_.stop_reason = "time budget";
+      break;
+    }
+    if (o_.max_wall > 0 && ms_since(wall_start_) / 1000.0 >= o_.max_wall) {
+      summary_.stop_reason = "wall-clock budget";
+      break;
+    }
+    const bool go_on = time_step(t);
+    const TimelineRow& r = rows_.back();
+    log_debug("step " + std::to_string(t) + ": field " +
+              format_double(std::round(r.field_ms)) + " ms, path " +
+              format_double(std::round(r.path_ms)) + " ms, trajectory " +
+              format_double(std::round(r.trajectory_ms)) + " ms, other " +
+              format_double(std::round(r.other_ms)) + " ms");
+    std::ostringstream detail;
+    detail.precision(3);
+    detail << "t=" << r.time_s
+           << "s coverage=" << (r.coverage >= 0 ? r.coverage * 100.0 : -1.0)
+           << "% entropy=" << r.entropy_bits << " travel=" << r.travel_m
+           << "m points=" << r.degenerate_points;
+    progress.step(detail.str());
+    if (!go_on) break;
+    if (stop && stop->load()) {
+      summary_.stop_reason = "interrupted";
+      break;
+    }
+  }
+  progress.finish();
+  summary_.robot_time_s = tau_;
+  summary_.travel_m = path_length(path_);
+  if (!rows_.empty()) {
+    summary_.coverage = rows_.back().coverage;
+    summary_.entropy_bits = rows_.back().entropy_bits;
+    for (const TimelineRow& r : rows_) {
+      summary_.field_ms += r.field_ms / rows_.size();
+      summary_.path_ms += r.path_ms / rows_.size();
+      summary_.trajectory_ms += r.trajectory_ms / rows_.size();
+      summary_.other_ms += r.other_ms / rows_.size();
+    }
+  }
+  write_outputs();
+  log_info("stopped (" + summary_.stop_reason + ") after " +
+           std::to_string(summary_.steps) + " time steps: coverage " +
+           format_double(std::round(summary_.coverage * 1000) / 10) +
+           "%, travel " +
+           format_double(std::round(summary_.travel_m * 100) / 100) +
+           " m, robot time " + format_double(summary_.robot_time_s) +
+           " s, wall clock " +
+           format_double(std::round(summary_.wall_time_s * 10) / 10) +
+           " s; outputs in " + summary_.output);
+  return summary_;
+}
+
+}  // namespace
+
+void ExploreOptions::validate() const {
+  require(!output.empty(), "-o", "no run folder given (-o RUN_DIR)");
+  require(std::isfinite(time_step) && time_step > 0, "--time-step",
+          "must be > 0 seconds");
+  require(sub_steps >= 2 && sub_steps <= 1000, "--sub-steps",
+          "K must lie in [2, 1000]");
+  require(start_frame >= -1 && start_frame < sub_steps, "--start-frame",
+          "m must lie in [0, K - 1] (or -1: K / 2)");
+  require(std::isfinite(robot_speed) && robot_speed > 0, "--speed",
+          "must be > 0 m/s");
+  require(std::isfinite(scan_rate) && scan_rate > 0 && scan_rate <= 100,
+          "--scan-rate", "must lie in (0, 100] Hz");
+  require(map_stride >= 1 && map_stride <= 64, "--map-stride",
+          "must lie in [1, 64]");
+  require(max_steps >= 0, "--max-steps", "must be >= 0 (0: no limit)");
+  require(std::isfinite(max_time) && max_time >= 0, "--max-time",
+          "must be >= 0 seconds (0: no limit)");
+  require(std::isfinite(max_wall) && max_wall >= 0, "--max-wall",
+          "must be >= 0 seconds (0: no limit)");
+  require(fuse_every >= 1, "--fuse-every", "must be >= 1");
+  require(traj_samples >= 2 && traj_samples <= 1000, "--traj-samples",
+          "must lie in [2, 1000]");
+  require(traj_candidates >= 1 && traj_candidates <= 1000, "--traj-candidates",
+          "must lie in [1, 1000]");
+  tsdf.validate();
+  require(stuck_steps >= 0, "--stuck-steps", "must be >= 0 (0: never)");
+  require(std::isfinite(stuck_distance) && stuck_distance >= 0,
+          "--stuck-distance", "must be >= 0 metres");
+  require(std::isfinite(turn_speed) && turn_speed > 0 && turn_speed <= 360,
+          "--turn-speed", "must lie in (0, 360] degrees per second");
+  require(!(has_start && (!std::isfinite(start.x) || !std::isfinite(start.y) ||
+                          !std::isfinite(start.yaw))),
+          "--start", "must be three finite numbers x,y,yaw");
+  if (scene.empty()) parse_preset(preset);
+  projection.validate();
+  key.validate();
+  simplify.validate();
+  topology.validate();
+  InterpOptions i = interp;
+  i.sub_steps = sub_steps;
+  i.time_step = time_step;
+  i.validate();
+}
+
+std::string ExploreSummary::to_json() const {
+  nlohmann::json j;
+  j["output"] = output;
+  j["log_steps"] =
+      log_steps.empty() ? nlohmann::json() : nlohmann::json(log_steps);
+  j["scene"] = scene;
+  j["robot"] = robot;
+  j["stop_reason"] = stop_reason;
+  j["terminated"] = terminated;
+  j["steps"] = steps;
+  j["frames"] = frames;
+  j["coverage"] = coverage;
+  j["entropy_bits"] = entropy_bits;
+  j["travel_m"] = travel_m;
+  j["robot_time_s"] = robot_time_s;
+  return j.dump(2);
+}
+
+ExploreSummary run_explore(const ExploreOptions& options,
+                           const std::string& provenance,
+                           const std::atomic<bool>* stop) {
+  options.validate();
+  Explorer explorer(options, provenance);
+  return explorer.run(stop);
+}
+
+}  // namespace ts

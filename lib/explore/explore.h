@@ -1,0 +1,164 @@
+#pragma once
+// The closed loop (Algorithm 1 of the paper; the explore tool): a simulated
+// robot explores and reconstructs a scene it has never seen, guided by the
+// time-varying tensor field of its own partial map.
+//
+// One run, in simulated robot time (seconds; the clock of the fields):
+//  0. The scene: a generated one (preset + seed), a scene folder (scene.json
+//     names the mesh, the ground-truth floor map and the start pose) or a
+//     bare mesh (then the start pose must be given).
+//  1. The initial scan: the base turns 360 degrees on the spot at the start
+//     pose, at the camera's angular speed limit, scanning with the camera
+//     at its mount (ready) pose. It ends at time tau_0.
+//  2. Time step t (from tau_t): project the OctoMap onto the floor, build
+//     the key frame T^t (field-build) and apply topological control
+//     (topo-simplify, rule (b) with the previous step's gains), interpolate
+//     the sequence T^{t-1} -> T^t of K + 1 frames (field-interp), extract
+//     the topology of frame K (topo-extract), score its edges (info-gain),
+//     route at the nearest trisector and test the termination rule
+//     (route-plan), advect the robot path from sub-step m to K (path-
+//     advect), optimise the camera trajectory under it (traj-opt), then
+//     take the scans along it at the scan rate and integrate them into the
+//     OctoMap (and the TSDF). tau_{t+1} = tau_t + (K - m) time_step / K.
+//  3. Repeat until the termination rule fires, the robot is stuck, a step
+//     or time budget ends, or the stop flag is raised (Ctrl-C).
+//
+// Clock of the fields. Key frame T^t is stamped with tau_{t+1} - m dt (dt =
+// time_step / K), so that in the next step's sequence (frame k at
+// stamp(T^t) + k dt) frame m falls on tau_{t+1}, the robot's time. The
+// first step has no T^{t-1}: its sequence runs from T^0 stamped tau_0 - m dt
+// to T^0 (a constant field).
+//
+// Outputs (the run folder, written into a temporary folder beside it and
+// renamed into place at the end, so a failed run leaves nothing): map.ot,
+// mesh.ply (when TSDF fusion is available), path.tum, camera.tum, scans/
+// (optional), metrics.json, timeline.csv, summary.png, coverage.png,
+// run.json (this summary), scene/ (the built-in scene, so that eval can
+// read it). See docs/formats.md "explore run folders".
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/pose.h"
+#include "field/key_frame.h"
+#include "field/space_time.h"
+#include "map/floor_projection.h"
+#include "map/map_build.h"
+#include "recon/tsdf_fusion.h"
+#include "topo/topo_graph.h"
+#include "topo/topo_simplify.h"
+
+namespace ts {
+
+struct ExploreOptions {
+  // The scene: a scene folder or a mesh file; empty: the built-in scene
+  // (generated from `preset` and `scene_seed`).
+  std::string scene;
+  std::string preset = "medium";
+  std::uint64_t scene_seed = 7;
+  bool has_start = false;  // --start given (required for a bare mesh)
+  Pose2D start;            // floor frame, metres / radians
+
+  std::string robot = "fetch";  // robot profile name or path
+  std::string camera;           // camera profile; empty: the robot's
+
+  std::string output;       // the run folder
+  bool force = false;       // replace an existing run folder
+  std::string log_steps;    // per-step log folder; empty: none
+  bool save_scans = false;  // write scans/ into the run folder
+
+  // The planning clock (§3, §6).
+  double time_step = 4.0;    // seconds between key frames
+  int sub_steps = 10;        // K
+  int start_frame = -1;      // m; -1: K / 2
+  double robot_speed = 0.3;  // m/s along the advected path (§6)
+  double turn_speed = 40.0;  // degrees/s of the initial turn (a_m, §6)
+  // Scanning.
+  double scan_rate = 5.0;  // frames per second along the camera trajectory
+  int map_stride = 4;      // depth pixel stride of the OctoMap insertion
+  bool noise = true;       // the camera profile's depth noise
+  // TSDF fusion (mesh.ply): every fuse_every-th frame (frame numbers
+  // counted from 0) into a volume of tsdf.voxel_size. explore's default
+  // is coarser than recon-fuse's 1 cm: fusing every frame at 1 cm costs
+  // more than everything else together on a CPU; recon-fuse on the saved
+  // scans (--save-scans) gives the fine mesh afterwards.
+  int fuse_every = 5;
+  TsdfOptions tsdf;
+  // traj-opt: path samples S and candidate views C per sample (§6: 10 and
+  // 10); fewer make the camera stage cheaper (tests).
+  int traj_samples = 10;
+  int traj_candidates = 10;
+  std::uint64_t seed = 0;  // noise seed
+  // Budgets: the run stops (and says so) when one is used up; 0: none.
+  int max_steps = 400;
+  double max_time = 1800.0;  // simulated robot seconds
+  double max_wall = 0.0;     // wall-clock seconds
+  // Stuck: stop when the robot stayed within stuck_distance metres of its
+  // position stuck_steps time steps ago all that time.
+  int stuck_steps = 10;
+  double stuck_distance = 0.3;
+
+  // Ablation switches (§7).
+  bool global_routing = true;  // --no-global-routing (Fig. 16, Table 1)
+  bool topo_control = true;    // --no-topo-control (Fig. 17)
+  bool fixed_camera = false;   // --fixed-camera (Fig. 18); turtlebot: always
+  bool smoothing = true;       // --no-smoothing (Fig. 18)
+
+  // Stage options (the individual tools' defaults; robot height and radius
+  // are taken from the robot profile).
+  OctreeParams octree;
+  ProjectionOptions projection;
+  KeyFrameOptions key;
+  SimplifyOptions simplify;
+  InterpOptions interp;  // sub_steps and time_step are set from above
+  TopologyOptions topology;
+
+  ExploreOptions() {
+    tsdf.voxel_size = 0.02;
+    tsdf.truncation = 0.08;
+  }
+  int effective_start_frame() const {
+    return start_frame < 0 ? sub_steps / 2 : start_frame;
+  }
+  // Throws ts::Error("--<option>", ...) for an invalid value.
+  void validate() const;
+};
+
+struct ExploreSummary {
+  std::string output;     // the run folder
+  std::string log_steps;  // the step log folder, or ""
+  std::string scene;      // what was explored ("built-in medium seed 7")
+  std::string robot;
+  std::string stop_reason;  // "terminated", "step budget", "time budget",
+                            // "wall-clock budget", "stuck", "interrupted"
+  bool terminated = false;  // the §4.2 stop rule fired
+  int steps = 0;            // planning time steps done
+  std::size_t frames = 0;   // scans taken
+  // Final coverage, [0, 1], of the ground-truth surface voxels of the
+  // scene mesh (lib/eval/coverage.h; also for a bare mesh).
+  double coverage = 0.0;
+  double entropy_bits = 0.0;
+  double travel_m = 0.0;
+  double robot_time_s = 0.0;  // simulated
+  double wall_time_s = 0.0;   // measured (not in the JSON: re-runs equal)
+  // Mean per-step compute times, milliseconds.
+  double field_ms = 0.0, path_ms = 0.0, trajectory_ms = 0.0, other_ms = 0.0;
+
+  // One JSON object (without wall-clock figures, so that re-runs print the
+  // same text; they are in run.json and on stderr).
+  std::string to_json() const;
+};
+
+// Runs the loop. `stop` (may be null) is polled after every time step:
+// when it becomes true the step is finished and the outputs are written as
+// for any other stop. `provenance` goes into every output. Throws
+// ts::Error on bad input (unreadable scene, a scene without a start pose,
+// a start in an obstacle, an existing output folder without force, a
+// folder that cannot be written) before any work is done.
+ExploreSummary run_explore(const ExploreOptions& options,
+                           const std::string& provenance,
+                           const std::atomic<bool>* stop = nullptr);
+
+}  // namespace ts

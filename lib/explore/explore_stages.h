@@ -1,0 +1,98 @@
+#pragma once
+// The state the explore loop keeps for the planning, camera,
+// reconstruction and evaluation modules between time steps (entropy
+// volumes, candidate views, the TSDF volume, the ground-truth surface), and
+// the calls into them. Internal to lib/explore. Split over three files by
+// module: explore_gain.cpp (info gain, routing), explore_camera.cpp
+// (traj-opt) and explore_stages.cpp (TSDF, coverage, outputs). Frames: floor frame (+z up, floor z = 0), metres, radians, seconds
+// of simulated robot time.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/mesh.h"
+#include "core/plan_types.h"
+#include "core/pose.h"
+#include "core/topology.h"
+#include "explore/explore.h"
+#include "io/camera_profile.h"
+#include "io/depth_image.h"
+#include "io/floor_map.h"
+#include "io/robot_profile.h"
+#include "io/timeline_csv.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace ts {
+
+struct GainState;     // explore_gain.cpp
+struct CameraState;   // explore_camera.cpp
+struct MeasureState;  // explore_stages.cpp
+
+struct StageContext {
+  RobotProfile robot;
+  CameraProfile camera;
+  CameraIntrinsics intrinsics;  // with the range (view quality, TSDF)
+  double stop_gain = 0.01;
+  bool fixed_camera = false;
+  bool smoothing = true;
+  std::shared_ptr<GainState> gain;
+  std::shared_ptr<CameraState> cam;
+  std::shared_ptr<MeasureState> measure;
+};
+
+// --- explore_gain.cpp ------------------------------------------------------
+std::shared_ptr<GainState> make_gain_state(const RobotProfile& robot,
+                                           double stop_gain);
+// Rebuilds the entropy volume of info-gain from `tree`; returns its total
+// entropy (bits below the robot height).
+double refresh_gain_volume(GainState& state, const octomap::OcTree& tree);
+// info-gain on every edge of `graph` (in place).
+void score_graph(GainState& state, const CameraIntrinsics& camera,
+                 TopologyGraph& graph);
+// route-plan at `pose` (the termination rule included). A graph without
+// edges gives an empty plan (no branch, no termination).
+RoutePlan route_at(GainState& state, const TopologyGraph& graph,
+                   const FloorMap& floor, const Pose2D& pose);
+bool graph_has_gains(const TopologyGraph& graph);
+
+// --- explore_camera.cpp ----------------------------------------------------
+std::shared_ptr<CameraState> make_camera_state(const RobotProfile& robot,
+                                               bool fixed_camera,
+                                               bool smoothing, int samples,
+                                               int candidates);
+// Rebuilds traj-opt's entropy volume (not needed with a fixed camera).
+void refresh_camera_volume(CameraState& state, const octomap::OcTree& tree);
+// The camera-to-world trajectory under `base` (>= 2 poses): traj-opt, or
+// the base composed with the mount (fixed camera). When the optimisation
+// finds no feasible view, falls back to the fixed camera and says so in
+// `note`.
+std::vector<StampedPose> camera_trajectory(CameraState& state,
+                                           const RobotProfile& robot,
+                                           const CameraProfile& camera,
+                                           const std::vector<StampedPose>& base,
+                                           const PathEvents& events,
+                                           std::string* note);
+// Output rate of the camera trajectory (Hz).
+double camera_rate(const CameraState& state);
+
+// --- explore_stages.cpp ----------------------------------------------------
+// The TSDF volume and the ground-truth surface voxels of `mesh` seen from
+// `start` (coverage, lib/eval/coverage.h); band (epsilon, robot height].
+std::shared_ptr<MeasureState> make_measure_state(
+    const TriangleMesh& mesh, const Pose2D& start, double resolution,
+    double epsilon, double robot_height, const TsdfOptions& tsdf);
+void integrate_frame(MeasureState& state, const DepthImage& depth,
+                     const CameraIntrinsics& intrinsics,
+                     const Pose3D& camera_to_world);
+// Coverage of the ground-truth surface by `tree`, [0, 1].
+double coverage(const MeasureState& state, const octomap::OcTree& tree);
+// mesh.ply (marching cubes of the TSDF) into `path`.
+void write_fused_mesh(const MeasureState& state, const std::string& path,
+                      const std::string& provenance);
+
+}  // namespace ts

@@ -1,0 +1,171 @@
+// explore end to end with the real binary on a built-in small scene
+// (scene-gen's small preset, seed 5, with its ground truth written into the
+// run folder): the run ends by the termination rule of §4.2 with high
+// coverage, the robot never enters an occupied ground-truth cell, the run
+// folder holds every output, and the run is deterministic (a shorter run
+// with the same options reproduces the first steps exactly).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/floor_map.h"
+#include "io/timeline_csv.h"
+#include "io/tum_trajectory.h"
+#include "support/test_support.h"
+
+namespace ts {
+namespace {
+
+using testing::file_exists;
+using testing::quote;
+using testing::read_file;
+using testing::run_tool;
+using testing::TempDir;
+
+// The test's budget: a lighter scan and camera load than the defaults (2
+// frames per second, every 8th depth pixel into the OctoMap, every 4th frame
+// into the TSDF, traj-opt with 5 samples x 5 candidates) keeps the run
+// short; field, topology, gains, routing and advection are the defaults.
+const std::string kOptions =
+    "--preset small --scene-seed 5 --scan-rate 2 --map-stride 8 "
+    "--fuse-every 4 --traj-samples 5 --traj-candidates 5";
+
+// Measured with kOptions (explore 0.1.0): terminated after 70 time steps
+// with coverage 1.0 (every ground-truth surface voxel observed), 39.5 m of
+// travel in 147 s of robot time. The issue asks for >= 0.9; the assert
+// keeps a margin below the measured value.
+constexpr double kMinCoverage = 0.95;
+
+class ExploreSmall : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    result_ = new testing::CommandResult(
+        run_tool("explore",
+                 kOptions + " --max-steps 150 -o " + quote(dir_->file("run"))));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete dir_;
+  }
+  static std::string run(const std::string& name) {
+    return dir_->file("run/" + name);
+  }
+  static TempDir* dir_;
+  static testing::CommandResult* result_;
+};
+
+TempDir* ExploreSmall::dir_ = nullptr;
+testing::CommandResult* ExploreSmall::result_ = nullptr;
+
+TEST_F(ExploreSmall, TerminatesByTheStopRuleWithHighCoverage) {
+  ASSERT_EQ(result_->status, 0) << result_->err;
+  const nlohmann::json summary = nlohmann::json::parse(result_->out);
+  EXPECT_EQ(summary["stop_reason"], "terminated") << result_->out;
+  EXPECT_TRUE(summary["terminated"].get<bool>());
+  const nlohmann::json metrics =
+      nlohmann::json::parse(read_file(run("metrics.json")));
+  const double coverage = metrics["coverage"]["rate"].get<double>();
+  EXPECT_GE(coverage, kMinCoverage) << metrics.dump();
+  // The summary, the timeline and eval's metrics agree on the final state.
+  EXPECT_DOUBLE_EQ(summary["coverage"].get<double>(), coverage);
+  const Timeline timeline = read_timeline(run("timeline.csv"));
+  ASSERT_EQ(static_cast<int>(timeline.rows.size()),
+            summary["steps"].get<int>());
+  EXPECT_DOUBLE_EQ(timeline.rows.back().coverage, coverage);
+  EXPECT_NEAR(timeline.rows.back().travel_m,
+              metrics["path"]["travel_m"].get<double>(), 1e-6);
+  // The initial turn alone does not see everything: exploring adds to it.
+  EXPECT_GT(coverage, timeline.rows.front().coverage + 0.05);
+  // Simulated time runs at (K - m) sub-steps of 0.4 s per time step after
+  // the 9 s turn (the last, terminating step does not move).
+  EXPECT_NEAR(summary["robot_time_s"].get<double>(),
+              9.0 + 2.0 * (timeline.rows.size() - 1), 1e-9);
+}
+
+TEST_F(ExploreSmall, NeverEntersAnOccupiedGroundTruthCell) {
+  ASSERT_EQ(result_->status, 0) << result_->err;
+  const FloorMap truth = read_floor_map(run("scene/floor.yaml"));
+  const std::vector<StampedPose> path = read_tum(run("path.tum"));
+  ASSERT_GT(path.size(), 10u);
+  // Every pose and every point between poses (1 cm apart) lies in a free
+  // cell of the ground truth.
+  std::size_t checked = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const Eigen::Vector2d a = path[k].pose.translation.head<2>();
+    const Eigen::Vector2d b =
+        path[k + 1 < path.size() ? k + 1 : k].pose.translation.head<2>();
+    const int n =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * (double(i) / n);
+      const Eigen::Vector2i c = truth.cells.world_to_cell(p);
+      ASSERT_TRUE(truth.cells.inside(c.x(), c.y())) << p.transpose();
+      ASSERT_NE(truth.cells.at(c.x(), c.y()), kCellOccupied)
+          << "pose " << k << " at " << p.transpose();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, path.size());
+}
+
+TEST_F(ExploreSmall, WritesTheWholeRunFolder) {
+  ASSERT_EQ(result_->status, 0) << result_->err;
+  for (const char* f : {"map.ot", "mesh.ply", "path.tum", "camera.tum",
+                        "metrics.json", "timeline.csv", "summary.png",
+                        "coverage.png", "run.json", "scene/scene.json"})
+    EXPECT_TRUE(file_exists(run(f))) << f;
+  for (const char* png : {"summary.png", "coverage.png"})
+    EXPECT_EQ(read_file(run(png)).substr(1, 3), "PNG") << png;
+  const nlohmann::json metrics =
+      nlohmann::json::parse(read_file(run("metrics.json")));
+  // The fused mesh lies on the scene: most of it within 5 cm.
+  EXPECT_GT(
+      metrics["reconstruction"]["accuracy"]["within_fraction"].get<double>(),
+      0.9);
+  EXPECT_EQ(metrics["run"], dir_->file("run"));
+  // No temporary folder is left beside the run folder.
+  for (const std::string& name : testing::list_dir(dir_->path()))
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+}
+
+TEST_F(ExploreSmall, IsDeterministic) {
+  ASSERT_EQ(result_->status, 0) << result_->err;
+  // The same options with a budget of 4 steps: the same first steps, pose
+  // for pose (TUM text, 9 decimals).
+  const testing::CommandResult short_run = run_tool(
+      "explore", kOptions + " --max-steps 4 -o " + quote(dir_->file("short")));
+  ASSERT_EQ(short_run.status, 0) << short_run.err;
+  EXPECT_NE(short_run.out.find("\"stop_reason\": \"step budget\""),
+            std::string::npos)
+      << short_run.out;
+  const auto poses = [](const std::string& file) {
+    std::vector<std::string> lines;
+    std::istringstream in(read_file(file));
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line[0] != '#') lines.push_back(line);
+    return lines;
+  };
+  for (const char* f : {"path.tum", "camera.tum"}) {
+    const std::vector<std::string> full = poses(run(f));
+    const std::vector<std::string> part = poses(dir_->file("short/") + f);
+    ASSERT_GT(part.size(), 10u) << f;
+    ASSERT_LT(part.size(), full.size()) << f;
+    for (std::size_t k = 0; k < part.size(); ++k)
+      ASSERT_EQ(part[k], full[k]) << f << " line " << k;
+  }
+  const Timeline a = read_timeline(run("timeline.csv"));
+  const Timeline b = read_timeline(dir_->file("short/timeline.csv"));
+  ASSERT_EQ(b.rows.size(), 4u);
+  for (std::size_t k = 0; k < b.rows.size(); ++k) {
+    EXPECT_EQ(a.rows[k].coverage, b.rows[k].coverage) << k;
+    EXPECT_EQ(a.rows[k].entropy_bits, b.rows[k].entropy_bits) << k;
+    EXPECT_EQ(a.rows[k].degenerate_points, b.rows[k].degenerate_points) << k;
+  }
+}
+
+}  // namespace
+}  // namespace ts

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The replay pipeline: explore --log-steps on a small scene for a few time
+# steps, then examples/replay/Makefile rebuilds every logged step from the
+# logged scans with the individual tools (make -j2), and compare.sh asserts
+# that every replayed file equals the logged one byte for byte apart from
+# the provenance (which names the tool that wrote it). Also: the step log's
+# layout, and a run interrupted by SIGINT (Ctrl-C) still leaves a
+# consistent run folder.
+source "$TS_LIB_SH"
+LOG="$WORK/log"
+# A light scan and camera load keeps the test short (the stages are the same).
+LIGHT="--scan-rate 2 --map-stride 8 --fuse-every 4 --traj-samples 5 --traj-candidates 5"
+"$TS_BIN/explore" --preset small --max-steps 2 $LIGHT --log-steps "$LOG" \
+  -o "$WORK/run" >"$WORK/summary.json" 2>"$WORK/explore.err" ||
+  fail "explore: $(cat "$WORK/explore.err")"
+for f in steps.mk scans/depth.txt initial/path.tum step_000/map.ot \
+         step_000/floor.yaml step_000/key.tfield step_000/seq.tfield \
+         step_000/topo.json step_000/route_5.json step_000/path_5.tum \
+         step_000/path.tum step_000/camera.tum step_001/scans.tum; do
+  [ -s "$LOG/$f" ] || fail "the step log lacks $f"
+done
+grep -q '^STEPS := step_000 step_001$' "$LOG/steps.mk" || fail "steps.mk: $(grep STEPS "$LOG/steps.mk")"
+make -s -f "$TS_SOURCE/examples/replay/Makefile" LOG="$LOG" OUT="$WORK/replay" \
+  BIN="$TS_BIN" -j2 >"$WORK/make.out" 2>&1 || fail "make: $(tail -5 "$WORK/make.out")"
+n=$(cd "$WORK/replay" && find . -type f | wc -l)
+[ "$n" -ge 50 ] || fail "the replay made only $n files"
+if "$TS_SOURCE/examples/replay/compare.sh" "$LOG" "$WORK/replay" >"$WORK/compare.out"; then
+  pass "replay: $(tail -1 "$WORK/compare.out")"
+else
+  fail "replay: $(cat "$WORK/compare.out")"
+fi
+# The comparison can fail: a changed parameter changes the replayed file.
+make -s -f "$TS_SOURCE/examples/replay/Makefile" LOG="$LOG" OUT="$WORK/replay2" \
+  BIN="$TS_BIN" "$WORK/replay2/step_000/key_raw.tfield" FIELD_BUILD_FLAGS="--ds 0.3" \
+  >/dev/null 2>&1 || fail "make with --ds 0.3"
+cmp -s <(grep -av PROVENANCE "$LOG/step_000/key_raw.tfield") \
+  <(grep -av PROVENANCE "$WORK/replay2/step_000/key_raw.tfield") &&
+  fail "field-build --ds 0.3 gave the logged key frame"
+
+# Ctrl-C: the step in progress is finished and the folder written.
+"$TS_BIN/explore" --preset small --max-steps 50 $LIGHT -o "$WORK/int" \
+  >"$WORK/int.json" 2>"$WORK/int.err" &
+pid=$!
+for _ in $(seq 1 600); do
+  grep -q "time step 1/" "$WORK/int.err" && break
+  sleep 0.2
+done
+kill -INT $pid
+wait $pid; status=$?
+[ "$status" -eq 0 ] || fail "interrupted explore exited $status: $(tail -2 "$WORK/int.err")"
+jq -e '.stop_reason == "interrupted" and .steps >= 1' "$WORK/int/run.json" >/dev/null ||
+  fail "run.json after Ctrl-C: $(cat "$WORK/int/run.json")"
+for f in map.ot path.tum camera.tum timeline.csv metrics.json summary.png \
+         coverage.png mesh.ply; do
+  [ -s "$WORK/int/$f" ] || fail "interrupted run lacks $f"
+done
+steps=$(jq .steps "$WORK/int/run.json")
+rows=$(grep -c '^[0-9]' "$WORK/int/timeline.csv")
+[ "$rows" -eq "$steps" ] || fail "timeline has $rows rows for $steps steps"
+finish
