@@ -65,6 +65,14 @@ class JsonFields {
     return checked(v.get<double>(), key, min, max);
   }
 
+  // A required JSON integer (no fraction, no exponent form).
+  int integer(const char* key) const {
+    const nlohmann::json& v = at(key);
+    if (!v.is_number_integer())
+      throw Error(source_, name(key) + ": must be an integer, got " + v.dump());
+    return v.get<int>();
+  }
+
   // A required non-empty string.
   std::string string(const char* key) const {
     const nlohmann::json& v = at(key);

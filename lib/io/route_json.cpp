@@ -108,17 +108,10 @@ Json tree_json(const RouteTreeEdge& t) {
 
 // ----- reading -----
 
-int read_int(const JsonFields& f, const char* key) {
-  const nlohmann::json& v = f.at(key);
-  if (!v.is_number_integer())
-    throw Error(f.source(),
-                f.name(key) + ": must be an integer, got " + v.dump());
-  return v.get<int>();
-}
 // An id >= 0, or null for none (-1).
 int read_id(const JsonFields& f, const char* key) {
   if (f.at(key).is_null()) return -1;
-  const int v = read_int(f, key);
+  const int v = f.integer(key);
   if (v < 0)
     throw Error(f.source(), f.name(key) + ": must be an id >= 0 or null");
   return v;
@@ -150,7 +143,7 @@ RouteBranch read_branch(const nlohmann::json& v, const std::string& source,
                     "edge_gain", "edge_cost", "cost", "max_gain", "target_edge",
                     "targets", "subtree_edges"});
   RouteBranch b;
-  b.edge = read_int(f, "edge");
+  b.edge = f.integer("edge");
   b.neighbour = read_id(f, "neighbour");
   b.angle = f.number("angle");
   b.accessible = read_bool(f, "accessible");
@@ -160,8 +153,8 @@ RouteBranch read_branch(const nlohmann::json& v, const std::string& source,
   b.cost = f.at("cost").is_null() ? kInf : f.number("cost");
   b.max_gain = f.number("max_gain");
   b.target_edge = read_id(f, "target_edge");
-  b.targets = read_int(f, "targets");
-  b.subtree_edges = read_int(f, "subtree_edges");
+  b.targets = f.integer("targets");
+  b.subtree_edges = f.integer("subtree_edges");
   return b;
 }
 
@@ -172,10 +165,10 @@ RouteTreeEdge read_tree_edge(const nlohmann::json& v, const std::string& source,
   f.reject_unknown(
       {"edge", "parent", "child", "branch_edge", "gain", "cost", "path_cost"});
   RouteTreeEdge t;
-  t.edge = read_int(f, "edge");
-  t.parent = read_int(f, "parent");
+  t.edge = f.integer("edge");
+  t.parent = f.integer("parent");
   t.child = read_id(f, "child");
-  t.branch_edge = read_int(f, "branch_edge");
+  t.branch_edge = f.integer("branch_edge");
   t.gain = f.number("gain");
   t.cost = f.number("cost");
   t.path_cost = f.number("path_cost");
@@ -255,7 +248,7 @@ RoutePlan read_route_json(std::istream& in, const std::string& source) {
                     "reason",
                     "branches",
                     "tree"});
-  if (read_int(f, "version") != kVersion)
+  if (f.integer("version") != kVersion)
     throw Error(source, "version: expected " + std::to_string(kVersion) +
                             ", got " + f.at("version").dump());
   RoutePlan p;
@@ -264,8 +257,8 @@ RoutePlan read_route_json(std::istream& in, const std::string& source) {
   p.stop_gain = f.number("stop_gain");
   p.max_remaining_gain = f.number("max_remaining_gain");
   p.max_inaccessible_gain = f.number("max_inaccessible_gain");
-  p.accessible_edges = read_int(f, "accessible_edges");
-  p.inaccessible_edges = read_int(f, "inaccessible_edges");
+  p.accessible_edges = f.integer("accessible_edges");
+  p.inaccessible_edges = f.integer("inaccessible_edges");
   p.robot_radius = f.number("robot_radius");
   p.robot = read_point(f, "robot");
   p.root = read_id(f, "root");

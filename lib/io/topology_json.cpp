@@ -162,14 +162,6 @@ std::vector<double> read_numbers(const nlohmann::json& v,
   return out;
 }
 
-int read_int(const JsonFields& f, const char* key) {
-  const nlohmann::json& v = f.at(key);
-  if (!v.is_number_integer())
-    throw Error(f.source(),
-                f.name(key) + ": must be an integer, got " + v.dump());
-  return v.get<int>();
-}
-
 DegeneratePoint read_node(const nlohmann::json& v, const std::string& source,
                           const std::string& at) {
   if (!v.is_object()) throw Error(source, at + ": must be an object");
@@ -177,13 +169,13 @@ DegeneratePoint read_node(const nlohmann::json& v, const std::string& source,
   f.reject_unknown({"id", "type", "winding", "position", "separatrix_angles",
                     "delta", "lfs"});
   DegeneratePoint p;
-  p.id = read_int(f, "id");
+  p.id = f.integer("id");
   if (!parse_degenerate_type(f.string("type"), &p.type))
     throw Error(source, at +
                             ".type: expected wedge, trisector or "
                             "higher_order, got " +
                             f.at("type").dump());
-  p.winding = read_int(f, "winding");
+  p.winding = f.integer("winding");
   const std::vector<double> pos = f.numbers("position", 2);
   p.position = Eigen::Vector2d(pos[0], pos[1]);
   p.separatrix_angles = read_numbers(f.at("separatrix_angles"), source,
@@ -200,9 +192,9 @@ TopoEdge read_edge(const nlohmann::json& v, const std::string& source,
   f.reject_unknown({"id", "from", "to", "end", "open", "length", "polyline",
                     "samples", "sample_gain", "mean_gain", "cost"});
   TopoEdge e;
-  e.id = read_int(f, "id");
-  e.from = read_int(f, "from");
-  e.to = f.at("to").is_null() ? -1 : read_int(f, "to");
+  e.id = f.integer("id");
+  e.from = f.integer("from");
+  e.to = f.at("to").is_null() ? -1 : f.integer("to");
   if (e.to < -1) throw Error(source, at + ".to: must be a node id or null");
   const std::string end = f.string("end");
   if (!parse_edge_end(end, &e.end))
@@ -285,27 +277,27 @@ TopologyGraph read_topology_json(std::istream& in, const std::string& source) {
                     kTopologyFormatTag + "\"");
   f.reject_unknown({"format", "version", "grid", "time", "frame", "provenance",
                     "excluded_points", "nodes", "edges", "medial_axis"});
-  if (read_int(f, "version") != kVersion)
+  if (f.integer("version") != kVersion)
     throw Error(source, "version: expected " + std::to_string(kVersion) +
                             ", got " + f.at("version").dump());
   TopologyGraph g;
   const JsonFields grid = f.object("grid");
   grid.reject_unknown({"width", "height", "resolution", "origin"});
-  g.grid.width = read_int(grid, "width");
-  g.grid.height = read_int(grid, "height");
+  g.grid.width = grid.integer("width");
+  g.grid.height = grid.integer("height");
   g.grid.resolution = grid.number("resolution");
   const std::vector<double> o = grid.numbers("origin", 2);
   g.grid.origin = Eigen::Vector2d(o[0], o[1]);
   g.time = f.number("time");
-  g.frame = read_int(f, "frame");
+  g.frame = f.integer("frame");
   const nlohmann::json& prov = f.at("provenance");
   if (!prov.is_null() && !prov.is_string())
     throw Error(source, "provenance: must be a string or null");
   g.provenance = prov.is_string() ? prov.get<std::string>() : "";
   const JsonFields ex = f.object("excluded_points");
   ex.reject_unknown({"occupied", "unknown"});
-  g.excluded_occupied = read_int(ex, "occupied");
-  g.excluded_unknown = read_int(ex, "unknown");
+  g.excluded_occupied = ex.integer("occupied");
+  g.excluded_unknown = ex.integer("unknown");
   const nlohmann::json& nodes = f.at("nodes");
   if (!nodes.is_array()) throw Error(source, "nodes: must be an array");
   for (std::size_t k = 0; k < nodes.size(); ++k)
