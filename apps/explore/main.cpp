@@ -108,6 +108,28 @@ int main(int argc, char** argv) {
                  "--stuck-distance of its position this many steps ago all "
                  "that time (0: never)");
   cli.add_option("--stuck-distance", r.stuck_distance, "See --stuck-steps (m)");
+  cli.add_flag("!--no-transit", r.transit,
+               "Never leave for the route's target on local exhaustion (the "
+               "paper's loop alone; see --transit-radius)");
+  cli.add_option("--transit-radius", r.transit_radius,
+                 "Local exhaustion: no accessible edge with gain >= the stop "
+                 "gain within this distance (m) sends the robot in transit "
+                 "to the route's target (not in the paper)");
+  cli.add_option("--arrive-distance", r.arrive_distance,
+                 "A transit ends this near the route's target (m)");
+  cli.add_option("--transit-cooldown", r.transit_cooldown,
+                 "Time steps without a new transit after one ended");
+  cli.add_option("--transit-stall-steps", r.transit_stall_steps,
+                 "Local exhaustion also when the map's entropy fell by less "
+                 "than --transit-stall-fraction over this many time steps "
+                 "(0: off)");
+  cli.add_option("--transit-stall-fraction", r.transit_stall_fraction,
+                 "See --transit-stall-steps (relative drop)");
+  cli.add_option("--transit-max-steps", r.transit_max_steps,
+                 "A transit ends after this many time steps at the latest");
+  cli.add_option("--transit-visited-radius", r.transit_visited_radius,
+                 "Targets this near a place where a transit ended are not "
+                 "chosen again (m)");
   cli.add_option("--interp", o.interp,
                  "Field sequence: spacetime (eq. 4-5) or linear (Fig. 14)");
   cli.add_flag("!--no-global-routing", r.global_routing,

@@ -10,7 +10,11 @@
 //   path-advect seq.tfield --map floor.yaml --pose x,y,yaw
 //       [--route route.json] [--robot fetch | --robot-radius r]
 //       [--events events.json] -o path.tum
+//   path-advect seq.tfield --map floor.yaml --pose x,y,yaw --transit
+//       (--route route.json | --target x,y) [--arrive-distance 0.5]
+//       -o path.tum
 
+#include <cmath>
 #include <iostream>
 
 #include "common/tool.h"
@@ -22,7 +26,8 @@ namespace {
 
 struct Options {
   ts::PathAdvectFiles files;
-  std::string pose_text;  // "x,y,yaw" (m, m, rad)
+  std::string pose_text;    // "x,y,yaw" (m, m, rad)
+  std::string target_text;  // --target "x,y" (m)
   ts::Pose2D pose;
   bool radius_given = false;  // --robot-radius replaces the profile's
   ts::PathAdvectOptions advect;
@@ -38,6 +43,18 @@ struct Options {
     else if (files.robot.empty())
       throw ts::Error("--robot", "must not be empty");
     advect.validate();
+    if (!target_text.empty()) {
+      const std::vector<double> t =
+          ts::parse_double_list(target_text, "--target", "x,y", 2);
+      files.has_target = true;
+      files.target = {t[0], t[1]};
+      if (!files.transit) throw ts::Error("--target", "is for --transit only");
+    }
+    if (files.transit && !files.has_target && files.route.empty())
+      throw ts::Error("--transit",
+                      "needs --target x,y or --route route.json (its target)");
+    if (!(std::isfinite(files.arrive_distance) && files.arrive_distance >= 0))
+      throw ts::Error("--arrive-distance", "must be >= 0 metres");
   }
 };
 
@@ -79,9 +96,19 @@ int main(int argc, char** argv) {
   cli.add_option("--route", o.files.route,
                  "Route plan (route.json of route-plan): leave along its "
                  "branch");
-  cli.add_option("--events", o.files.events,
-                 "Events output (.json): wedge_stop, trisector_dock, "
-                 "route_branch, wall_retreat, blocked, enters_unknown, end");
+  cli.add_flag("--transit", o.files.transit,
+               "Instead of advecting: the shortest smoothed path the robot "
+               "disc can drive to the target of --route (explore's transit "
+               "out of an exhausted part of the scene; lib/plan/transit.h)");
+  cli.add_option("--target", o.target_text,
+                 "--transit: go to this point x,y (m, floor frame) instead "
+                 "of the route's target");
+  cli.add_option("--arrive-distance", o.files.arrive_distance,
+                 "--transit: the path ends this near the route's target (m)");
+  cli.add_option(
+      "--events", o.files.events,
+      "Events output (.json): wedge_stop, trisector_dock, "
+      "route_branch, wall_retreat, blocked, enters_unknown, end, transit");
   CLI::Option* robot = cli.add_option(
       "--robot", o.files.robot,
       "Robot profile (name in data/robots or a .json path): its base radius "

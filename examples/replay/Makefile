@@ -9,7 +9,8 @@
 # Per step (DESIGN.md §1):
 #   map-build --until -> map-project -> field-build -> topo-simplify ->
 #   field-interp -> topo-extract -> info-gain -> per sub-step route-plan and
-#   path-advect -> the path the robot ran -> traj-opt
+#   path-advect (--transit for the sub-steps explore ran in transit,
+#   TRANSIT_*) -> the path the robot ran -> traj-opt
 # The clock (the times of the steps and sub-steps), the robot's pose at
 # every sub-step and the run's options come from LOG/steps.mk, which
 # explore writes. compare.sh (beside this file) compares OUT with LOG.
@@ -55,6 +56,7 @@ $(OUT)/$(1)/path_$(2).tum: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml \
 	  --pose $(POSE_$(1)_$(2)) --start-frame $(2) --speed $(ROBOT_SPEED) \
 	  --step $(ADVECT_STEP) \
 	  $(if $(filter 1,$(ROUTED_$(1)_$(2))),--route $(OUT)/$(1)/route_$(2).json) \
+	  $(if $(filter 1,$(TRANSIT_$(1)_$(2))),--transit --target $(TARGET_$(1)_$(2))) \
 	  --events $(OUT)/$(1)/events_$(2).json $(ADVECT_FLAGS) -o $$@ $(Q)
 $(OUT)/$(1)/events_$(2).json: $(OUT)/$(1)/path_$(2).tum
 endef

@@ -18,6 +18,8 @@ const char* to_string(PathEventType type) {
       return "enters_unknown";
     case PathEventType::kEnd:
       return "end";
+    case PathEventType::kTransit:
+      return "transit";
   }
   return "end";
 }
@@ -27,7 +29,7 @@ bool parse_path_event_type(const std::string& name, PathEventType* type) {
        {PathEventType::kWedgeStop, PathEventType::kTrisectorDock,
         PathEventType::kRouteBranch, PathEventType::kWallRetreat,
         PathEventType::kBlocked, PathEventType::kEntersUnknown,
-        PathEventType::kEnd}) {
+        PathEventType::kEnd, PathEventType::kTransit}) {
     if (name == to_string(t)) {
       *type = t;
       return true;

@@ -90,6 +90,9 @@ enum class PathEventType {
   kEntersUnknown,  // the path comes within the look-at radius of unknown
                    // space: look there first (traj-opt)
   kEnd,            // the integration time ran out (normal end)
+  kTransit,        // a transit path (lib/plan/transit.h) ends: arrived near
+                   // the route's target, or at the reachable point nearest
+                   // to it (target = the route's target)
 };
 
 struct PathEvent {

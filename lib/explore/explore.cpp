@@ -33,6 +33,8 @@
 #include "io/topology_json.h"
 #include "io/tum_trajectory.h"
 #include "plan/path_advect.h"
+#include "plan/route_plan.h"
+#include "plan/transit.h"
 #include "sim/depth_sim.h"
 #include "sim/scan_sim.h"
 #include "sim/scene_gen.h"
@@ -260,16 +262,99 @@ class Explorer {
   SimplifyOptions simplify_;
   InterpOptions interp_;
   PathAdvectOptions advect_;
+  TransitOptions transit_;
   double coverage_ = 0.0, entropy_ = 0.0;  // of the map as it is now
   // How the last sub-step ended (the routing rule of time_step).
   bool moved_ = true;
   bool last_routed_ = false;
   PathEventType last_end_ = PathEventType::kEnd;
+  // Transit (explore.h, 2.): in transit now; the last step that ended one.
+  bool in_transit_ = false;
+  int transit_ended_step_ = -1000000;
+  int transit_started_step_ = 0;
+  int transits_ = 0;  // transits started (for the log)
+  Eigen::Vector2d transit_target_ = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> visited_;  // where transits ended
+  bool locally_exhausted(const TopologyGraph& graph) const;
+  bool entropy_stalled(int t) const;
+  bool transit_goal(const TopologyGraph& graph, int* edge,
+                    Eigen::Vector2d* target) const;
   // Wall-clock totals of the parts of "other" (logged with -v).
   double render_ms_ = 0, insert_ms_ = 0, tsdf_ms_ = 0, write_ms_ = 0,
          volume_ms_ = 0, coverage_ms_ = 0;
   ExploreSummary summary_;
 };
+
+// Local exhaustion (explore.h, 2.): no accessible edge with mean gain >=
+// stop_gain has a sample within transit_radius of the robot.
+bool Explorer::locally_exhausted(const TopologyGraph& graph) const {
+  const ContactTest contact(floor_, robot_.base_radius);
+  const ReachableSpace reach(floor_, contact, pose_.position());
+  const Eigen::Vector2d p = pose_.position();
+  for (const TopoEdge& e : graph.edges) {
+    if (e.mean_gain < stages_.stop_gain) continue;
+    const std::vector<Eigen::Vector2d>& pts =
+        e.samples.empty() ? e.polyline : e.samples;
+    bool near = false;
+    for (const Eigen::Vector2d& q : pts)
+      if ((q - p).norm() <= o_.transit_radius) {
+        near = true;
+        break;
+      }
+    if (near && reach.accessible(e)) return false;
+  }
+  return true;
+}
+
+// The map's entropy fell by less than transit_stall_fraction of its value
+// over the last transit_stall_steps time steps (and did not grow: a growing
+// map is seeing new space), counted after the last transit ended.
+bool Explorer::entropy_stalled(int t) const {
+  const int n = o_.transit_stall_steps;
+  if (n <= 0 || static_cast<int>(rows_.size()) < n ||
+      t - n <= transit_ended_step_)
+    return false;
+  const double before =
+      rows_[rows_.size() - static_cast<std::size_t>(n)].entropy_bits;
+  const double now = rows_.back().entropy_bits;
+  return now <= before && before - now < o_.transit_stall_fraction * before;
+}
+
+// The transit target: the target point (sample of largest gain, ties the
+// lower index; the middle polyline point without samples) of the
+// accessible edge of largest mean gain >= stop_gain (ties: lower id) whose
+// target point is farther than transit_visited_radius from every place a
+// transit ended before. False when there is none.
+bool Explorer::transit_goal(const TopologyGraph& graph, int* edge,
+                            Eigen::Vector2d* target) const {
+  const ContactTest contact(floor_, robot_.base_radius);
+  const ReachableSpace reach(floor_, contact, pose_.position());
+  double best = -1.0;
+  for (const TopoEdge& e : graph.edges) {
+    if (e.mean_gain < stages_.stop_gain || !(e.mean_gain > best)) continue;
+    Eigen::Vector2d q;
+    if (!e.samples.empty()) {
+      std::size_t k = 0;
+      for (std::size_t i = 1; i < e.samples.size(); ++i)
+        if (e.sample_gain[i] > e.sample_gain[k]) k = i;
+      q = e.samples[k];
+    } else if (!e.polyline.empty()) {
+      q = e.polyline[e.polyline.size() / 2];
+    } else {
+      continue;
+    }
+    bool seen = false;
+    for (const Eigen::Vector2d& v : visited_)
+      if ((v - q).norm() <= o_.transit_visited_radius) seen = true;
+    if (seen || (q - pose_.position()).norm() <= o_.arrive_distance ||
+        !reach.accessible(e))
+      continue;
+    best = e.mean_gain;
+    *edge = e.id;
+    *target = q;
+  }
+  return best >= 0.0;
+}
 
 void Explorer::prepare() {
   // Every output folder is checked (and its temporary folder made) before
@@ -310,6 +395,11 @@ void Explorer::prepare() {
   advect_.robot_radius = robot_.base_radius;
   advect_.step = advect_step_length(o_);
   advect_.validate();
+  transit_.speed = advect_.speed;
+  transit_.robot_radius = advect_.robot_radius;
+  transit_.arrive_distance = o_.arrive_distance;
+  transit_.step = advect_.step;
+  transit_.validate();
   stages_.robot = robot_;
   stages_.camera = camera_;
   stages_.intrinsics = intrinsics_;
@@ -457,6 +547,92 @@ bool Explorer::time_step(int t) {
     // When the route itself led nowhere (the robot stood still although
     // it was routed: the branch runs straight into a wedge stop), the next
     // sub-step turns round without it, out of the deadlock.
+    // Transit (explore.h, 2.): ends at its target, starts on local
+    // exhaustion or a stall of the map's entropy.
+    if (in_transit_ &&
+        ((pose_.position() - transit_target_).norm() <= o_.arrive_distance ||
+         t - transit_started_step_ >= o_.transit_max_steps)) {
+      in_transit_ = false;
+      transit_ended_step_ = t;
+      visited_.push_back(transit_target_);
+    }
+    // Nearer than its radius to a wall the newest scans revealed, the robot
+    // admits no pathline (path_advect.h): a transit takes it out.
+    const bool too_near =
+        o_.transit &&
+        ContactTest(floor_, robot_.base_radius).touches(pose_.position());
+    if (!in_transit_ && o_.transit && o_.global_routing &&
+        sub.route.target_edge >= 0 &&
+        (too_near || t - transit_ended_step_ > o_.transit_cooldown)) {
+      const bool stall = !too_near && s == m && entropy_stalled(t);
+      if (too_near || stall || locally_exhausted(graph)) {
+        int edge = -1;
+        bool found = transit_goal(graph, &edge, &transit_target_);
+        if (!found && too_near) {
+          // Nowhere new to go: just get clear of the wall (the transit
+          // path to the robot's own position, transit.h rule 5).
+          transit_target_ = pose_.position();
+          found = true;
+        }
+        if (found) {
+          in_transit_ = true;
+          transit_started_step_ = t;
+          ++transits_;
+          log_debug("step " + std::to_string(t) + " sub-step " +
+                    std::to_string(s) + ": " +
+                    (too_near ? "too near a wall"
+                     : stall  ? "the map's entropy stalled"
+                              : "nothing to gain nearby") +
+                    ": transit to edge " + std::to_string(edge) + " at (" +
+                    format_double(transit_target_.x()) + ", " +
+                    format_double(transit_target_.y()) + ")");
+        }
+      }
+    }
+    if (in_transit_) {
+      AdvectedPath a;
+      bool ok = true;
+      try {
+        a = plan_transit(floor_, pose_, transit_target_,
+                         seq.times[static_cast<std::size_t>(s)], dt, s,
+                         transit_);
+      } catch (const Error& e) {
+        log_debug("step " + std::to_string(t) + " sub-step " +
+                  std::to_string(s) + ": no transit path: " + e.message());
+        ok = false;
+      }
+      if (!ok || a.length <= 1e-6) {
+        // Already at the drivable point nearest to the target (or no way
+        // there): the field leads again.
+        in_transit_ = false;
+        transit_ended_step_ = t;
+        visited_.push_back(transit_target_);
+      } else {
+        sub.transit = true;
+        sub.transit_target = transit_target_;
+        sub.routed = false;
+        last_routed_ = false;
+        sub.end_time = seq.times[static_cast<std::size_t>(s) + 1];
+        sub.path = a.poses;
+        sub.events = a.events;
+        const double t_end = sub.end_time;
+        for (const StampedPose& p : sub.path) {
+          if (p.time > t_end + 1e-9) break;
+          const StampedPose q = tum_round_trip(p);
+          if (!base.empty() && q.time < base.back().time + 1e-6) continue;
+          base.push_back(q);
+        }
+        for (const PathEvent& e : sub.events.events)
+          if (e.time <= t_end + 1e-9) events.events.push_back(e);
+        last_end_ = PathEventType::kEnd;
+        const Eigen::Vector2d before = pose_.position();
+        const Pose3D& end = base.back().pose;
+        pose_ = Pose2D{end.translation.x(), end.translation.y(), yaw_of(end)};
+        moved_ = (pose_.position() - before).norm() > 0.5 * o_.robot_speed * dt;
+        subs.push_back(std::move(sub));
+        continue;
+      }
+    }
     const bool stopped = !moved_ && last_end_ != PathEventType::kEnd;
     const bool deadlock = stopped && last_routed_;
     const bool routed = o_.global_routing && sub.route.branch >= 0 &&
@@ -478,7 +654,9 @@ bool Explorer::time_step(int t) {
       // The pose admits no pathline (too near an obstacle the newest scans
       // revealed): the robot waits for this sub-step.
       log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
-                ": no path: " + e.message());
+                ": no path: " + e.message() + " (too near " +
+                std::to_string(too_near) + ", target edge " +
+                std::to_string(sub.route.target_edge) + ")");
       sub.path = {
           {seq.times[static_cast<std::size_t>(s)], Pose3D::from_2d(pose_)}};
       sub.events.events.clear();
@@ -782,6 +960,21 @@ void ExploreOptions::validate() const {
   require(traj_candidates >= 1 && traj_candidates <= 1000, "--traj-candidates",
           "must lie in [1, 1000]");
   tsdf.validate();
+  require(std::isfinite(transit_radius) && transit_radius >= 0,
+          "--transit-radius", "must be >= 0 metres");
+  require(std::isfinite(arrive_distance) && arrive_distance >= 0,
+          "--arrive-distance", "must be >= 0 metres");
+  require(transit_cooldown >= 0, "--transit-cooldown",
+          "must be >= 0 time steps");
+  require(transit_stall_steps >= 0, "--transit-stall-steps",
+          "must be >= 0 time steps (0: no entropy stall test)");
+  require(std::isfinite(transit_stall_fraction) &&
+              transit_stall_fraction >= 0 && transit_stall_fraction < 1,
+          "--transit-stall-fraction", "must lie in [0, 1)");
+  require(transit_max_steps >= 1, "--transit-max-steps",
+          "must be >= 1 time step");
+  require(std::isfinite(transit_visited_radius) && transit_visited_radius >= 0,
+          "--transit-visited-radius", "must be >= 0 metres");
   require(stuck_steps >= 0, "--stuck-steps", "must be >= 0 (0: never)");
   require(std::isfinite(stuck_distance) && stuck_distance >= 0,
           "--stuck-distance", "must be >= 0 metres");

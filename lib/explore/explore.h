@@ -20,6 +20,36 @@
 //     advect), optimise the camera trajectory under it (traj-opt), then
 //     take the scans along it at the scan rate and integrate them into the
 //     OctoMap (and the TSDF). tau_{t+1} = tau_t + (K - m) time_step / K.
+//     Transit (a departure from the paper, issue 8): Algorithm 1 only
+//     consults the route at a trisector or after a stop, so a pathline that
+//     circles a loop of the field in an explored room never reaches the
+//     gain elsewhere. At the start of every sub-step, when global routing
+//     and transit are on, the route has a target edge (not terminating),
+//     the robot is not in transit and more than transit_cooldown time steps
+//     passed since a transit ended, the robot tests for LOCAL EXHAUSTION:
+//     (a) at the first sub-step of a time step: the map's entropy fell by
+//     less than transit_stall_fraction of its value over the last
+//     transit_stall_steps time steps (all after the last transit ended)
+//     and did not grow; or (b) no accessible edge (a sample reachable by
+//     the robot disc, route_plan.h rule 1) of mean gain >= stop_gain has a
+//     sample (its polyline points without samples) within transit_radius;
+//     or (c) the robot disc touches an occupied cell (a wall the newest
+//     scans revealed: no pathline can start there; (c) ignores the
+//     cooldown; without a target as below, the target is the robot's own
+//     position: the transit path then just gets it clear, transit.h 5.).
+//     Then it goes into transit to a fixed target: the sample of largest
+//     gain of the accessible edge of largest mean gain >= stop_gain whose
+//     sample lies farther than transit_visited_radius from every point
+//     where a transit ended and farther than arrive_distance from the
+//     robot (none: no transit). This sub-step and the next ones follow the
+//     transit path (lib/plan/transit.h; path-advect --transit --target),
+//     executed one sub-step at a time like an advected path, re-planned
+//     from the robot's pose at every sub-step. The transit ends at the
+//     start of the first sub-step where the robot is within arrive_distance
+//     of the target, or transit_max_steps time steps after it began, or
+//     when the transit path has no length (the robot is at the drivable
+//     point nearest to the target); that sub-step already advects. A route
+//     that terminates ends the run as always.
 //  3. Repeat until the termination rule fires, the robot is stuck, a step
 //     or time budget ends, or the stop flag is raised (Ctrl-C).
 //
@@ -99,6 +129,19 @@ struct ExploreOptions {
   // position stuck_steps time steps ago all that time.
   int stuck_steps = 10;
   double stuck_distance = 0.3;
+
+  // Transit out of an exhausted part of the scene (see 2. above; not in
+  // the paper). Gain threshold: route-plan's stop_gain (0.01).
+  bool transit = true;           // --no-transit: the paper's loop alone
+  double transit_radius = 1.5;   // m, R of the local exhaustion test
+  double arrive_distance = 0.5;  // m, transit ends this near the target
+  int transit_cooldown = 2;      // time steps without a new transit after
+                                 // one ended
+  int transit_stall_steps = 5;   // entropy stall window (time steps; 0: off)
+  double transit_stall_fraction = 0.0025;  // relative entropy drop
+  int transit_max_steps = 15;  // a transit lasts at most this many steps
+  double transit_visited_radius = 1.0;  // m, targets near ended transits
+                                        // are not chosen again
 
   // Ablation switches (§7).
   bool global_routing = true;  // --no-global-routing (Fig. 16, Table 1)

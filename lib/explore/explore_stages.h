@@ -4,8 +4,8 @@
 // volumes, candidate views, the TSDF volume, the ground-truth surface), and
 // the calls into them. Internal to lib/explore. Split over three files by
 // module: explore_gain.cpp (info gain, routing), explore_camera.cpp
-// (traj-opt) and explore_stages.cpp (TSDF, coverage, outputs). Frames: floor frame (+z up, floor z = 0), metres, radians, seconds
-// of simulated robot time.
+// (traj-opt) and explore_stages.cpp (TSDF, coverage, outputs). Frames: floor
+// frame (+z up, floor z = 0), metres, radians, seconds of simulated robot time.
 
 #include <memory>
 #include <string>

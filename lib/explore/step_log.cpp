@@ -74,7 +74,8 @@ void StepLog::write_step(const StepFiles& f) {
     RoutePlan route = sub.route;
     route.provenance = provenance_;
     write_route_json(dir + "/route_" + s + ".json", route);
-    clock.subs.push_back({sub.sub_step, sub.pose, sub.end_time, sub.routed});
+    clock.subs.push_back({sub.sub_step, sub.pose, sub.end_time, sub.routed,
+                          sub.transit, sub.transit_target});
     if (sub.route.terminate) break;
     write_tum(dir + "/path_" + s + ".tum", sub.path, comment);
     PathEvents events = sub.events;
@@ -141,7 +142,12 @@ void StepLog::commit(const StepLogParams& p) {
          << "END_" << s << "_" << sub.sub_step
          << " := " << format_double(sub.end_time) << "\n"
          << "ROUTED_" << s << "_" << sub.sub_step
-         << " := " << (sub.routed ? 1 : 0) << "\n";
+         << " := " << (sub.routed ? 1 : 0) << "\n"
+         << "TRANSIT_" << s << "_" << sub.sub_step
+         << " := " << (sub.transit ? 1 : 0) << "\n"
+         << "TARGET_" << s << "_" << sub.sub_step
+         << " := " << format_double(sub.transit_target.x()) << ","
+         << format_double(sub.transit_target.y()) << "\n";
     if (t == 0)
       mk << "FIRST_PREV_TIME := " << format_double(c.first_prev_time) << "\n";
     if (t > 0)

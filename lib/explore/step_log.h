@@ -52,7 +52,10 @@ struct SubStepFiles {
   int sub_step = 0;
   Pose2D pose;  // at the sub-step's start (TUM-rounded)
   RoutePlan route;
-  bool routed = false;  // the route was given to path-advect
+  bool routed = false;   // the route was given to path-advect
+  bool transit = false;  // a transit path to the route's target (path-advect
+                         // --transit), not an advected one
+  Eigen::Vector2d transit_target = Eigen::Vector2d::Zero();  // its target
   std::vector<StampedPose> path;
   PathEvents events;
   double end_time = 0.0;
@@ -125,6 +128,8 @@ class StepLog {
     Pose2D pose;
     double end_time;
     bool routed;
+    bool transit;
+    Eigen::Vector2d transit_target;
   };
   struct StepClock {
     double tau, tau_next, key_time, first_prev_time;

@@ -6,3 +6,6 @@ ts_module(plan PUBLIC ts_core ts_io ts_map ts_topo
 target_sources(ts_plan PRIVATE route_plan.cpp)
 # path-advect: RK4 pathlines, wedge stop, docking, collision handling
 target_sources(ts_plan PRIVATE path_advect.cpp)
+# transit: shortest drivable path to the route's target (explore's exit
+# from an exhausted part of the scene)
+target_sources(ts_plan PRIVATE transit.cpp)

@@ -17,6 +17,8 @@
 #include "io/route_json.h"
 #include "io/tfield.h"
 #include "io/tum_trajectory.h"
+#include "plan/obstacle_clearance.h"
+#include "plan/transit.h"
 #include "topo/free_space.h"
 
 namespace ts {
@@ -41,95 +43,6 @@ std::string fmt(double v) {
 std::string fmt_point(const Eigen::Vector2d& p) {
   return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")";
 }
-
-// Distance from p to the axis-aligned box [lo, hi]; `nearest` (optional)
-// receives the box point closest to p.
-double point_box_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
-                          const Eigen::Vector2d& hi,
-                          Eigen::Vector2d* nearest = nullptr) {
-  const Eigen::Vector2d c = p.cwiseMax(lo).cwiseMin(hi);
-  if (nearest) *nearest = c;
-  return (p - c).norm();
-}
-
-// True when the segment [a, b] meets the closed box [lo, hi] (slab clip).
-bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-  double t0 = 0.0, t1 = 1.0;
-  const Eigen::Vector2d d = b - a;
-  for (int k = 0; k < 2; ++k) {
-    if (d[k] == 0.0) {
-      if (a[k] < lo[k] || a[k] > hi[k]) return false;
-      continue;
-    }
-    double u = (lo[k] - a[k]) / d[k], v = (hi[k] - a[k]) / d[k];
-    if (u > v) std::swap(u, v);
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-// Distance between the segment [a, b] and the box [lo, hi]: 0 when they
-// meet, else attained at an end point of the segment or a corner of the box
-// (two disjoint convex polygons are closest at a vertex of one of them).
-double segment_box_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                            const Eigen::Vector2d& lo,
-                            const Eigen::Vector2d& hi) {
-  if (segment_meets_box(a, b, lo, hi)) return 0.0;
-  double d =
-      std::min(point_box_distance(a, lo, hi), point_box_distance(b, lo, hi));
-  const Eigen::Vector2d corners[4] = {
-      lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
-  for (const Eigen::Vector2d& c : corners)
-    d = std::min(d, point_segment_distance(c, a, b));
-  return d;
-}
-
-// The occupied cells of the floor map as squares, queried in local windows
-// (no whole-map transform: a call costs the cells within reach only).
-class Obstacles {
- public:
-  explicit Obstacles(const FreeSpace& space) : classes_(space.classes()) {}
-
-  // Distance (metres) from the segment [a, b] (a point when a == b) to the
-  // nearest occupied cell square within `reach` metres of it; +infinity
-  // when there is none that near. `nearest`: for a point, the closest
-  // occupied point.
-  double clearance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                   double reach, Eigen::Vector2d* nearest = nullptr) const {
-    const GridGeometry& g = classes_.geometry();
-    const Eigen::Vector2d lo = a.cwiseMin(b).array() - reach;
-    const Eigen::Vector2d hi = a.cwiseMax(b).array() + reach;
-    const Eigen::Vector2i c0 = g.world_to_cell(lo), c1 = g.world_to_cell(hi);
-    const int i0 = std::max(0, c0.x()), j0 = std::max(0, c0.y());
-    const int i1 = std::min(g.width - 1, c1.x());
-    const int j1 = std::min(g.height - 1, c1.y());
-    const bool point = a == b;
-    const auto occupied = static_cast<std::uint8_t>(SpaceClass::kOccupied);
-    double best = kInf;
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        if (classes_.at(i, j) != occupied) continue;
-        const Eigen::Vector2d blo =
-            g.origin + Eigen::Vector2d(i, j) * g.resolution;
-        const Eigen::Vector2d bhi =
-            blo + Eigen::Vector2d::Constant(g.resolution);
-        Eigen::Vector2d q;
-        const double d = point ? point_box_distance(a, blo, bhi, &q)
-                               : segment_box_distance(a, b, blo, bhi);
-        if (d < best) {
-          best = d;
-          if (nearest && point) *nearest = q;
-        }
-      }
-    return best <= reach ? best : kInf;
-  }
-
- private:
-  const Grid2D<std::uint8_t>& classes_;
-};
 
 // The largest |T| of a frame (the scale of detection's zero tolerance).
 double frame_scale(const TensorFrame& f) {
@@ -864,8 +777,31 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
   if (!files.route.empty()) route = read_route_json(files.route);
   AdvectedPath path;
   try {
-    path = PathAdvector(seq, map, options, files.input)
-               .advect(start, files.route.empty() ? nullptr : &route);
+    if (files.transit) {
+      if (!files.has_target && files.route.empty())
+        throw Error("--transit", "needs --target x,y or --route route.json");
+      if (!files.has_target && route.target_edge < 0)
+        throw Error(files.route, "the route has no target to transit to");
+      const PathAdvector advector(seq, map, options, files.input);
+      const int frames = static_cast<int>(seq.frame_count());
+      const int m =
+          options.start_frame < 0 ? (frames - 1) / 2 : options.start_frame;
+      if (m >= frames - 1)
+        throw Error("--start-frame", "must be below the last frame index " +
+                                         std::to_string(frames - 1));
+      TransitOptions t;
+      t.speed = options.speed;
+      t.robot_radius = options.robot_radius;
+      t.arrive_distance = files.arrive_distance;
+      t.step = options.step;
+      path = plan_transit(
+          map, start, files.has_target ? files.target : route.target,
+          seq.times[static_cast<std::size_t>(m)],
+          (seq.times.back() - seq.times.front()) / (frames - 1), m, t);
+    } else {
+      path = PathAdvector(seq, map, options, files.input)
+                 .advect(start, files.route.empty() ? nullptr : &route);
+    }
   } catch (const Error& e) {
     if (e.file() == "route") throw Error(files.route, e.what());
     throw;

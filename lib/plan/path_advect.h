@@ -194,6 +194,16 @@ struct PathAdvectFiles {
                        // replaces options.robot_radius), or empty
   std::string events;  // events.json output, or empty
   std::string output;  // path.tum
+  // Instead of advecting: the transit path (lib/plan/transit.h) to
+  // `target`, or to the route's target (then the route is required, with a
+  // target edge), on the clock of
+  // the sequence (start at frame start_frame's time, sub-step = the mean
+  // frame spacing), arriving within arrive_distance metres of the target.
+  // has_target: transit to `target` (metres) instead of the route's.
+  bool transit = false;
+  double arrive_distance = 0.5;
+  bool has_target = false;
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();
 };
 
 // Reads the inputs, advects, writes path.tum (with a provenance comment)

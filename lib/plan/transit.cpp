@@ -1,0 +1,270 @@
+#include "plan/transit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+#include "core/parse.h"
+#include "plan/obstacle_clearance.h"
+#include "plan/route_plan.h"
+#include "topo/free_space.h"
+
+namespace ts {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Path clearance is reported up to this distance (metres), as path-advect.
+constexpr double kClearanceReach = 1.0;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << v;
+  return s.str();
+}
+std::string fmt_point(const Eigen::Vector2d& p) {
+  return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")";
+}
+
+// Rule 1: the drivable cells as a floor map (drivable: free, else
+// occupied), on the grid of `map`.
+FloorMap drivable_map(const FloorMap& map, const ContactTest& contact,
+                      const Eigen::Vector2d& start, std::size_t* count) {
+  const FreeSpace space(map);
+  const ReachableSpace reach(map, contact, start);
+  const GridGeometry& g = map.cells.geometry();
+  FloorMap out = map;
+  *count = 0;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const bool ok = reach.reachable(g.cell_center(i, j));
+      out.cells.at(i, j) = ok ? kCellFree : kCellOccupied;
+      if (ok) ++*count;
+    }
+  const Eigen::Vector2i s = g.world_to_cell(start);
+  if (!contact.touches(g.cell_center(s.x(), s.y()))) return out;
+  const int w =
+      static_cast<int>(std::ceil(2.0 * contact.radius() / g.resolution)) + 1;
+  const auto free = static_cast<std::uint8_t>(SpaceClass::kFree);
+  for (int j = std::max(0, s.y() - w); j <= std::min(g.height - 1, s.y() + w);
+       ++j)
+    for (int i = std::max(0, s.x() - w); i <= std::min(g.width - 1, s.x() + w);
+         ++i)
+      if (space.classes().at(i, j) == free) out.cells.at(i, j) = kCellFree;
+  return out;
+}
+
+// Rule 5: the first parameter u in [0, 1] at which a + u (b - a) is within
+// r of c, or -1 when the segment never comes that near.
+double first_within(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const Eigen::Vector2d& c, double r) {
+  if ((a - c).norm() <= r) return 0.0;
+  const Eigen::Vector2d d = b - a, f = a - c;
+  const double qa = d.squaredNorm(), qb = 2.0 * f.dot(d),
+               qc = f.squaredNorm() - r * r;
+  if (qa == 0.0) return -1.0;
+  const double disc = qb * qb - 4.0 * qa * qc;
+  if (disc < 0.0) return -1.0;
+  const double u = (-qb - std::sqrt(disc)) / (2.0 * qa);
+  return u >= 0.0 && u <= 1.0 ? u : -1.0;
+}
+
+}  // namespace
+
+void TransitOptions::validate() const {
+  if (!(std::isfinite(speed) && speed > 0))
+    throw Error("--speed", "must be > 0 m/s");
+  if (!(std::isfinite(robot_radius) && robot_radius >= 0))
+    throw Error("--robot-radius", "must be >= 0 metres");
+  if (!(std::isfinite(arrive_distance) && arrive_distance >= 0))
+    throw Error("--arrive-distance", "must be >= 0 metres");
+  if (!(std::isfinite(step) && step > 0 && step <= 1))
+    throw Error("--step", "must lie in (0, 1] metres");
+}
+
+AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
+                          const Eigen::Vector2d& target, double start_time,
+                          double sub_step, int start_frame,
+                          const TransitOptions& o) {
+  o.validate();
+  const Eigen::Vector2d p0 = start.position();
+  const FreeSpace space(map);
+  if (space.classify(p0) != SpaceClass::kFree)
+    throw Error("--pose", "the start " + fmt_point(p0) +
+                              " is not in a known-free cell of the map");
+  if (!target.allFinite())
+    throw Error("route", "the transit target is not finite");
+  const ContactTest contact(map, o.robot_radius);
+  std::size_t drivable_cells = 0;
+  const FloorMap drivable = drivable_map(map, contact, p0, &drivable_cells);
+  if (drivable_cells == 0)
+    throw Error("--pose", "the robot disc (radius " + fmt(o.robot_radius) +
+                              " m) reaches no clear cell from " +
+                              fmt_point(p0));
+  const GridGeometry& g = map.cells.geometry();
+
+  // Rule 2: the goal cell.
+  int goal = -1;
+  double goal_distance = kInf;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      if (drivable.cells.at(i, j) != kCellFree) continue;
+      // Only the cells of ReachableSpace proper are goals (not the start
+      // window of rule 1, which may touch a wall).
+      if (contact.touches(g.cell_center(i, j))) continue;
+      const double d = (g.cell_center(i, j) - target).norm();
+      if (d < goal_distance) {
+        goal_distance = d;
+        goal = j * g.width + i;
+      }
+    }
+
+  // Rule 3: the geodesic path, robot first.
+  std::vector<Eigen::Vector2d> raw{p0};
+  if (goal >= 0) {
+    const GeodesicVoronoi vor =
+        geodesic_voronoi(FreeSpace(drivable), std::vector<Eigen::Vector2d>{p0});
+    if (vor.source[static_cast<std::size_t>(goal)] < 0)
+      throw Error("--pose", "no drivable path from " + fmt_point(p0));
+    std::vector<Eigen::Vector2d> cells = path_to_source(vor, goal);
+    std::reverse(cells.begin(), cells.end());
+    // The first cell centre is the robot's own cell: start from the robot.
+    for (std::size_t k = 1; k < cells.size(); ++k) raw.push_back(cells[k]);
+    if (cells.size() == 1 && (cells[0] - p0).norm() > 0)
+      raw.push_back(cells[0]);
+  }
+
+  // Rule 4: shortcuts.
+  const Obstacles obstacles(space);
+  auto allowed = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    if (obstacles.clearance(a, b, o.robot_radius) < o.robot_radius)
+      return false;
+    const double len = (b - a).norm();
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution))));
+    for (int k = 0; k <= n; ++k)
+      if (space.classify(a + (b - a) * (static_cast<double>(k) / n)) !=
+          SpaceClass::kFree)
+        return false;
+    return true;
+  };
+  std::vector<Eigen::Vector2d> smooth{raw.front()};
+  for (std::size_t i = 0; i + 1 < raw.size();) {
+    std::size_t j = i + 1;
+    while (j + 1 < raw.size() && allowed(raw[i], raw[j + 1])) ++j;
+    smooth.push_back(raw[j]);
+    i = j;
+  }
+
+  // Rule 5: arrival.
+  // A robot nearer than its radius to a wall first gets clear (the
+  // arrival counts from the first clear point on).
+  std::size_t first_clear = 0;
+  while (first_clear < smooth.size() && contact.touches(smooth[first_clear]))
+    ++first_clear;
+  bool arrived = first_clear == 0 && (p0 - target).norm() <= o.arrive_distance;
+  std::vector<Eigen::Vector2d> path{smooth.front()};
+  if (!arrived)
+    for (std::size_t k = 0; k + 1 < smooth.size(); ++k) {
+      const double u = k < first_clear
+                           ? -1.0
+                           : first_within(smooth[k], smooth[k + 1], target,
+                                          o.arrive_distance);
+      if (u >= 0.0) {
+        const Eigen::Vector2d q = smooth[k] + u * (smooth[k + 1] - smooth[k]);
+        if ((q - path.back()).norm() > 1e-9) path.push_back(q);
+        arrived = true;
+        break;
+      }
+      path.push_back(smooth[k + 1]);
+    }
+
+  // Rule 6: poses.
+  AdvectedPath out;
+  out.start_frame = start_frame;
+  out.start_time = start_time;
+  std::vector<Eigen::Vector2d> points{path.front()};
+  std::vector<double> arc{0.0};
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Eigen::Vector2d d = path[k + 1] - path[k];
+    const double len = d.norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / o.step - 1e-9)));
+    for (int q = 1; q <= n; ++q) {
+      points.push_back(path[k] + d * (static_cast<double>(q) / n));
+      arc.push_back(arc.back() + len / n);
+    }
+  }
+  // Insert the sub-step end.
+  const double s_exec = o.speed * sub_step;
+  out.sub_step_end = points.size() - 1;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    if (arc[k] == s_exec) {
+      out.sub_step_end = k;
+      break;
+    }
+    if (arc[k] < s_exec && s_exec < arc[k + 1]) {
+      const double u = (s_exec - arc[k]) / (arc[k + 1] - arc[k]);
+      points.insert(points.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                    points[k] + u * (points[k + 1] - points[k]));
+      arc.insert(arc.begin() + static_cast<std::ptrdiff_t>(k + 1), s_exec);
+      out.sub_step_end = k + 1;
+      break;
+    }
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    double yaw = start.yaw;
+    if (k + 1 < points.size()) {
+      const Eigen::Vector2d d = points[k + 1] - points[k];
+      yaw = std::atan2(d.y(), d.x());
+    } else if (k > 0) {
+      const Eigen::Vector2d d = points[k] - points[k - 1];
+      yaw = std::atan2(d.y(), d.x());
+    }
+    StampedPose p;
+    p.time = k == out.sub_step_end && s_exec <= arc.back() && k > 0
+                 ? start_time + sub_step
+                 : start_time + arc[k] / o.speed;
+    p.pose = Pose3D::from_2d({points[k].x(), points[k].y(), yaw});
+    out.poses.push_back(p);
+  }
+  out.length = arc.back();
+  out.duration = out.poses.back().time - out.poses.front().time;
+  out.clearance = kInf;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+    out.clearance =
+        std::min(out.clearance,
+                 obstacles.clearance(path[k], path[k + 1], kClearanceReach));
+  if (path.size() == 1)
+    out.clearance = obstacles.clearance(path[0], path[0], kClearanceReach);
+  if (!std::isfinite(out.clearance)) out.clearance = kClearanceReach;
+  for (std::size_t k = 1; k + 1 < points.size(); ++k) {
+    const Eigen::Vector2d a = points[k] - points[k - 1],
+                          b = points[k + 1] - points[k];
+    const double la = a.norm(), lb = b.norm();
+    if (la <= 0 || lb <= 0) continue;
+    const double turn =
+        std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+    out.max_curvature = std::max(out.max_curvature, turn / (0.5 * (la + lb)));
+  }
+
+  // Rule 7: the event.
+  PathEvent e;
+  e.type = PathEventType::kTransit;
+  e.time = out.poses.back().time;
+  e.position = path.back();
+  e.target = target;
+  e.detail =
+      arrived
+          ? "transit of " + fmt(out.length) + " m to within " +
+                fmt(o.arrive_distance) + " m of the target " + fmt_point(target)
+          : "transit of " + fmt(out.length) +
+                " m to the drivable point nearest to the target " +
+                fmt_point(target) + ", " + fmt(goal_distance) + " m from it";
+  out.events.events.push_back(e);
+  return out;
+}
+
+}  // namespace ts

@@ -1,0 +1,70 @@
+#pragma once
+// The transit path: how explore leaves a part of the scene that has nothing
+// left to scan (a documented departure from the paper, which only routes at
+// trisectors and stops). The robot drives straight for the route's target
+// (route-plan's target point) along the shortest path its disc can drive,
+// instead of following the field. Positions in metres, floor frame; angles
+// in radians; times in seconds of the field clock.
+//
+// The rule, exactly:
+//  1. Drivable cells: the cells of ReachableSpace (route_plan.h) from the
+//     start, i.e. known-free cells whose centre disc of robot_radius touches
+//     no occupied cell, 8-connected to the robot. When the start cell is
+//     not clear itself (the robot stands nearer than its radius to a wall),
+//     the known-free cells within 2 radius + 1 cell of it are drivable too,
+//     so that the path can leave the wall.
+//  2. Goal: the drivable cell centre nearest (Euclidean) to the target
+//     (ties: the lower row-major cell index).
+//  3. Path: the geodesic shortest path from the robot to the goal through
+//     the drivable cells (geodesic_voronoi of lib/topo/free_space.h: 8-
+//     connected, 5-7 chamfer metric, no corner cutting), as the robot
+//     position followed by the cell centres.
+//  4. Smoothing (shortcuts): from the first point, the path jumps straight
+//     to the farthest following point such that every jump on the way there
+//     is allowed too (greedy forward extension); a jump [a, b] is allowed
+//     when its clearance from every occupied cell square is >= robot_radius
+//     (the exact segment-square test of obstacle_clearance.h, as rule 8 of
+//     path advection) and every point of it sampled every resolution / 2
+//     lies in a known-free cell (no shortcut through unknown space). A jump
+//     to the next point is always taken.
+//  5. Arrival: the path ends where it first comes within arrive_distance of
+//     the target (on a segment: the first such point), else at the goal;
+//     when the start disc touches an occupied cell, only from the first
+//     path point on whose disc does not (the robot first gets clear).
+//  6. Poses every `step` metres of arc length along the smoothed path (and
+//     at its vertices and its end), time t0 + arc / speed, yaw the
+//     direction of the segment leaving the pose (the last one: the segment
+//     reaching it; a path without length keeps the start yaw), plus one
+//     pose exactly at t0 + sub_step (sub_step_end, the part the robot
+//     executes, as for advected paths) when the path lasts that long.
+//  7. One event, `transit`, at the end (target = the target).
+
+#include <Eigen/Core>
+
+#include "core/pose.h"
+#include "io/floor_map.h"
+#include "plan/path_advect.h"
+
+namespace ts {
+
+struct TransitOptions {
+  double speed = 0.3;            // m/s, robot speed (§6)
+  double robot_radius = 0.28;    // m, never closer to occupied cells
+  double arrive_distance = 0.5;  // m, the path ends this near the target
+  double step = 0.05;            // m, pose spacing along the path
+  // Throws ts::Error("--<option>", ...) unless speed > 0, robot_radius >=
+  // 0, arrive_distance >= 0, 0 < step <= 1, all finite.
+  void validate() const;
+};
+
+// The transit path from `start` towards `target` (rules above), starting at
+// time `start_time` (s) of sub-step `start_frame` whose duration is
+// `sub_step` (s). Throws ts::Error("--pose", ...) when the start is outside
+// the map or not in a known-free cell, or the robot disc reaches no
+// drivable cell from it.
+AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
+                          const Eigen::Vector2d& target, double start_time,
+                          double sub_step, int start_frame,
+                          const TransitOptions& options);
+
+}  // namespace ts

@@ -1,0 +1,216 @@
+// The transit path (plan/transit.h): on an L-shaped corridor the smoothed
+// drivable path from one leg to the other is as long as the analytic
+// shortest path of the robot disc round the inner corner (tangent, arc,
+// tangent), keeps the robot radius from every occupied cell (brute force),
+// reaches the target (or stops arrive_distance before it), runs on the
+// clock (time = t0 + arc / speed, a pose at the sub-step's end) and ends
+// with one transit event; path-advect --transit writes the same path.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "io/floor_map.h"
+#include "io/path_events_json.h"
+#include "io/route_json.h"
+#include "io/tfield.h"
+#include "io/tum_trajectory.h"
+#include "plan/advect_scenes.h"
+#include "plan/transit.h"
+#include "support/test_support.h"
+
+namespace ts {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The shortest path of a point that keeps distance r from the quadrant
+// obstacle with its corner at c (the l_corridor's inner corner), from s to
+// t on the free side: tangent + arc of radius r round c + tangent.
+double corner_geodesic(const Eigen::Vector2d& s, const Eigen::Vector2d& t,
+                       const Eigen::Vector2d& c, double r) {
+  const Eigen::Vector2d a = s - c, b = t - c;
+  const double between = std::acos(a.dot(b) / (a.norm() * b.norm()));
+  const double wrap =
+      2.0 * kPi - between - std::acos(r / a.norm()) - std::acos(r / b.norm());
+  return std::sqrt(a.squaredNorm() - r * r) + r * wrap +
+         std::sqrt(b.squaredNorm() - r * r);
+}
+
+double polyline_length(const std::vector<StampedPose>& p) {
+  double l = 0.0;
+  for (std::size_t k = 1; k < p.size(); ++k)
+    l += (p[k].pose.translation - p[k - 1].pose.translation).norm();
+  return l;
+}
+
+TEST(Transit, LCorridorFollowsTheGeodesicRoundTheCorner) {
+  const FloorMap map = testing::l_corridor();
+  const Pose2D start{-3.5, 0.0, 0.0};
+  const Eigen::Vector2d target(0.0, 3.5);
+  TransitOptions o;
+  o.robot_radius = 0.28;
+  o.arrive_distance = 0.0;  // all the way
+  const AdvectedPath p = plan_transit(map, start, target, 2.0, 0.4, 5, o);
+  const double exact = corner_geodesic(start.position(), target,
+                                       Eigen::Vector2d(-0.6, 0.6), 0.28);
+  EXPECT_NEAR(exact, 6.275, 5e-3);  // the hand computation
+  // Vertices at cell centres outside the rounded corner: a little longer.
+  EXPECT_GE(p.length, exact - 1e-3);
+  EXPECT_LE(p.length, exact + 0.08);
+  EXPECT_NEAR(polyline_length(p.poses), p.length, 1e-9);
+  // Clearance >= the robot radius everywhere (1 mm brute force sampling).
+  EXPECT_GE(testing::brute_clearance(p.poses, map), 0.28 - 1e-9);
+  EXPECT_GE(p.clearance, 0.28 - 1e-12);
+  // Reaches the target: the drivable cell centre nearest to it.
+  const Eigen::Vector2d end = p.poses.back().pose.translation.head<2>();
+  EXPECT_LE((end - target).norm(), 0.05 * std::sqrt(0.5) + 1e-9);
+  EXPECT_LT(
+      (p.poses.front().pose.translation.head<2>() - start.position()).norm(),
+      1e-12);
+  // The clock: t0 + arc / speed, the sub-step end at t0 + 0.4 s.
+  double arc = 0.0;
+  for (std::size_t k = 0; k < p.poses.size(); ++k) {
+    if (k > 0)
+      arc += (p.poses[k].pose.translation - p.poses[k - 1].pose.translation)
+                 .norm();
+    EXPECT_NEAR(p.poses[k].time, 2.0 + arc / 0.3, 1e-9) << k;
+    if (k > 0) {
+      EXPECT_LE((p.poses[k].pose.translation - p.poses[k - 1].pose.translation)
+                    .norm(),
+                0.05 + 1e-9);
+    }
+  }
+  EXPECT_EQ(p.poses[p.sub_step_end].time, 2.4);
+  EXPECT_NEAR(
+      (p.poses[p.sub_step_end].pose.translation.head<2>() - start.position())
+          .norm(),
+      0.12, 1e-9);  // straight along the first leg
+  EXPECT_NEAR(p.duration, p.length / 0.3, 1e-9);
+  EXPECT_EQ(p.start_frame, 5);
+  ASSERT_EQ(p.events.events.size(), 1u);
+  EXPECT_EQ(p.events.events[0].type, PathEventType::kTransit);
+  EXPECT_EQ(p.events.events[0].target, target);
+  EXPECT_NEAR(p.events.events[0].time, p.poses.back().time, 1e-12);
+  // Smooth: straight runs, no zig-zag of the cell path (a handful of
+  // direction changes round the corner only).
+  int turns = 0;
+  for (std::size_t k = 1; k + 1 < p.poses.size(); ++k) {
+    const Eigen::Vector3d a =
+        p.poses[k].pose.translation - p.poses[k - 1].pose.translation;
+    const Eigen::Vector3d b =
+        p.poses[k + 1].pose.translation - p.poses[k].pose.translation;
+    if (a.normalized().dot(b.normalized()) < 1.0 - 1e-9) ++turns;
+  }
+  EXPECT_LE(turns, 8);
+}
+
+TEST(Transit, StopsArriveDistanceBeforeTheTarget) {
+  const FloorMap map = testing::l_corridor();
+  TransitOptions o;
+  o.arrive_distance = 0.5;
+  const Eigen::Vector2d target(0.0, 3.5);
+  const AdvectedPath p =
+      plan_transit(map, {-3.5, 0.0, 0.0}, target, 0.0, 0.4, 0, o);
+  const Eigen::Vector2d end = p.poses.back().pose.translation.head<2>();
+  EXPECT_NEAR((end - target).norm(), 0.5, 1e-9);
+  for (std::size_t k = 0; k + 1 < p.poses.size(); ++k)
+    EXPECT_GT((p.poses[k].pose.translation.head<2>() - target).norm(),
+              0.5 - 1e-9);
+  // Already there: a path without length.
+  const AdvectedPath here =
+      plan_transit(map, {0.0, 3.2, 1.0}, target, 0.0, 0.4, 0, o);
+  ASSERT_EQ(here.poses.size(), 1u);
+  EXPECT_EQ(here.length, 0.0);
+  EXPECT_EQ(here.events.events.back().type, PathEventType::kTransit);
+}
+
+TEST(Transit, UnreachableTargetEndsAtTheNearestDrivablePoint) {
+  const FloorMap map = testing::l_corridor();
+  TransitOptions o;
+  o.arrive_distance = 0.1;
+  // Far outside the corridor, beyond the leg's closed end.
+  const Eigen::Vector2d target(0.0, 9.0);
+  const AdvectedPath p =
+      plan_transit(map, {-3.5, 0.0, 0.0}, target, 0.0, 0.4, 0, o);
+  const Eigen::Vector2d end = p.poses.back().pose.translation.head<2>();
+  // The drivable centres end 0.28 m below the wall at y = 4.
+  EXPECT_NEAR(end.y(), 4.0 - 0.28 - 0.025, 0.026);
+  EXPECT_GE(testing::brute_clearance(p.poses, map), 0.28 - 1e-9);
+  EXPECT_NE(p.events.events.back().detail.find("nearest"), std::string::npos);
+}
+
+TEST(Transit, BadStartThrows) {
+  const FloorMap map = testing::l_corridor();
+  TransitOptions o;
+  EXPECT_THROW(plan_transit(map, {3.0, -3.0, 0.0}, {0, 3}, 0, 0.4, 0, o),
+               Error);  // unknown space
+  o.speed = 0.0;
+  EXPECT_THROW(plan_transit(map, {-3.5, 0.0, 0.0}, {0, 3}, 0, 0.4, 0, o),
+               Error);
+}
+
+TEST(Transit, ToolEqualsTheLibrary) {
+  testing::TempDir dir;
+  const FloorMap map0 = testing::l_corridor();
+  write_floor_map(dir.file("floor.yaml"), map0);
+  write_tfield(dir.file("seq.tfield"),
+               testing::constant_sequence(testing::key_frame_of(map0)));
+  const FloorMap map = read_floor_map(dir.file("floor.yaml"));
+  RoutePlan route;
+  route.target_edge = 3;
+  route.target = Eigen::Vector2d(0.0, 3.5);
+  route.reason = "hand-made";
+  write_route_json(dir.file("route.json"), route);
+  const std::string common = "-q " + testing::quote(dir.file("seq.tfield")) +
+                             " --map " +
+                             testing::quote(dir.file("floor.yaml")) +
+                             " --pose -3.5,0,0 --start-frame 5 --robot fetch" +
+                             " -o " + testing::quote(dir.file("path.tum"));
+  const testing::CommandResult res = testing::run_tool(
+      "path-advect", common + " --transit --route " +
+                         testing::quote(dir.file("route.json")) + " --events " +
+                         testing::quote(dir.file("ev.json")));
+  ASSERT_EQ(res.status, 0) << res.err;
+  TransitOptions o;
+  o.robot_radius = 0.28;  // fetch's base radius
+  const AdvectedPath lib =
+      plan_transit(map, {-3.5, 0.0, 0.0}, route.target, 2.0, 0.4, 5, o);
+  const std::vector<StampedPose> tum = read_tum(dir.file("path.tum"));
+  ASSERT_EQ(tum.size(), lib.poses.size());
+  for (std::size_t k = 0; k < tum.size(); ++k) {
+    EXPECT_NEAR(tum[k].time, lib.poses[k].time, 1e-9);
+    EXPECT_LT((tum[k].pose.translation - lib.poses[k].pose.translation).norm(),
+              2e-9);
+  }
+  const PathEvents ev = read_path_events_json(dir.file("ev.json"));
+  ASSERT_EQ(ev.events.size(), 1u);
+  EXPECT_EQ(ev.events[0].type, PathEventType::kTransit);
+  const nlohmann::json summary = nlohmann::json::parse(res.out);
+  EXPECT_EQ(summary["end"].get<std::string>(), "transit");
+  EXPECT_EQ(summary["sub_step_end"].get<std::size_t>(), lib.sub_step_end);
+  // --target instead of the route's target: the same path.
+  const testing::CommandResult with_target = testing::run_tool(
+      "path-advect", common + " --transit --target 0,3.5");
+  ASSERT_EQ(with_target.status, 0) << with_target.err;
+  EXPECT_EQ(read_tum(dir.file("path.tum")).size(), lib.poses.size());
+  // --transit without --route or --target is a usage error, so is --target
+  // without --transit; a route without a target is an error about the
+  // route file.
+  EXPECT_EQ(testing::run_tool("path-advect", common + " --target 0,3.5").status,
+            2);
+  EXPECT_EQ(testing::run_tool("path-advect", common + " --transit").status, 2);
+  route.target_edge = -1;
+  write_route_json(dir.file("route2.json"), route);
+  const testing::CommandResult bad = testing::run_tool(
+      "path-advect",
+      common + " --transit --route " + testing::quote(dir.file("route2.json")));
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("route2.json"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("no target"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace ts
