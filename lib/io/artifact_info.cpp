@@ -12,12 +12,14 @@
 
 #include "core/error.h"
 #include "io/camera_intrinsics.h"
+#include "io/constraints_csv.h"
 #include "io/format_table.h"
 #include "io/octomap_io.h"
 #include "io/path_events_json.h"
 #include "io/route_json.h"
 #include "io/scene_info.h"
 #include "io/tfield.h"
+#include "io/timeline_csv.h"
 #include "io/topology_json.h"
 #include "io/tum_trajectory.h"
 
@@ -351,6 +353,55 @@ Json path_events_json(const PathEvents& events, const std::string& path) {
   return j;
 }
 
+// The first line of a CSV file that is neither blank nor a '#' comment.
+std::string first_csv_row(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open for reading");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line[0] != '#') return line;
+  }
+  return "";
+}
+
+// timeline.csv of explore (told apart by its header line) or key-frame
+// constraints (x,y,theta rows).
+Json csv_json(const std::string& path) {
+  Json j = head(path, FileFormat::kCsv);
+  if (first_csv_row(path) == timeline_header()) {
+    const Timeline t = read_timeline(path);
+    j["content"] = "explore timeline";
+    j["steps"] = t.rows.size();
+    if (!t.rows.empty()) {
+      const TimelineRow& last = t.rows.back();
+      j["last_time_s"] = last.time_s;
+      j["coverage"] = last.coverage;
+      j["entropy_bits"] = last.entropy_bits;
+      j["travel_m"] = last.travel_m;
+      j["degenerate_points"] = last.degenerate_points;
+      double field = 0, path_ms = 0, traj = 0, other = 0;
+      for (const TimelineRow& r : t.rows) {
+        field += r.field_ms;
+        path_ms += r.path_ms;
+        traj += r.trajectory_ms;
+        other += r.other_ms;
+      }
+      const double n = static_cast<double>(t.rows.size());
+      j["mean_step_ms"] = {{"field", field / n},
+                           {"path", path_ms / n},
+                           {"trajectory", traj / n},
+                           {"other", other / n}};
+    }
+    j["provenance"] = provenance_json(t.provenance);
+    return j;
+  }
+  const std::vector<TangentConstraint> c = read_constraints_csv(path);
+  j["content"] = "key-frame constraints";
+  j["constraints"] = c.size();
+  return j;
+}
+
 Json artifact_json(const std::string& path) {
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) throw Error(path, "no such file or folder");
@@ -377,6 +428,13 @@ Json artifact_json(const std::string& path) {
           return Json::parse(route_summary(read_route_json(path), path));
         if (tag == "tensorscan-path-events")  // events.json of path-advect
           return path_events_json(read_path_events_json(path), path);
+        if (tag == "tensorscan-metrics") {  // eval's metrics.json
+          std::ifstream in(path, std::ios::binary);  // a summary: shown whole
+          Json j = head(path, FileFormat::kJson);
+          j["content"] = "run metrics";
+          j["metrics"] = Json::parse(in);
+          return j;
+        }
       }
       return intrinsics_json(read_intrinsics(path), path);
     case FileFormat::kPointCloud:
@@ -385,6 +443,8 @@ Json artifact_json(const std::string& path) {
       return depth_image_json(read_depth_png(path), path);
     case FileFormat::kScanFolder:
       return scan_log_json(ScanLog::open(path), path);
+    case FileFormat::kCsv:
+      return csv_json(path);
     case FileFormat::kUnknown:
       break;
   }

@@ -19,6 +19,8 @@ const std::vector<FormatEntry>& format_table() {
       {".pcd", FileFormat::kPointCloud, "point cloud (PCD)"},
       {".ply", FileFormat::kPointCloud, "point cloud (PLY)"},
       {".png", FileFormat::kDepthImage, "16-bit depth image (PNG)"},
+      {".csv", FileFormat::kCsv,
+       "CSV table (explore timeline, key-frame constraints)"},
   };
   return table;
 }
@@ -53,6 +55,8 @@ const char* format_name(FileFormat format) {
       return "depth_image";
     case FileFormat::kScanFolder:
       return "scan_folder";
+    case FileFormat::kCsv:
+      return "csv";
     case FileFormat::kUnknown:
       break;
   }

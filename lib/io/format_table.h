@@ -17,6 +17,7 @@ enum class FileFormat {
   kPointCloud,   // .pcd / .ply
   kDepthImage,   // .png (16-bit depth)
   kScanFolder,   // a folder of logged scans
+  kCsv,          // .csv (explore timelines, key-frame constraints)
 };
 
 struct FormatEntry {

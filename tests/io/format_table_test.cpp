@@ -23,6 +23,7 @@ TEST(FormatTable, EveryExtensionMapsToItsFormat) {
       {"cloud.pcd", FileFormat::kPointCloud},
       {"mesh.ply", FileFormat::kPointCloud},
       {"depth/0001.png", FileFormat::kDepthImage},
+      {"run/timeline.csv", FileFormat::kCsv},
       {"dir.v2/FLOOR.YAML", FileFormat::kFloorMap},  // case-insensitive
       {"floor.pgm", FileFormat::kUnknown},
       {"notes.md", FileFormat::kUnknown},
@@ -41,7 +42,7 @@ TEST(FormatTable, EveryExtensionMapsToItsFormat) {
   }
   EXPECT_EQ(extensions, (std::set<std::string>{
                             ".tfield", ".yaml", ".yml", ".ot", ".bt", ".tum",
-                            ".txt", ".json", ".pcd", ".ply", ".png"}));
+                            ".txt", ".json", ".pcd", ".ply", ".png", ".csv"}));
 }
 
 TEST(FormatTable, FoldersAreScanLogs) {
@@ -61,10 +62,10 @@ TEST(FormatTable, NamesAreDistinct) {
                             FileFormat::kFloorMap,   FileFormat::kOctree,
                             FileFormat::kTrajectory, FileFormat::kJson,
                             FileFormat::kPointCloud, FileFormat::kDepthImage,
-                            FileFormat::kScanFolder};
+                            FileFormat::kScanFolder, FileFormat::kCsv};
   std::set<std::string> names;
   for (FileFormat f : all) names.insert(format_name(f));
-  EXPECT_EQ(names.size(), 9u);
+  EXPECT_EQ(names.size(), 10u);
   EXPECT_EQ(std::string(format_name(FileFormat::kUnknown)), "unknown");
   EXPECT_EQ(std::string(format_name(FileFormat::kFloorMap)), "floor_map");
   EXPECT_EQ(std::string(format_name(FileFormat::kTensorField)), "tensor_field");

@@ -49,4 +49,18 @@ out=$("$TS_BIN/$T" "$WILLOW" "$WORK/text.ot" 2>/dev/null); status=$?
 # Good files: valid JSON, an object for one, an array for two.
 [ "$("$TS_BIN/$T" "$WILLOW" | jq -r .format)" = floor_map ] || fail "one file"
 [ "$("$TS_BIN/$T" "$WILLOW" "$WILLOW" | jq -r 'length')" = 2 ] || fail "two files"
+# CSV tables: an explore timeline (told apart by its header) and key-frame
+# constraints; a timeline with a short row is refused.
+{ echo "# provenance: explore test"
+  echo "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms"
+  echo "0,11,0.25,1000,0.5,3,2,1,10,20,30,40"
+  echo "1,13,0.5,900,1.25,5,3,2,30,40,50,60"; } >"$WORK/timeline.csv"
+"$TS_BIN/$T" "$WORK/timeline.csv" | jq -e '.content == "explore timeline" and .steps == 2 and .coverage == 0.5 and .travel_m == 1.25 and .last_time_s == 13 and .mean_step_ms.field == 20 and .mean_step_ms.other == 50 and .provenance == "explore test"' >/dev/null || fail "info on timeline.csv"
+printf 'x,y,theta\n1,2,0.5\n3,4,-0.25\n5,6,0\n' >"$WORK/constraints.csv"
+"$TS_BIN/$T" "$WORK/constraints.csv" | jq -e '.content == "key-frame constraints" and .constraints == 3' >/dev/null || fail "info on constraints.csv"
+# eval's metrics.json is shown whole.
+echo '{"format": "tensorscan-metrics", "coverage": {"rate": 0.5}}' >"$WORK/metrics.json"
+"$TS_BIN/$T" "$WORK/metrics.json" | jq -e '.content == "run metrics" and .metrics.coverage.rate == 0.5' >/dev/null || fail "info on metrics.json"
+head -3 "$WORK/timeline.csv" >"$WORK/short.csv"; echo "1,13,0.5" >>"$WORK/short.csv"
+expect_error $T 1 "" -- "$WORK/short.csv"
 finish
