@@ -78,4 +78,21 @@ int Tool::main(int argc, char** argv, const std::function<void()>& validate,
   return 0;
 }
 
+RobotRadiusOption::RobotRadiusOption(CLI::App& cli, std::string* robot,
+                                     double* radius,
+                                     const std::string& robot_help,
+                                     const std::string& radius_help)
+    : robot_(robot) {
+  CLI::Option* r = cli.add_option("--robot", *robot, robot_help);
+  radius_option_ = cli.add_option("--robot-radius", *radius, radius_help);
+  radius_option_->excludes(r);
+}
+
+void RobotRadiusOption::resolve() const {
+  if (radius_option_->count() > 0)
+    robot_->clear();
+  else if (robot_->empty())
+    throw Error("--robot", "must not be empty");
+}
+
 }  // namespace ts::app

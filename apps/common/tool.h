@@ -38,4 +38,22 @@ class Tool {
   bool quiet_ = false;
 };
 
+// The "--robot NAME | --robot-radius R" pair of the planning tools: the
+// robot profile (name in data/robots or a .json path) whose base radius is
+// the collision radius, or an explicit radius instead (the two exclude each
+// other). After parsing, resolve() clears `*robot` when --robot-radius was
+// given (the radius then stands), and throws ts::Error("--robot", ...) for
+// an empty profile name.
+class RobotRadiusOption {
+ public:
+  RobotRadiusOption(CLI::App& cli, std::string* robot, double* radius,
+                    const std::string& robot_help,
+                    const std::string& radius_help);
+  void resolve() const;
+
+ private:
+  std::string* robot_;
+  CLI::Option* radius_option_;
+};
+
 }  // namespace ts::app

@@ -28,9 +28,7 @@ struct Options {
 
   void validate() {
     if (!start.empty()) {
-      const std::vector<double> v =
-          ts::parse_double_list(start, "--start", "x,y,yaw", 3);
-      run.start = ts::Pose2D{v[0], v[1], v[2]};
+      run.start = ts::parse_pose2d(start, "--start");
       run.has_start = true;
     }
     if (interp == "spacetime")

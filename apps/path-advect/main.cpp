@@ -29,19 +29,12 @@ struct Options {
   std::string pose_text;    // "x,y,yaw" (m, m, rad)
   std::string target_text;  // --target "x,y" (m)
   ts::Pose2D pose;
-  bool radius_given = false;  // --robot-radius replaces the profile's
   ts::PathAdvectOptions advect;
 
   Options() { files.robot = "fetch"; }
 
   void validate() {
-    const std::vector<double> v =
-        ts::parse_double_list(pose_text, "--pose", "x,y,yaw", 3);
-    pose = {v[0], v[1], v[2]};
-    if (radius_given)
-      files.robot.clear();
-    else if (files.robot.empty())
-      throw ts::Error("--robot", "must not be empty");
+    pose = ts::parse_pose2d(pose_text, "--pose");
     advect.validate();
     if (!target_text.empty()) {
       const std::vector<double> t =
@@ -109,14 +102,11 @@ int main(int argc, char** argv) {
       "--events", o.files.events,
       "Events output (.json): wedge_stop, trisector_dock, "
       "route_branch, wall_retreat, blocked, enters_unknown, end, transit");
-  CLI::Option* robot = cli.add_option(
-      "--robot", o.files.robot,
+  const ts::app::RobotRadiusOption robot(
+      cli, &o.files.robot, &a.robot_radius,
       "Robot profile (name in data/robots or a .json path): its base radius "
-      "is the collision radius");
-  CLI::Option* radius = cli.add_option(
-      "--robot-radius", a.robot_radius,
+      "is the collision radius",
       "Collision radius (m), instead of the robot profile's base radius");
-  radius->excludes(robot);
   cli.add_option("--speed", a.speed, "Robot speed (m/s; paper: 0.3)");
   cli.add_option("--start-frame", a.start_frame,
                  "Sub-step m to start at (frame index; -1: K / 2, the "
@@ -155,7 +145,7 @@ int main(int argc, char** argv) {
   return tool.main(
       argc, argv,
       [&] {
-        o.radius_given = radius->count() > 0;
+        robot.resolve();
         o.validate();
       },
       [&] {

@@ -23,19 +23,12 @@ struct Options {
   ts::RoutePlanFiles files;
   std::string pose_text;  // "x,y,yaw" (m, m, rad)
   ts::Pose2D pose;
-  bool radius_given = false;  // --robot-radius replaces the profile's
   ts::RoutePlanOptions route;
 
   Options() { files.robot = "fetch"; }
 
   void validate() {
-    const std::vector<double> v =
-        ts::parse_double_list(pose_text, "--pose", "x,y,yaw", 3);
-    pose = {v[0], v[1], v[2]};
-    if (radius_given)
-      files.robot.clear();
-    else if (files.robot.empty())
-      throw ts::Error("--robot", "must not be empty");
+    pose = ts::parse_pose2d(pose_text, "--pose");
     route.validate();
   }
 };
@@ -51,8 +44,9 @@ int main(int argc, char** argv) {
       "edges as leaves; the branch whose cheapest target edge (mean gain >= "
       "--stop-gain) has the least tree path cost; termination when every "
       "accessible edge has mean gain below --stop-gain. An edge is "
-      "accessible when the robot disc at every sample and polyline point "
-      "touches no occupied map cell. Writes route.json and prints a JSON "
+      "accessible when the robot disc can drive from the pose to one of its "
+      "samples without touching an occupied map cell. Writes route.json and "
+      "prints a JSON "
       "summary.");
   Options o;
   CLI::App& cli = tool.cli();
@@ -71,14 +65,11 @@ int main(int argc, char** argv) {
       ->required();
   cli.add_option("--stop-gain", o.route.stop_gain,
                  "Termination threshold on the mean edge gain (paper: 0.01)");
-  CLI::Option* robot = cli.add_option(
-      "--robot", o.files.robot,
+  const ts::app::RobotRadiusOption robot(
+      cli, &o.files.robot, &o.route.robot_radius,
       "Robot profile (name in data/robots or a .json path): its base radius "
-      "is the contact-test radius");
-  CLI::Option* radius = cli.add_option(
-      "--robot-radius", o.route.robot_radius,
+      "is the contact-test radius",
       "Contact-test radius (m), instead of the robot profile's base radius");
-  radius->excludes(robot);
   cli.add_option("--trisector-radius", o.route.trisector_radius,
                  "The robot is at a trisector within this distance (m; the "
                  "docking distance); otherwise the tree is rooted at the "
@@ -86,7 +77,7 @@ int main(int argc, char** argv) {
   return tool.main(
       argc, argv,
       [&] {
-        o.radius_given = radius->count() > 0;
+        robot.resolve();
         o.validate();
       },
       [&] {

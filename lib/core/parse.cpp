@@ -132,4 +132,9 @@ std::string resolve_beside(const std::string& base_file,
   return parent_path(base_file) + "/" + relative;
 }
 
+Pose2D parse_pose2d(const std::string& text, const std::string& source) {
+  const std::vector<double> v = parse_double_list(text, source, "x,y,yaw", 3);
+  return Pose2D{v[0], v[1], v[2]};
+}
+
 }  // namespace ts

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/pose.h"
+
 namespace ts {
 
 // A whole string as a finite double / int ("1.5x" and "" are errors).
@@ -20,6 +22,11 @@ std::vector<double> parse_double_list(const std::string& text,
                                       const std::string& source,
                                       const std::string& what,
                                       std::size_t count = 0);
+
+// "x,y,yaw" (metres, metres, radians; floor frame) -> Pose2D, the form of
+// every --pose / --start option. Throws ts::Error(source, ...) as
+// parse_double_list does.
+Pose2D parse_pose2d(const std::string& text, const std::string& source);
 
 // The shortest decimal text that parses back (strtod) to exactly `value`
 // ("0.05", "1e-300", "-0"); "nan"/"inf" for non-finite values. Writers use it
