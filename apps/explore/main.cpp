@@ -106,15 +106,34 @@ int main(int argc, char** argv) {
                  "--stuck-distance of its position this many steps ago all "
                  "that time (0: never)");
   cli.add_option("--stuck-distance", r.stuck_distance, "See --stuck-steps (m)");
-  cli.add_flag("!--no-transit", r.transit,
-               "Never leave for the route's target on local exhaustion (the "
-               "paper's loop alone; see --transit-radius)");
+  cli.add_option("--transit", r.transit,
+                 "Global routing out of an exhausted region: skeleton (the "
+                 "paper's routing along the topology graph's spanning tree, "
+                 "§4.2), geodesic (a straight collision-free path to the "
+                 "best remaining target; not in the paper) or none (the "
+                 "local loop alone)")
+      ->check(CLI::IsMember({"skeleton", "geodesic", "none"}));
+  cli.add_option("--skeleton-weight", r.skeleton_weight,
+                 "Skeleton routing: path cost per metre of distance from the "
+                 "skeleton (1/m)");
+  cli.add_option("--skeleton-band", r.skeleton_band,
+                 "Skeleton routing: shortcuts stay this near the skeleton (m)");
+  cli.add_flag("!--no-frontier-net", r.frontier_net,
+               "When the stop rule fires with reachable floor bordering "
+               "unknown space, stop (\"stop rule with frontier left\") "
+               "instead of driving to the nearest frontier (the net is not "
+               "in the paper; its share of the motion is reported)");
+  cli.add_option("--frontier-min-cells", r.frontier_min_cells,
+                 "Frontier clusters of fewer cells are ignored");
+  cli.add_option("--stop-gain", r.stop_gain,
+                 "Termination rule: stop when every accessible edge has mean "
+                 "gain below this (§4.2: 0.01)");
   cli.add_option("--transit-radius", r.transit_radius,
                  "Local exhaustion: no accessible edge with gain >= the stop "
                  "gain within this distance (m) sends the robot in transit "
-                 "to the route's target (not in the paper)");
+                 "to its target (not in the paper)");
   cli.add_option("--arrive-distance", r.arrive_distance,
-                 "A transit ends this near the route's target (m)");
+                 "Skeleton routing and transits end this near their target (m)");
   cli.add_option("--transit-cooldown", r.transit_cooldown,
                  "Time steps without a new transit after one ended");
   cli.add_option("--transit-stall-steps", r.transit_stall_steps,

@@ -13,9 +13,12 @@
 //   path-advect seq.tfield --map floor.yaml --pose x,y,yaw --transit
 //       (--route route.json | --target x,y) [--arrive-distance 0.5]
 //       -o path.tum
+//   path-advect seq.tfield --map floor.yaml --pose x,y,yaw --skeleton
+//       --topology topo.json --route route.json --target x,y -o path.tum
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "common/tool.h"
 #include "core/error.h"
@@ -30,6 +33,7 @@ struct Options {
   std::string target_text;  // --target "x,y" (m)
   ts::Pose2D pose;
   ts::PathAdvectOptions advect;
+  double reference_yaw = std::numeric_limits<double>::quiet_NaN();  // rad
 
   Options() { files.robot = "fetch"; }
 
@@ -41,7 +45,29 @@ struct Options {
           ts::parse_double_list(target_text, "--target", "x,y", 2);
       files.has_target = true;
       files.target = {t[0], t[1]};
-      if (!files.transit) throw ts::Error("--target", "is for --transit only");
+      if (!files.transit && !files.skeleton)
+        throw ts::Error("--target", "is for --transit or --skeleton only");
+    }
+    if (files.skeleton && (!files.has_target || files.route.empty() ||
+                           files.topology.empty()))
+      throw ts::Error("--skeleton",
+                      "needs --target x,y, --route route.json and --topology "
+                      "topo.json");
+    if (!files.topology.empty() && !files.skeleton)
+      throw ts::Error("--topology", "is for --skeleton only");
+    if (!(std::isfinite(files.skeleton_weight) && files.skeleton_weight >= 0))
+      throw ts::Error("--skeleton-weight", "must be >= 0 per metre");
+    if (!(std::isfinite(files.skeleton_band) && files.skeleton_band >= 0))
+      throw ts::Error("--skeleton-band", "must be >= 0 metres");
+    if (!std::isnan(files.angular_speed_deg) &&
+        !(std::isfinite(files.angular_speed_deg) &&
+          files.angular_speed_deg >= 0))
+      throw ts::Error("--angular-speed", "must be >= 0 degrees per second");
+    if (!std::isnan(reference_yaw)) {
+      if (!std::isfinite(reference_yaw))
+        throw ts::Error("--reference-yaw", "must be a finite angle (rad)");
+      files.has_reference_yaw = true;
+      files.reference_yaw = reference_yaw;
     }
     if (files.transit && !files.has_target && files.route.empty())
       throw ts::Error("--transit",
@@ -96,8 +122,30 @@ int main(int argc, char** argv) {
   cli.add_option("--target", o.target_text,
                  "--transit: go to this point x,y (m, floor frame) instead "
                  "of the route's target");
+  cli.add_flag("--skeleton", o.files.skeleton,
+               "Instead of advecting: skeleton routing to --target along the "
+               "spanning-tree path of --route over the graph --topology "
+               "(explore's default routing, §4.2 Fig. 7-8; "
+               "lib/plan/transit.h plan_skeleton_path)");
+  cli.add_option("--topology", o.files.topology,
+                 "--skeleton: the topology graph (topo.json) the route was "
+                 "planned on");
+  cli.add_option("--skeleton-weight", o.files.skeleton_weight,
+                 "--skeleton: path cost per metre of distance from the "
+                 "skeleton (1/m)");
+  cli.add_option("--skeleton-band", o.files.skeleton_band,
+                 "--skeleton: shortcuts stay this near the skeleton (m)");
   cli.add_option("--arrive-distance", o.files.arrive_distance,
-                 "--transit: the path ends this near the route's target (m)");
+                 "--transit, --skeleton: the path ends this near the target "
+                 "(m)");
+  cli.add_option("--reference-yaw", o.reference_yaw,
+                 "Orient the field to this direction (rad) instead of the "
+                 "pose's yaw; the robot still starts facing the pose's yaw "
+                 "and turns on the spot (explore's turn round after a stop)");
+  cli.add_option("--angular-speed", o.files.angular_speed_deg,
+                 "Turn-rate limit of the base (deg/s; 0: off; default: the "
+                 "robot profile's max_angular_speed_deg, 40 with "
+                 "--robot-radius)");
   cli.add_option(
       "--events", o.files.events,
       "Events output (.json): wedge_stop, trisector_dock, "

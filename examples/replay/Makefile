@@ -9,8 +9,10 @@
 # Per step (DESIGN.md §1):
 #   map-build --until -> map-project -> field-build -> topo-simplify ->
 #   field-interp -> topo-extract -> info-gain -> per sub-step route-plan and
-#   path-advect (--transit for the sub-steps explore ran in transit,
-#   TRANSIT_*) -> the path the robot ran -> traj-opt
+#   path-advect (--transit for the sub-steps explore drove a geodesic,
+#   TRANSIT_*; --skeleton for skeleton routing, SKELETON_*; --reference-yaw
+#   where explore turned round, REFYAW_*) -> the path the robot ran ->
+#   traj-opt. MODE_* names each sub-step's motion mode (for reading only).
 # The clock (the times of the steps and sub-steps), the robot's pose at
 # every sub-step and the run's options come from LOG/steps.mk, which
 # explore writes. compare.sh (beside this file) compares OUT with LOG.
@@ -49,7 +51,8 @@ endif
 define sub_rules
 $(OUT)/$(1)/route_$(2).json: $(OUT)/$(1)/topo.json $(OUT)/$(1)/floor.yaml
 	$(BIN)/route-plan $$< --map $(OUT)/$(1)/floor.yaml --robot $(ROBOT) \
-	  --pose $(POSE_$(1)_$(2)) $(ROUTE_FLAGS) -o $$@ $(Q)
+	  --pose $(POSE_$(1)_$(2)) --stop-gain $(STOP_GAIN) $(ROUTE_FLAGS) \
+	  -o $$@ $(Q)
 $(OUT)/$(1)/path_$(2).tum: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml \
     $(OUT)/$(1)/route_$(2).json
 	$(BIN)/path-advect $$< --map $(OUT)/$(1)/floor.yaml --robot $(ROBOT) \
@@ -57,6 +60,10 @@ $(OUT)/$(1)/path_$(2).tum: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml \
 	  --step $(ADVECT_STEP) \
 	  $(if $(filter 1,$(ROUTED_$(1)_$(2))),--route $(OUT)/$(1)/route_$(2).json) \
 	  $(if $(filter 1,$(TRANSIT_$(1)_$(2))),--transit --target $(TARGET_$(1)_$(2))) \
+	  $(if $(filter 1,$(SKELETON_$(1)_$(2))),--skeleton --topology $(OUT)/$(1)/topo.json \
+	    --route $(OUT)/$(1)/route_$(2).json --target $(TARGET_$(1)_$(2)) \
+	    --skeleton-weight $(SKELETON_WEIGHT) --skeleton-band $(SKELETON_BAND)) \
+	  $(if $(REFYAW_$(1)_$(2)),--reference-yaw $(REFYAW_$(1)_$(2))) \
 	  --events $(OUT)/$(1)/events_$(2).json $(ADVECT_FLAGS) -o $$@ $(Q)
 $(OUT)/$(1)/events_$(2).json: $(OUT)/$(1)/path_$(2).tum
 endef

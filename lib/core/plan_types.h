@@ -93,6 +93,8 @@ enum class PathEventType {
   kTransit,        // a transit path (lib/plan/transit.h) ends: arrived near
                    // the route's target, or at the reachable point nearest
                    // to it (target = the route's target)
+  kSkeletonRoute,  // a skeleton-routing path (plan_skeleton_path) ends, as
+                   // kTransit (target = the routing target)
 };
 
 struct PathEvent {
@@ -109,6 +111,43 @@ struct PathEvent {
 struct PathEvents {
   std::vector<PathEvent> events;
   std::string provenance;
+};
+
+// Where the robot's motion came from (issue 13 item 3): every executed
+// sub-step is planned by one mode.
+enum class MotionMode {
+  kField,     // field advection oriented by the heading (§4.2)
+  kRouted,    // field advection along a branch chosen by route-plan at a
+              // trisector or after a stop (§4.2 "Stop and choose a branch")
+  kSkeleton,  // skeleton routing: along the spanning-tree path of the
+              // topology graph to the route's target (§4.2, Fig. 7, 8)
+  kGeodesic,  // geodesic transit (not in the paper; explore --transit
+              // geodesic)
+  kFrontier,  // the frontier safety net of honest termination (not in the
+              // paper): the graph rule said stop while reachable floor
+              // still borders unknown space
+  kWait,      // no path at all (the robot stands)
+};
+const char* to_string(MotionMode mode);
+
+// Sub-steps and metres driven in one mode.
+struct MotionShare {
+  int sub_steps = 0;
+  double metres = 0.0;
+};
+
+// The motion of a time step or a run, by mode. Times are seconds of robot
+// time inside the executed sub-steps: turning on the spot (the base turns,
+// does not move) and standing (neither), whatever the mode.
+struct MotionTally {
+  MotionShare field, routed, skeleton, geodesic, frontier, wait;
+  double turn_s = 0.0;
+  double wait_s = 0.0;
+  MotionShare& operator[](MotionMode mode);
+  const MotionShare& operator[](MotionMode mode) const;
+  void add(const MotionTally& other);
+  int sub_steps() const;
+  double metres() const;
 };
 
 const char* to_string(PathEventType type);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace ts {
 
@@ -42,6 +43,12 @@ struct Pose3D {
     q.rotation =
         Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
     return q;
+  }
+  // The base pose under this pose: x, y of the translation and the heading
+  // of the rotated +x axis projected onto the floor (radians in (-pi, pi]).
+  Pose2D to_2d() const {
+    const Eigen::Vector3d x = rotation * Eigen::Vector3d::UnitX();
+    return {translation.x(), translation.y(), std::atan2(x.y(), x.x())};
   }
 };
 

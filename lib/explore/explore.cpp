@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -32,9 +33,11 @@
 #include "io/timeline_csv.h"
 #include "io/topology_json.h"
 #include "io/tum_trajectory.h"
+#include "plan/frontier.h"
 #include "plan/path_advect.h"
 #include "plan/route_plan.h"
 #include "plan/transit.h"
+#include "plan/turn_rate.h"
 #include "sim/depth_sim.h"
 #include "sim/scan_sim.h"
 #include "sim/scene_gen.h"
@@ -247,6 +250,7 @@ class Explorer {
   double tau_ = 0.0;  // robot time at the start of the current step
   std::uint64_t next_frame_ = 0;
   std::vector<StampedPose> path_, camera_path_;
+  std::vector<MotionMode> path_modes_;  // per pose of path_ (summary.png)
   TensorField prev_key_;
   bool has_prev_key_ = false;
   TopologyGraph gains_;  // the last step's graph with gains (rule (b))
@@ -263,26 +267,68 @@ class Explorer {
   InterpOptions interp_;
   PathAdvectOptions advect_;
   TransitOptions transit_;
-  double coverage_ = 0.0, entropy_ = 0.0;  // of the map as it is now
+  // Coverage of the map as it is now: strict and with the normal tolerance
+  // (-1: not measured).
+  double coverage_ = 0.0, coverage_normal_ = -1.0;
+  double entropy_ = 0.0;
   // How the last sub-step ended (the routing rule of time_step).
   bool moved_ = true;
   bool last_routed_ = false;
   PathEventType last_end_ = PathEventType::kEnd;
-  // Transit (explore.h, 2.): in transit now; the last step that ended one.
-  bool in_transit_ = false;
-  int transit_ended_step_ = -1000000;
-  int transit_started_step_ = 0;
-  int transits_ = 0;  // transits started (for the log)
-  Eigen::Vector2d transit_target_ = Eigen::Vector2d::Zero();
-  std::vector<Eigen::Vector2d> visited_;  // where transits ended
+  // An in-place turn the last sub-step began but did not finish (its
+  // executed part ended before the robot faced its path): the next sub-step
+  // keeps the same reference direction and routing, so that the turn goes
+  // on instead of swinging back (explore.h, 2., motion a base can execute).
+  bool turning_ = false;
+  double turning_reference_ = 0.0;
+  bool turning_routed_ = false;
+  // Travel (explore.h, 2.): skeleton routing, geodesic transit or the
+  // frontier net, with its target and the step it began; the last step
+  // that ended one.
+  bool travelling_ = false;
+  MotionMode travel_mode_ = MotionMode::kSkeleton;
+  Eigen::Vector2d travel_target_ = Eigen::Vector2d::Zero();
+  int travel_started_step_ = 0;
+  int travel_ended_step_ = -1000000;
+  std::vector<Eigen::Vector2d> visited_;  // where geodesic transits ended
+  bool frontier_left_ = false;            // the stop rule fired with frontier
+  // Frontier targets given up: the robot stood within arrive_distance of
+  // one for kFrontierPatience sub-steps and it still bordered unknown space
+  // (floor its camera cannot see from there). Unknown cells within
+  // kFrontierGiveUpRadius of one no longer count as frontier; a run that
+  // ends with only those left is not `terminated`.
+  std::vector<Eigen::Vector2d> frontier_given_up_;
+  std::vector<std::pair<Eigen::Vector2d, int>> frontier_waits_;
+  bool frontier_unobservable_ = false;
   bool locally_exhausted(const TopologyGraph& graph) const;
   bool entropy_stalled(int t) const;
   bool transit_goal(const TopologyGraph& graph, int* edge,
                     Eigen::Vector2d* target) const;
+  bool inside_scene(const Eigen::Vector2d& p) const;
+  FrontierReport frontier(bool skip_given_up) const;
+  bool give_up_frontier(const Eigen::Vector2d& target);
+  void end_travel(int t);
+  // One sub-step's plan, executed by execute().
+  struct SubPlan {
+    MotionMode mode = MotionMode::kField;
+    AdvectedPath path;  // no poses: the robot waits
+  };
+  bool plan_travel(int t, int s, const TopologyGraph& graph,
+                   const TensorField& seq, double dt, SubStepFiles* sub,
+                   SubPlan* plan);
+  void plan_field(int t, int s, const PathAdvector& advector,
+                  const TensorField& seq, bool too_near, SubStepFiles* sub,
+                  SubPlan* plan);
+  void execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
+               std::vector<StampedPose>* base, std::vector<MotionMode>* modes,
+               PathEvents* events, MotionTally* tally);
   // Wall-clock totals of the parts of "other" (logged with -v).
   double render_ms_ = 0, insert_ms_ = 0, tsdf_ms_ = 0, write_ms_ = 0,
          volume_ms_ = 0, coverage_ms_ = 0;
   ExploreSummary summary_;
+  // Mesh extent in the floor plane (the scene without a floor map).
+  Eigen::Vector2d mesh_min_ = Eigen::Vector2d::Zero(),
+                  mesh_max_ = Eigen::Vector2d::Zero();
 };
 
 // Local exhaustion (explore.h, 2.): no accessible edge with mean gain >=
@@ -308,11 +354,11 @@ bool Explorer::locally_exhausted(const TopologyGraph& graph) const {
 
 // The map's entropy fell by less than transit_stall_fraction of its value
 // over the last transit_stall_steps time steps (and did not grow: a growing
-// map is seeing new space), counted after the last transit ended.
+// map is seeing new space), counted after the last travel ended.
 bool Explorer::entropy_stalled(int t) const {
   const int n = o_.transit_stall_steps;
   if (n <= 0 || static_cast<int>(rows_.size()) < n ||
-      t - n <= transit_ended_step_)
+      t - n <= travel_ended_step_)
     return false;
   const double before =
       rows_[rows_.size() - static_cast<std::size_t>(n)].entropy_bits;
@@ -320,8 +366,8 @@ bool Explorer::entropy_stalled(int t) const {
   return now <= before && before - now < o_.transit_stall_fraction * before;
 }
 
-// The transit target: the target point (sample of largest gain, ties the
-// lower index; the middle polyline point without samples) of the
+// The geodesic transit target: the target point (sample of largest gain,
+// ties the lower index; the middle polyline point without samples) of the
 // accessible edge of largest mean gain >= stop_gain (ties: lower id) whose
 // target point is farther than transit_visited_radius from every place a
 // transit ended before. False when there is none.
@@ -354,6 +400,225 @@ bool Explorer::transit_goal(const TopologyGraph& graph, int* edge,
     *target = q;
   }
   return best >= 0.0;
+}
+
+// The scene's extent (frontier.h rule 2): a cell of the ground-truth floor
+// map that is not unknown; without one, the mesh's bounding box in the
+// floor plane.
+bool Explorer::inside_scene(const Eigen::Vector2d& p) const {
+  if (scene_.ground_truth) {
+    const Grid2D<std::int8_t>& cells = scene_.ground_truth->cells;
+    const Eigen::Vector2i c = cells.world_to_cell(p);
+    return cells.inside(c.x(), c.y()) && cells.at(c.x(), c.y()) != kCellUnknown;
+  }
+  return p.x() >= mesh_min_.x() && p.y() >= mesh_min_.y() &&
+         p.x() <= mesh_max_.x() && p.y() <= mesh_max_.y();
+}
+
+constexpr int kFrontierPatience = 5;          // sub-steps
+constexpr double kFrontierGiveUpRadius = 0.5;  // m
+
+FrontierReport Explorer::frontier(bool skip_given_up) const {
+  const ContactTest contact(floor_, robot_.base_radius);
+  const ReachableSpace reach(floor_, contact, pose_.position());
+  return find_frontier(
+      floor_, reach, pose_.position(),
+      [&](const Eigen::Vector2d& p) {
+        if (!inside_scene(p)) return false;
+        if (skip_given_up)
+          for (const Eigen::Vector2d& q : frontier_given_up_)
+            if ((p - q).norm() <= kFrontierGiveUpRadius) return false;
+        return true;
+      },
+      o_.frontier_min_cells);
+}
+
+// Counts a sub-step the robot starts within arrive_distance of the frontier
+// `target`; true (and the target given up) after kFrontierPatience.
+bool Explorer::give_up_frontier(const Eigen::Vector2d& target) {
+  if ((pose_.position() - target).norm() > o_.arrive_distance) return false;
+  for (auto& [q, n] : frontier_waits_)
+    if ((q - target).norm() < 1e-9) {
+      if (++n < kFrontierPatience) return false;
+      frontier_given_up_.push_back(target);
+      ++summary_.frontier_given_up;
+      return true;
+    }
+  frontier_waits_.push_back({target, 1});
+  return false;
+}
+
+void Explorer::end_travel(int t) {
+  if (!travelling_) return;
+  travelling_ = false;
+  travel_ended_step_ = t;
+  if (travel_mode_ == MotionMode::kGeodesic) visited_.push_back(travel_target_);
+}
+
+// The travel path of sub-step s from the robot's pose: skeleton routing
+// along the current route's tree to the fixed target, or the geodesic
+// (transit and frontier net). False (and the travel ended) when there is no
+// path or it has no length: the field leads again.
+bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
+                           const TensorField& seq, double dt,
+                           SubStepFiles* sub, SubPlan* plan) {
+  const double t0 = seq.times[static_cast<std::size_t>(s)];
+  AdvectedPath a;
+  try {
+    if (travel_mode_ == MotionMode::kSkeleton) {
+      SkeletonCorridor corridor;
+      corridor.polylines = route_skeleton(graph, sub->route, travel_target_);
+      corridor.weight = o_.skeleton_weight;
+      corridor.band = o_.skeleton_band;
+      if (corridor.polylines.empty())
+        throw Error("skeleton", "the topology graph has no edges");
+      a = plan_skeleton_path(floor_, pose_, travel_target_, corridor, t0, dt, s,
+                             transit_);
+    } else {
+      a = plan_transit(floor_, pose_, travel_target_, t0, dt, s, transit_);
+    }
+  } catch (const Error& e) {
+    log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+              ": no " + to_string(travel_mode_) + " path: " + e.message());
+    end_travel(t);
+    return false;
+  }
+  if (a.length <= 1e-6) {
+    // Already at the drivable point nearest to the target.
+    end_travel(t);
+    return false;
+  }
+  sub->mode = travel_mode_;
+  sub->transit = travel_mode_ != MotionMode::kSkeleton;
+  sub->skeleton = travel_mode_ == MotionMode::kSkeleton;
+  sub->transit_target = travel_target_;
+  sub->routed = false;
+  plan->mode = travel_mode_;
+  plan->path = std::move(a);
+  return true;
+}
+
+// Field advection of sub-step s (§4.2): routed where the robot must
+// choose, else oriented by the heading; turning round after a stop.
+void Explorer::plan_field(int t, int s, const PathAdvector& advector,
+                          const TensorField& seq, bool too_near,
+                          SubStepFiles* sub, SubPlan* plan) {
+  // The route steers where the robot must choose: at a trisector (§4.2)
+  // and where the last pathline ended it (a wedge stop, a dock, a block,
+  // or no motion at all); elsewhere the field alone leads, oriented by the
+  // heading. Without global routing, a robot stopped at a wedge or a block
+  // turns round and follows the field the other way. When the route itself
+  // led nowhere (the robot stood still although it was routed: the branch
+  // runs straight into a wedge stop), the next sub-step turns round
+  // without it, out of the deadlock. An unfinished in-place turn goes on
+  // with the reference and routing it began with.
+  double reference = std::numeric_limits<double>::quiet_NaN();
+  bool routed = false;
+  if (turning_) {
+    routed = turning_routed_ && sub->route.branch >= 0;
+    if (!turning_routed_) reference = turning_reference_;
+  } else {
+    const bool stopped = !moved_ && last_end_ != PathEventType::kEnd;
+    const bool deadlock = stopped && last_routed_;
+    routed = o_.global_routing && sub->route.branch >= 0 && !deadlock &&
+             (sub->route.trisector >= 0 || stopped);
+    if (!routed && stopped &&
+        (deadlock || last_end_ != PathEventType::kTrisectorDock))
+      reference = std::remainder(pose_.yaw + kPi, 2.0 * kPi);
+  }
+  sub->routed = routed;
+  sub->reference_yaw = reference;
+  sub->mode = routed ? MotionMode::kRouted : MotionMode::kField;
+  last_routed_ = routed;
+  plan->mode = sub->mode;
+  try {
+    plan->path =
+        advector.advect(pose_, routed ? &sub->route : nullptr, s, reference);
+  } catch (const Error& e) {
+    // The pose admits no pathline (too near an obstacle the newest scans
+    // revealed): the robot waits for this sub-step.
+    log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+              ": no path: " + e.message() + " (too near " +
+              std::to_string(too_near) + ", target edge " +
+              std::to_string(sub->route.target_edge) + ")");
+    plan->path = AdvectedPath();
+    plan->path.poses = {
+        {seq.times[static_cast<std::size_t>(s)], Pose3D::from_2d(pose_)}};
+    plan->mode = MotionMode::kWait;
+    sub->mode = MotionMode::kWait;
+  }
+  // Turning continuation: the executed part ends before the robot faces
+  // its path (the leading in-place turn lasts beyond the sub-step).
+  turning_ = false;
+  const std::vector<StampedPose>& p = plan->path.poses;
+  const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
+  if (plan->mode != MotionMode::kWait && p.size() > 1) {
+    std::size_t k = 0;
+    while (k + 1 < p.size() && p[k + 1].time <= t_end + 1e-9) ++k;
+    const bool still = (p[k].pose.translation - p[0].pose.translation).norm() <
+                       1e-6;
+    const Pose2D end = p[k].pose.to_2d();
+    const Pose2D last = p.back().pose.to_2d();
+    if (still && k + 1 < p.size() &&
+        std::abs(std::remainder(last.yaw - end.yaw, 2.0 * kPi)) > 1e-3 &&
+        (p.back().pose.translation - p[0].pose.translation).norm() > 1e-6) {
+      turning_ = true;
+      turning_routed_ = routed;
+      turning_reference_ = std::isnan(reference) ? pose_.yaw : reference;
+    }
+  }
+}
+
+// The executed part of a sub-step's plan: its poses up to the next frame's
+// time `t_end`, TUM-rounded, appended to the step's path; its events up to
+// then, and every enters_unknown event (traj-opt looks there first, also
+// when the path reaches it later); the motion counted by mode.
+void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
+                       std::vector<StampedPose>* base,
+                       std::vector<MotionMode>* modes, PathEvents* events,
+                       MotionTally* tally) {
+  sub->end_time = t_end;
+  sub->path = plan.path.poses;
+  sub->events = plan.path.events;
+  const Eigen::Vector2d before = pose_.position();
+  double metres = 0.0;
+  Eigen::Vector2d last = before;
+  for (const StampedPose& p : plan.path.poses) {
+    if (p.time > t_end + 1e-9) break;
+    const StampedPose q = tum_round_trip(p);
+    if (!base->empty() && q.time < base->back().time + 1e-6) continue;
+    const Eigen::Vector2d xy = q.pose.translation.head<2>();
+    metres += (xy - last).norm();
+    last = xy;
+    base->push_back(q);
+    modes->push_back(plan.mode);
+  }
+  // How the pathline ended (a wedge stop, a dock or a block, also beyond
+  // the part run, where it slows the robot down; else kEnd; no pathline at
+  // all counts as blocked).
+  last_end_ = plan.path.poses.size() > 1 ? PathEventType::kEnd
+                                         : PathEventType::kBlocked;
+  for (const PathEvent& e : plan.path.events.events) {
+    if (e.time <= t_end + 1e-9 || e.type == PathEventType::kEntersUnknown)
+      events->events.push_back(e);
+    if (e.type == PathEventType::kWedgeStop ||
+        e.type == PathEventType::kTrisectorDock ||
+        e.type == PathEventType::kBlocked)
+      last_end_ = e.type;
+  }
+  if (plan.mode == MotionMode::kSkeleton ||
+      plan.mode == MotionMode::kGeodesic || plan.mode == MotionMode::kFrontier)
+    last_end_ = PathEventType::kEnd;
+  pose_ = base->back().pose.to_2d();
+  MotionShare& share = (*tally)[plan.mode];
+  ++share.sub_steps;
+  share.metres += metres;
+  // Less than half the nominal run of a sub-step: the robot has come to
+  // (or near) a halt, where the route must steer; an in-place turn that
+  // goes on is motion.
+  const double dt = o_.time_step / o_.sub_steps;
+  moved_ = (pose_.position() - before).norm() > 0.5 * o_.robot_speed * dt ||
+           turning_;
 }
 
 void Explorer::prepare() {
@@ -394,16 +659,19 @@ void Explorer::prepare() {
   advect_.speed = o_.robot_speed;
   advect_.robot_radius = robot_.base_radius;
   advect_.step = advect_step_length(o_);
+  advect_.angular_speed = robot_.max_angular_speed;
   advect_.validate();
   transit_.speed = advect_.speed;
   transit_.robot_radius = advect_.robot_radius;
   transit_.arrive_distance = o_.arrive_distance;
   transit_.step = advect_.step;
+  transit_.angular_speed = robot_.max_angular_speed;
   transit_.validate();
   stages_.robot = robot_;
   stages_.camera = camera_;
   stages_.intrinsics = intrinsics_;
-  stages_.gain = make_gain_state(robot_, 0.01);
+  stages_.stop_gain = o_.stop_gain;
+  stages_.gain = make_gain_state(robot_, o_.stop_gain);
   stages_.cam = make_camera_state(robot_, fixed_camera_, o_.smoothing,
                                   o_.traj_samples, o_.traj_candidates);
   stages_.measure =
@@ -413,6 +681,15 @@ void Explorer::prepare() {
   summary_.log_steps = o_.log_steps;
   summary_.scene = scene_.description;
   summary_.robot = robot_.name;
+  // The mesh's extent in the floor plane (frontier.h rule 2 without a
+  // floor map).
+  if (!scene_.mesh.vertices.empty()) {
+    mesh_min_ = mesh_max_ = scene_.mesh.vertices.front().head<2>().cast<double>();
+    for (const Eigen::Vector3f& v : scene_.mesh.vertices) {
+      mesh_min_ = mesh_min_.cwiseMin(v.head<2>().cast<double>());
+      mesh_max_ = mesh_max_.cwiseMax(v.head<2>().cast<double>());
+    }
+  }
 }
 
 // Frames k with frame_time(k) in [t0, t1), at the camera poses of `camera`
@@ -467,6 +744,8 @@ void Explorer::initial_turn() {
   std::vector<StampedPose> frames;
   scan_segment(camera, 0.0, duration, &frames);
   path_.insert(path_.end(), base.begin(), base.end());
+  path_modes_.insert(path_modes_.end(), base.size(), MotionMode::kWait);
+  summary_.initial_turn_s = duration;
   camera_path_.insert(camera_path_.end(), camera.begin(), camera.end());
   tau_ = duration;
   pose_ = scene_.start;
@@ -516,9 +795,10 @@ bool Explorer::time_step(int t) {
   row.field_ms = ms_since(start);
 
   // Path: gains of the graph's edges, then for every sub-step s = m..K-1
-  // the route at the robot's pose (termination rule) and the pathline from
-  // frame s, of which the robot runs the part up to frame s + 1 (Algorithm
-  // 1, lines 3-7).
+  // the route at the robot's pose (termination rule), then the sub-step's
+  // plan: travel (skeleton routing, geodesic transit, frontier net) or the
+  // pathline from frame s; the robot runs the part up to frame s + 1
+  // (Algorithm 1, lines 3-7).
   start = Clock::now();
   TopologyGraph graph_raw;  // before info-gain, for the step log
   if (log_) graph_raw = graph;
@@ -526,170 +806,129 @@ bool Explorer::time_step(int t) {
   graph = json_round_trip(graph);
   PathAdvector advector(seq, floor_, advect_);
   std::vector<StampedPose> base;  // the executed path of the step
-  PathEvents events;              // the events of the executed parts
+  std::vector<MotionMode> base_modes;
+  PathEvents events;  // the events of the executed parts
   bool terminate = false;
   std::vector<SubStepFiles> subs;
+  const bool routing =
+      o_.global_routing && o_.transit != "none" && o_.transit_max_steps > 0;
   for (int s = m; s < K; ++s) {
     SubStepFiles sub;
     sub.sub_step = s;
     sub.pose = pose_;
     sub.route = route_at(*stages_.gain, graph, floor_, pose_);
+    const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
+    // Honest termination (explore.h, 2.): the §4.2 rule stops the run only
+    // when no reachable floor borders unknown space; else the frontier net
+    // (re-aimed at the nearest frontier every sub-step).
     if (sub.route.terminate) {
-      terminate = true;
-      subs.push_back(std::move(sub));
-      break;
+      FrontierReport fr = frontier(true);
+      if (fr.has_nearest && o_.frontier_net && give_up_frontier(fr.nearest))
+        fr = frontier(true);
+      if (!fr.has_nearest || !o_.frontier_net) {
+        terminate = true;
+        frontier_left_ = fr.has_nearest;
+        frontier_unobservable_ =
+            !fr.has_nearest && !frontier_given_up_.empty() &&
+            frontier(false).has_nearest;
+        subs.push_back(std::move(sub));
+        break;
+      }
+      ++summary_.frontier_fires;
+      if (!travelling_ || travel_mode_ != MotionMode::kFrontier)
+        log_debug("step " + std::to_string(t) + " sub-step " +
+                  std::to_string(s) + ": the stop rule fired with " +
+                  std::to_string(fr.frontier_cells) +
+                  " reachable frontier cells left: to (" +
+                  format_double(fr.nearest.x()) + ", " +
+                  format_double(fr.nearest.y()) + ")");
+      travelling_ = true;
+      travel_mode_ = MotionMode::kFrontier;
+      travel_target_ = fr.nearest;
+      travel_started_step_ = t;
+    } else if (travelling_ && travel_mode_ == MotionMode::kFrontier) {
+      end_travel(t);  // the graph has gain again: the paper's loop leads
     }
-    // The route steers where the robot must choose: at a trisector (§4.2)
-    // and where the last pathline ended it (a wedge stop, a dock, a block,
-    // or no motion at all); elsewhere the field alone leads, oriented by the
-    // heading. Without global routing, a robot stopped at a wedge or a
-    // block turns round and follows the field the other way.
-    // When the route itself led nowhere (the robot stood still although
-    // it was routed: the branch runs straight into a wedge stop), the next
-    // sub-step turns round without it, out of the deadlock.
-    // Transit (explore.h, 2.): ends at its target, starts on local
-    // exhaustion or a stall of the map's entropy.
-    if (in_transit_ &&
-        ((pose_.position() - transit_target_).norm() <= o_.arrive_distance ||
-         t - transit_started_step_ >= o_.transit_max_steps)) {
-      in_transit_ = false;
-      transit_ended_step_ = t;
-      visited_.push_back(transit_target_);
-    }
+    // A travel ends near its target or after transit_max_steps.
+    if (travelling_ && travel_mode_ != MotionMode::kFrontier &&
+        ((pose_.position() - travel_target_).norm() <= o_.arrive_distance ||
+         t - travel_started_step_ >= o_.transit_max_steps))
+      end_travel(t);
     // Nearer than its radius to a wall the newest scans revealed, the robot
-    // admits no pathline (path_advect.h): a transit takes it out.
+    // admits no pathline (path_advect.h): routing takes it out.
     const bool too_near =
-        o_.transit &&
+        routing &&
         ContactTest(floor_, robot_.base_radius).touches(pose_.position());
-    if (!in_transit_ && o_.transit && o_.global_routing &&
-        sub.route.target_edge >= 0 &&
-        (too_near || t - transit_ended_step_ > o_.transit_cooldown)) {
+    if (!travelling_ && routing && !turning_ && sub.route.target_edge >= 0 &&
+        (too_near || t - travel_ended_step_ > o_.transit_cooldown)) {
+      // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
+      // (c) too near a wall, (d) a wedge stop far from the target.
+      const bool wedge_stop =
+          !moved_ && last_end_ == PathEventType::kWedgeStop &&
+          (sub.route.target - pose_.position()).norm() > o_.transit_radius;
       const bool stall = !too_near && s == m && entropy_stalled(t);
-      if (too_near || stall || locally_exhausted(graph)) {
-        int edge = -1;
-        bool found = transit_goal(graph, &edge, &transit_target_);
+      const char* why = too_near     ? "too near a wall"
+                        : stall      ? "the map's entropy stalled"
+                        : wedge_stop ? "a wedge stop far from the target"
+                                     : "nothing to gain nearby";
+      if (too_near || stall || wedge_stop || locally_exhausted(graph)) {
+        bool found = false;
+        int edge = sub.route.target_edge;
+        if (o_.transit == "skeleton") {
+          travel_mode_ = MotionMode::kSkeleton;
+          travel_target_ = sub.route.target;
+          found = (travel_target_ - pose_.position()).norm() >
+                  o_.arrive_distance;
+        } else {
+          travel_mode_ = MotionMode::kGeodesic;
+          found = transit_goal(graph, &edge, &travel_target_);
+        }
         if (!found && too_near) {
-          // Nowhere new to go: just get clear of the wall (the transit
-          // path to the robot's own position, transit.h rule 5).
-          transit_target_ = pose_.position();
+          // Nowhere new to go: just get clear of the wall (the geodesic to
+          // the robot's own position, transit.h rule 5).
+          travel_mode_ = MotionMode::kGeodesic;
+          travel_target_ = pose_.position();
           found = true;
         }
         if (found) {
-          in_transit_ = true;
-          transit_started_step_ = t;
-          ++transits_;
+          travelling_ = true;
+          travel_started_step_ = t;
+          if (travel_mode_ == MotionMode::kSkeleton)
+            ++summary_.skeleton_routes;
+          else
+            ++summary_.geodesic_transits;
           log_debug("step " + std::to_string(t) + " sub-step " +
-                    std::to_string(s) + ": " +
-                    (too_near ? "too near a wall"
-                     : stall  ? "the map's entropy stalled"
-                              : "nothing to gain nearby") +
-                    ": transit to edge " + std::to_string(edge) + " at (" +
-                    format_double(transit_target_.x()) + ", " +
-                    format_double(transit_target_.y()) + ")");
+                    std::to_string(s) + ": " + why + ": " +
+                    to_string(travel_mode_) + " to edge " +
+                    std::to_string(edge) + " at (" +
+                    format_double(travel_target_.x()) + ", " +
+                    format_double(travel_target_.y()) + ")");
         }
       }
     }
-    if (in_transit_) {
-      AdvectedPath a;
-      bool ok = true;
-      try {
-        a = plan_transit(floor_, pose_, transit_target_,
-                         seq.times[static_cast<std::size_t>(s)], dt, s,
-                         transit_);
-      } catch (const Error& e) {
-        log_debug("step " + std::to_string(t) + " sub-step " +
-                  std::to_string(s) + ": no transit path: " + e.message());
-        ok = false;
-      }
-      if (!ok || a.length <= 1e-6) {
-        // Already at the drivable point nearest to the target (or no way
-        // there): the field leads again.
-        in_transit_ = false;
-        transit_ended_step_ = t;
-        visited_.push_back(transit_target_);
-      } else {
-        sub.transit = true;
-        sub.transit_target = transit_target_;
-        sub.routed = false;
-        last_routed_ = false;
-        sub.end_time = seq.times[static_cast<std::size_t>(s) + 1];
-        sub.path = a.poses;
-        sub.events = a.events;
-        const double t_end = sub.end_time;
-        for (const StampedPose& p : sub.path) {
-          if (p.time > t_end + 1e-9) break;
-          const StampedPose q = tum_round_trip(p);
-          if (!base.empty() && q.time < base.back().time + 1e-6) continue;
-          base.push_back(q);
-        }
-        for (const PathEvent& e : sub.events.events)
-          if (e.time <= t_end + 1e-9) events.events.push_back(e);
-        last_end_ = PathEventType::kEnd;
-        const Eigen::Vector2d before = pose_.position();
-        const Pose3D& end = base.back().pose;
-        pose_ = Pose2D{end.translation.x(), end.translation.y(), yaw_of(end)};
-        moved_ = (pose_.position() - before).norm() > 0.5 * o_.robot_speed * dt;
-        subs.push_back(std::move(sub));
-        continue;
-      }
+    SubPlan plan;
+    if (!(travelling_ && plan_travel(t, s, graph, seq, dt, &sub, &plan))) {
+      plan_field(t, s, advector, seq, too_near, &sub, &plan);
+    } else {
+      turning_ = false;
+      last_routed_ = false;
     }
-    const bool stopped = !moved_ && last_end_ != PathEventType::kEnd;
-    const bool deadlock = stopped && last_routed_;
-    const bool routed = o_.global_routing && sub.route.branch >= 0 &&
-                        !deadlock && (sub.route.trisector >= 0 || stopped);
-    if (!routed && stopped &&
-        (deadlock || last_end_ != PathEventType::kTrisectorDock)) {
-      pose_.yaw = std::remainder(pose_.yaw + kPi, 2.0 * kPi);
-      sub.pose = pose_;
-    }
-    sub.routed = routed;
-    last_routed_ = routed;
-    const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
-    sub.end_time = t_end;
-    try {
-      AdvectedPath a = advector.advect(pose_, routed ? &sub.route : nullptr, s);
-      sub.path = a.poses;
-      sub.events = a.events;
-    } catch (const Error& e) {
-      // The pose admits no pathline (too near an obstacle the newest scans
-      // revealed): the robot waits for this sub-step.
-      log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
-                ": no path: " + e.message() + " (too near " +
-                std::to_string(too_near) + ", target edge " +
-                std::to_string(sub.route.target_edge) + ")");
-      sub.path = {
-          {seq.times[static_cast<std::size_t>(s)], Pose3D::from_2d(pose_)}};
-      sub.events.events.clear();
-    }
-    // The executed part: poses up to the next frame's time, TUM-rounded.
-    for (const StampedPose& p : sub.path) {
-      if (p.time > t_end + 1e-9) break;
-      const StampedPose q = tum_round_trip(p);
-      if (!base.empty() && q.time < base.back().time + 1e-6) continue;
-      base.push_back(q);
-    }
-    // How the pathline ended (a wedge stop, a dock or a block, also
-    // beyond the part run, where it slows the robot down; else kEnd; no
-    // pathline at all counts as blocked).
-    last_end_ =
-        sub.path.size() > 1 ? PathEventType::kEnd : PathEventType::kBlocked;
-    for (const PathEvent& e : sub.events.events) {
-      if (e.time <= t_end + 1e-9) events.events.push_back(e);
-      if (e.type == PathEventType::kWedgeStop ||
-          e.type == PathEventType::kTrisectorDock ||
-          e.type == PathEventType::kBlocked)
-        last_end_ = e.type;
-    }
-    const Eigen::Vector2d before = pose_.position();
-    const Pose3D& end = base.back().pose;
-    pose_ = Pose2D{end.translation.x(), end.translation.y(), yaw_of(end)};
-    // Less than half the nominal run of a sub-step: the robot has come to
-    // (or near) a halt, where the route must steer.
-    moved_ = (pose_.position() - before).norm() > 0.5 * o_.robot_speed * dt;
+    execute(plan, t_end, &sub, &base, &base_modes, &events, &row.motion);
     subs.push_back(std::move(sub));
   }
-  if (!terminate && base.back().time < tau_next - 1e-6)
+  if (!terminate && base.back().time < tau_next - 1e-6) {
     base.push_back({tau_next, base.back().pose});  // waits to the step's end
+    base_modes.push_back(base_modes.back());
+  }
+  if (!base.empty()) {
+    // Turning on the spot and standing, from the step's start pose on.
+    std::vector<StampedPose> from = base;
+    if (!path_.empty() && path_.back().time < from.front().time - 1e-6)
+      from.insert(from.begin(), path_.back());
+    const StandingTime st = standing_time(from);
+    row.motion.turn_s = st.turning_s;
+    row.motion.wait_s = st.waiting_s;
+  }
   row.path_ms = ms_since(start);
 
   // Camera trajectory under the path, scans along it into the map and the
@@ -706,12 +945,17 @@ bool Explorer::time_step(int t) {
     row.trajectory_ms = ms_since(start);
     start = Clock::now();
     scan_segment(camera, tau_, tau_next, &frames);
-    append_after(path_, base);
+    for (std::size_t k = 0; k < base.size(); ++k)
+      if (path_.empty() || base[k].time >= path_.back().time + 1e-6) {
+        path_.push_back(base[k]);
+        path_modes_.push_back(base_modes[k]);
+      }
     append_after(camera_path_, camera);
     tau_ = tau_next;
   } else {
     start = Clock::now();
   }
+  summary_.motion.add(row.motion);
   row.time_s = tau_;
   row.travel_m = path_length(path_);
   for (const DegeneratePoint& p : graph.points) {
@@ -721,6 +965,7 @@ bool Explorer::time_step(int t) {
   row.degenerate_points = row.wedges + row.trisectors;
   if (!terminate) refresh_measures();
   row.coverage = coverage_;
+  row.coverage_normal = coverage_normal_;
   row.entropy_bits = entropy_;
   row.other_ms = ms_since(start);
 
@@ -748,8 +993,14 @@ bool Explorer::time_step(int t) {
   last_graph_ = std::move(graph);
   summary_.steps = t + 1;
   if (terminate) {
-    summary_.stop_reason = "terminated";
-    summary_.terminated = true;
+    if (frontier_left_) {
+      summary_.stop_reason = "stop rule with frontier left";
+    } else if (frontier_unobservable_) {
+      summary_.stop_reason = "stop rule with unobservable frontier left";
+    } else {
+      summary_.stop_reason = "terminated";
+      summary_.terminated = true;
+    }
     return false;
   }
   // Stuck: over the last stuck_steps steps the robot stayed within
@@ -798,7 +1049,7 @@ void Explorer::write_outputs() {
   write_fused_mesh(*stages_.measure, run_->file("mesh.ply"), provenance_);
   if (!last_key_.frames.empty()) {
     const std::vector<std::uint8_t> png =
-        summary_picture(floor_, last_key_, last_graph_, path_);
+        summary_picture(floor_, last_key_, last_graph_, path_, path_modes_);
     write_atomic(run_->file("summary.png"), [&](std::ostream& out) {
       out.write(reinterpret_cast<const char*>(png.data()),
                 static_cast<std::streamsize>(png.size()));
@@ -858,6 +1109,9 @@ void Explorer::write_outputs() {
         o_.interp.method == InterpMethod::kLinear ? "linear" : "spacetime";
     p.topo_control = o_.topo_control;
     p.global_routing = o_.global_routing;
+    p.stop_gain = o_.stop_gain;
+    p.skeleton_weight = o_.skeleton_weight;
+    p.skeleton_band = o_.skeleton_band;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;
     p.traj_samples = o_.traj_samples;
@@ -912,6 +1166,7 @@ ExploreSummary Explorer::run(const std::atomic<bool>* stop) {
   summary_.travel_m = path_length(path_);
   if (!rows_.empty()) {
     summary_.coverage = rows_.back().coverage;
+    summary_.coverage_normal = rows_.back().coverage_normal;
     summary_.entropy_bits = rows_.back().entropy_bits;
     for (const TimelineRow& r : rows_) {
       summary_.field_ms += r.field_ms / rows_.size();
@@ -971,6 +1226,16 @@ void ExploreOptions::validate() const {
   require(std::isfinite(transit_stall_fraction) &&
               transit_stall_fraction >= 0 && transit_stall_fraction < 1,
           "--transit-stall-fraction", "must lie in [0, 1)");
+  require(transit == "skeleton" || transit == "geodesic" || transit == "none",
+          "--transit",
+          "must be skeleton, geodesic or none, got '" + transit + "'");
+  require(std::isfinite(skeleton_weight) && skeleton_weight >= 0,
+          "--skeleton-weight", "must be >= 0 per metre");
+  require(std::isfinite(skeleton_band) && skeleton_band >= 0,
+          "--skeleton-band", "must be >= 0 metres");
+  require(frontier_min_cells >= 1, "--frontier-min-cells", "must be >= 1");
+  require(std::isfinite(stop_gain) && stop_gain >= 0, "--stop-gain",
+          "must be >= 0");
   require(transit_max_steps >= 1, "--transit-max-steps",
           "must be >= 1 time step");
   require(std::isfinite(transit_visited_radius) && transit_visited_radius >= 0,
@@ -1009,6 +1274,32 @@ std::string ExploreSummary::to_json() const {
   j["entropy_bits"] = entropy_bits;
   j["travel_m"] = travel_m;
   j["robot_time_s"] = robot_time_s;
+  j["coverage_normal_tolerance"] =
+      coverage_normal >= 0 ? nlohmann::json(coverage_normal) : nlohmann::json();
+  // Where the motion came from: sub-steps and metres per mode, with their
+  // shares of all executed sub-steps and of the travel (issue 13 item 3).
+  nlohmann::json modes = nlohmann::json::object();
+  const int subs = motion.sub_steps();
+  const double metres = motion.metres();
+  for (MotionMode m : {MotionMode::kField, MotionMode::kRouted,
+                       MotionMode::kSkeleton, MotionMode::kGeodesic,
+                       MotionMode::kFrontier, MotionMode::kWait}) {
+    const MotionShare& share = motion[m];
+    modes[to_string(m)] = {
+        {"sub_steps", share.sub_steps},
+        {"metres", std::round(share.metres * 1e6) / 1e6},
+        {"sub_step_share", subs > 0 ? double(share.sub_steps) / subs : 0.0},
+        {"metre_share", metres > 0 ? share.metres / metres : 0.0}};
+  }
+  j["motion"] = {{"modes", modes},
+                 {"sub_steps", subs},
+                 {"turning_s", std::round(motion.turn_s * 1e6) / 1e6},
+                 {"waiting_s", std::round(motion.wait_s * 1e6) / 1e6},
+                 {"initial_turn_s", std::round(initial_turn_s * 1e6) / 1e6},
+                 {"skeleton_routes", skeleton_routes},
+                 {"geodesic_transits", geodesic_transits},
+                 {"frontier_fires", frontier_fires},
+                 {"frontier_given_up", frontier_given_up}};
   return j.dump(2);
 }
 

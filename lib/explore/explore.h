@@ -20,36 +20,63 @@
 //     advect), optimise the camera trajectory under it (traj-opt), then
 //     take the scans along it at the scan rate and integrate them into the
 //     OctoMap (and the TSDF). tau_{t+1} = tau_t + (K - m) time_step / K.
-//     Transit (a departure from the paper, issue 8): Algorithm 1 only
-//     consults the route at a trisector or after a stop, so a pathline that
-//     circles a loop of the field in an explored room never reaches the
-//     gain elsewhere. At the start of every sub-step, when global routing
-//     and transit are on, the route has a target edge (not terminating),
-//     the robot is not in transit and more than transit_cooldown time steps
-//     passed since a transit ended, the robot tests for LOCAL EXHAUSTION:
-//     (a) at the first sub-step of a time step: the map's entropy fell by
-//     less than transit_stall_fraction of its value over the last
-//     transit_stall_steps time steps (all after the last transit ended)
-//     and did not grow; or (b) no accessible edge (a sample reachable by
-//     the robot disc, route_plan.h rule 1) of mean gain >= stop_gain has a
-//     sample (its polyline points without samples) within transit_radius;
-//     or (c) the robot disc touches an occupied cell (a wall the newest
-//     scans revealed: no pathline can start there; (c) ignores the
-//     cooldown; without a target as below, the target is the robot's own
-//     position: the transit path then just gets it clear, transit.h 5.).
-//     Then it goes into transit to a fixed target: the sample of largest
-//     gain of the accessible edge of largest mean gain >= stop_gain whose
-//     sample lies farther than transit_visited_radius from every point
-//     where a transit ended and farther than arrive_distance from the
-//     robot (none: no transit). This sub-step and the next ones follow the
-//     transit path (lib/plan/transit.h; path-advect --transit --target),
-//     executed one sub-step at a time like an advected path, re-planned
-//     from the robot's pose at every sub-step. The transit ends at the
-//     start of the first sub-step where the robot is within arrive_distance
-//     of the target, or transit_max_steps time steps after it began, or
-//     when the transit path has no length (the robot is at the drivable
-//     point nearest to the target); that sub-step already advects. A route
-//     that terminates ends the run as always.
+//     Global routing out of an exhausted region (§4.2 "Path routing with
+//     field topology", Fig. 7, 8; issue 13). Algorithm 1 only consults the
+//     route at a trisector or after a stop, so a pathline that circles a
+//     loop of the field in an explored room never reaches the gain
+//     elsewhere. At the start of every sub-step, when global routing is on
+//     (transit != "none"), the route has a target edge (not terminating),
+//     the robot is not travelling already and more than transit_cooldown
+//     time steps passed since a travel ended, the robot tests for LOCAL
+//     EXHAUSTION: (a) at the first sub-step of a time step: the map's
+//     entropy fell by less than transit_stall_fraction of its value over
+//     the last transit_stall_steps time steps (all after the last travel
+//     ended) and did not grow; or (b) no accessible edge (a sample
+//     reachable by the robot disc, route_plan.h rule 1) of mean gain >=
+//     stop_gain has a sample (its polyline points without samples) within
+//     transit_radius; or (c) the robot disc touches an occupied cell (a
+//     wall the newest scans revealed: no pathline can start there; (c)
+//     ignores the cooldown); or (d) the last pathline stopped the robot at
+//     a wedge (wedge_stop, it moved less than half a sub-step) and the
+//     route's target lies farther than transit_radius.
+//     transit = "skeleton" (default): SKELETON ROUTING to the route's own
+//     target (the least-cost exploration of the minimum-cost spanning tree
+//     at the root, route_plan.h rule 5, c(e) = 1 / gain): the robot drives
+//     along the tree path from the root to the target's edge
+//     (route_skeleton of route_plan.h, plan_skeleton_path of transit.h),
+//     re-planned from its pose at every sub-step along the current
+//     route's tree to the fixed target. transit = "geodesic" (not in the
+//     paper; the older rule): a straight collision-free geodesic to the
+//     sample of largest gain of the accessible edge of largest mean gain
+//     whose sample lies farther than transit_visited_radius from every
+//     point where a travel ended and farther than arrive_distance from the
+//     robot. A travel ends at the start of the first sub-step where the
+//     robot is within arrive_distance of the target, transit_max_steps
+//     time steps after it began, or when its path has no length; that
+//     sub-step already advects.
+//     Honest termination (issue 13 item 2): when the §4.2 rule fires, the
+//     run only terminates if no reachable floor cell borders unknown space
+//     inside the scene (lib/plan/frontier.h; the scene's extent is its
+//     ground-truth floor map, or the mesh's bounding box). Otherwise, with
+//     frontier_net on (default), the robot drives the geodesic path to the
+//     nearest such frontier (motion mode "frontier", not in the paper; a
+//     safety net, counted in the run's report) and the rule is tested
+//     again at the next sub-step; with it off, the run stops with
+//     stop_reason "stop rule with frontier left" (not terminated). A
+//     frontier target the robot has stood within arrive_distance of at
+//     the start of 5 sub-steps while it still borders unknown space is
+//     given up (unknown cells within 0.5 m of it no longer count); a run
+//     whose only frontier left was given up stops with "stop rule with
+//     unobservable frontier left", not terminated.
+//     Motion a base can execute (item 4): every path starts with an
+//     in-place turn from the robot's heading and slows down in curves, so
+//     that the heading never turns faster than the robot profile's
+//     max_angular_speed (lib/plan/turn_rate.h); turning round after a stop
+//     is such a turn, not a jump of the heading.
+//     Every executed sub-step is counted by its motion mode (field,
+//     routed, skeleton, geodesic, frontier, wait) with its metres, plus the
+//     seconds of in-place turns and standing: timeline.csv per step,
+//     run.json and the JSON summary in total.
 //  3. Repeat until the termination rule fires, the robot is stuck, a step
 //     or time budget ends, or the stop flag is raised (Ctrl-C).
 //
@@ -71,6 +98,7 @@
 #include <string>
 #include <vector>
 
+#include "core/plan_types.h"
 #include "core/pose.h"
 #include "field/key_frame.h"
 #include "field/space_time.h"
@@ -130,9 +158,16 @@ struct ExploreOptions {
   int stuck_steps = 10;
   double stuck_distance = 0.3;
 
-  // Transit out of an exhausted part of the scene (see 2. above; not in
-  // the paper). Gain threshold: route-plan's stop_gain (0.01).
-  bool transit = true;           // --no-transit: the paper's loop alone
+  // Global routing out of an exhausted part of the scene (see 2. above):
+  // "skeleton" (the paper's topology routing), "geodesic" (not in the
+  // paper) or "none".
+  std::string transit = "skeleton";
+  double skeleton_weight = 10.0;  // 1/m, SkeletonCorridor::weight
+  double skeleton_band = 0.3;     // m, SkeletonCorridor::band
+  // Honest termination's safety net (see 2. above; not in the paper).
+  bool frontier_net = true;
+  int frontier_min_cells = 1;  // frontier clusters smaller are ignored
+  double stop_gain = 0.01;     // §4.2 termination threshold on edge gain
   double transit_radius = 1.5;   // m, R of the local exhaustion test
   double arrive_distance = 0.5;  // m, transit ends this near the target
   int transit_cooldown = 2;      // time steps without a new transit after
@@ -175,8 +210,12 @@ struct ExploreSummary {
   std::string scene;      // what was explored ("built-in medium seed 7")
   std::string robot;
   std::string stop_reason;  // "terminated", "step budget", "time budget",
-                            // "wall-clock budget", "stuck", "interrupted"
-  bool terminated = false;  // the §4.2 stop rule fired
+                            // "wall-clock budget", "stuck", "interrupted",
+                            // "stop rule with frontier left" (frontier net
+                            // off), "stop rule with unobservable frontier
+                            // left" (only given-up frontier remains)
+  bool terminated = false;  // the §4.2 stop rule fired and no reachable
+                            // frontier was left
   int steps = 0;            // planning time steps done
   std::size_t frames = 0;   // scans taken
   // Final coverage, [0, 1], of the ground-truth surface voxels of the
@@ -186,8 +225,19 @@ struct ExploreSummary {
   double travel_m = 0.0;
   double robot_time_s = 0.0;  // simulated
   double wall_time_s = 0.0;   // measured (not in the JSON: re-runs equal)
+  // Coverage with the normal-direction tolerance (looser; -1: unknown).
+  double coverage_normal = -1.0;
   // Mean per-step compute times, milliseconds.
   double field_ms = 0.0, path_ms = 0.0, trajectory_ms = 0.0, other_ms = 0.0;
+  // Where the motion came from (all steps; the initial turn separately).
+  MotionTally motion;
+  double initial_turn_s = 0.0;
+  int skeleton_routes = 0;   // skeleton routings started
+  int geodesic_transits = 0;  // geodesic transits started
+  int frontier_fires = 0;    // sub-steps where the graph rule fired with
+                             // reachable frontier left
+  int frontier_given_up = 0;  // frontier targets the robot stood at for 5
+                              // sub-steps without seeing them
 
   // One JSON object (without wall-clock figures, so that re-runs print the
   // same text; they are in run.json and on stderr).

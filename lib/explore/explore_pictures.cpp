@@ -45,7 +45,7 @@ cv::Point pixel(const Canvas& canvas, const Eigen::Vector2d& p) {
 
 std::vector<std::uint8_t> summary_picture(
     const FloorMap& map, const TensorField& field, const TopologyGraph& graph,
-    const std::vector<StampedPose>& path) {
+    const std::vector<StampedPose>& path, const std::vector<MotionMode>& modes) {
   Canvas canvas(field.grid, auto_scale(field.grid), kUnknownColour);
   draw_floor_map_resampled(canvas, map);
   draw_tensor_field(canvas, field, field.frame_count() - 1);
@@ -61,12 +61,42 @@ std::vector<std::uint8_t> summary_picture(
     cv::polylines(m, line, false, gain_colour(e.mean_gain), width, cv::LINE_AA);
   }
   if (!path.empty()) {
+    // The path coloured by the motion mode of each segment (its end pose's
+    // mode), with a legend of the modes (RGB, as the canvas).
+    const auto colour = [](MotionMode mode) {
+      switch (mode) {
+        case MotionMode::kField: return cv::Scalar(0, 120, 40);
+        case MotionMode::kRouted: return cv::Scalar(0, 90, 230);
+        case MotionMode::kSkeleton: return cv::Scalar(190, 0, 190);
+        case MotionMode::kGeodesic: return cv::Scalar(255, 140, 0);
+        case MotionMode::kFrontier: return cv::Scalar(220, 0, 0);
+        case MotionMode::kWait: return cv::Scalar(90, 90, 90);
+      }
+      return cv::Scalar(0, 0, 0);
+    };
     std::vector<cv::Point> line;
     for (const StampedPose& p : path)
       line.push_back(pixel(canvas, p.pose.translation.head<2>()));
-    cv::polylines(m, line, false, cv::Scalar(0, 120, 40), width, cv::LINE_AA);
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const MotionMode mode =
+          k < modes.size() ? modes[k] : MotionMode::kField;
+      cv::line(m, line[k - 1], line[k], colour(mode), width, cv::LINE_AA);
+    }
     cv::circle(m, line.front(), 3 * width, cv::Scalar(0, 120, 40), cv::FILLED);
     cv::circle(m, line.back(), 3 * width, cv::Scalar(200, 0, 0), cv::FILLED);
+    if (!modes.empty()) {
+      int y = 8 * width;
+      for (MotionMode mode : {MotionMode::kField, MotionMode::kRouted,
+                              MotionMode::kSkeleton, MotionMode::kGeodesic,
+                              MotionMode::kFrontier}) {
+        cv::line(m, cv::Point(6 * width, y), cv::Point(16 * width, y),
+                 colour(mode), width, cv::LINE_AA);
+        cv::putText(m, to_string(mode), cv::Point(18 * width, y + 2 * width),
+                    cv::FONT_HERSHEY_SIMPLEX, 0.2 * width, colour(mode),
+                    std::max(1, width / 2), cv::LINE_AA);
+        y += 7 * width;
+      }
+    }
   }
   return encode_png(from_mat(m));
 }

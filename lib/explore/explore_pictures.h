@@ -19,11 +19,15 @@ namespace ts {
 
 // `field` (one or more frames; the last is drawn) defines the canvas; the
 // map is drawn under it, then `graph` (may have no gains: then the plain
-// topology colours), then the path (floor frame, metres).
-std::vector<std::uint8_t> summary_picture(const FloorMap& map,
-                                          const TensorField& field,
-                                          const TopologyGraph& graph,
-                                          const std::vector<StampedPose>& path);
+// topology colours), then the path (floor frame, metres), each segment in
+// the colour of the motion mode `modes` gives its end pose (same length as
+// path; empty or short: field advection's colour) with a legend: field
+// green, routed blue, skeleton magenta, geodesic orange, frontier red,
+// wait grey.
+std::vector<std::uint8_t> summary_picture(
+    const FloorMap& map, const TensorField& field, const TopologyGraph& graph,
+    const std::vector<StampedPose>& path,
+    const std::vector<MotionMode>& modes = {});
 
 // Coverage (left axis, [0, 1]; absent when every row has coverage < 0) and
 // entropy relative to the first row's (right axis) over time_s.

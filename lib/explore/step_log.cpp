@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -75,7 +76,8 @@ void StepLog::write_step(const StepFiles& f) {
     route.provenance = provenance_;
     write_route_json(dir + "/route_" + s + ".json", route);
     clock.subs.push_back({sub.sub_step, sub.pose, sub.end_time, sub.routed,
-                          sub.transit, sub.transit_target});
+                          sub.transit, sub.skeleton, sub.transit_target,
+                          sub.reference_yaw, sub.mode});
     if (sub.route.terminate) break;
     write_tum(dir + "/path_" + s + ".tum", sub.path, comment);
     PathEvents events = sub.events;
@@ -115,6 +117,9 @@ void StepLog::commit(const StepLogParams& p) {
      << "GLOBAL_ROUTING := " << (p.global_routing ? 1 : 0) << "\n"
      << "FIXED_CAMERA := " << (p.fixed_camera ? 1 : 0) << "\n"
      << "SMOOTHING := " << (p.smoothing ? 1 : 0) << "\n"
+     << "STOP_GAIN := " << format_double(p.stop_gain) << "\n"
+     << "SKELETON_WEIGHT := " << format_double(p.skeleton_weight) << "\n"
+     << "SKELETON_BAND := " << format_double(p.skeleton_band) << "\n"
      << "TRAJ_SAMPLES := " << p.traj_samples << "\n"
      << "TRAJ_CANDIDATES := " << p.traj_candidates << "\n"
      << "TAU0 := " << format_double(tau0_) << "\n";
@@ -145,9 +150,18 @@ void StepLog::commit(const StepLogParams& p) {
          << " := " << (sub.routed ? 1 : 0) << "\n"
          << "TRANSIT_" << s << "_" << sub.sub_step
          << " := " << (sub.transit ? 1 : 0) << "\n"
+         << "SKELETON_" << s << "_" << sub.sub_step
+         << " := " << (sub.skeleton ? 1 : 0) << "\n"
          << "TARGET_" << s << "_" << sub.sub_step
          << " := " << format_double(sub.transit_target.x()) << ","
-         << format_double(sub.transit_target.y()) << "\n";
+         << format_double(sub.transit_target.y()) << "\n"
+         << "REFYAW_" << s << "_" << sub.sub_step << " :="
+         << (std::isnan(sub.reference_yaw)
+                 ? std::string()
+                 : " " + format_double(sub.reference_yaw))
+         << "\n"
+         << "MODE_" << s << "_" << sub.sub_step
+         << " := " << to_string(sub.mode) << "\n";
     if (t == 0)
       mk << "FIRST_PREV_TIME := " << format_double(c.first_prev_time) << "\n";
     if (t > 0)

@@ -28,6 +28,7 @@
 // The folder is written as a whole (RunFolder): it appears when the run
 // ends, complete.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,9 +54,15 @@ struct SubStepFiles {
   Pose2D pose;  // at the sub-step's start (TUM-rounded)
   RoutePlan route;
   bool routed = false;   // the route was given to path-advect
-  bool transit = false;  // a transit path to the route's target (path-advect
-                         // --transit), not an advected one
-  Eigen::Vector2d transit_target = Eigen::Vector2d::Zero();  // its target
+  bool transit = false;  // a geodesic path (transit or frontier net;
+                         // path-advect --transit), not an advected one
+  bool skeleton = false;  // a skeleton-routing path (path-advect
+                          // --skeleton --topology --route)
+  Eigen::Vector2d transit_target = Eigen::Vector2d::Zero();  // their target
+  // The field's reference direction given to path-advect (radians; NaN:
+  // the pose's yaw, --reference-yaw not given).
+  double reference_yaw = std::numeric_limits<double>::quiet_NaN();
+  MotionMode mode = MotionMode::kField;  // how the sub-step was planned
   std::vector<StampedPose> path;
   PathEvents events;
   double end_time = 0.0;
@@ -98,6 +105,9 @@ struct StepLogParams {
   bool global_routing = true;
   bool fixed_camera = false;
   bool smoothing = true;
+  double stop_gain = 0.01;  // route-plan --stop-gain
+  double skeleton_weight = 10.0;  // path-advect --skeleton-weight
+  double skeleton_band = 0.3;     // path-advect --skeleton-band
   int traj_samples = 10;
   int traj_candidates = 10;
 };
@@ -129,7 +139,10 @@ class StepLog {
     double end_time;
     bool routed;
     bool transit;
+    bool skeleton;
     Eigen::Vector2d transit_target;
+    double reference_yaw;
+    MotionMode mode;
   };
   struct StepClock {
     double tau, tau_next, key_time, first_prev_time;

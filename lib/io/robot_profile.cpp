@@ -102,7 +102,8 @@ RobotProfile read_robot_profile(std::istream& in, const std::string& source) {
   const nlohmann::json doc = parse_json_object(in, source, "a robot profile");
   const JsonFields f(doc, source);
   f.reject_unknown({"name", "note", "camera", "mounting", "base_radius",
-                    "height", "camera_mount", "workspace"});
+                    "height", "camera_mount", "workspace",
+                    "max_angular_speed_deg"});
   RobotProfile r;
   r.name = f.string("name");
   r.camera = f.string("camera");
@@ -118,6 +119,9 @@ RobotProfile read_robot_profile(std::istream& in, const std::string& source) {
                     mounting + "\"");
   r.base_radius = f.number("base_radius", 1e-3, 1e300);
   r.height = f.number("height", 1e-3, 1e300);
+  if (f.has("max_angular_speed_deg"))
+    r.max_angular_speed =
+        f.number("max_angular_speed_deg", 1e-3, 720.0) * kPi / 180.0;
   r.mount = read_mount(f.object("camera_mount"));
   if (r.mount.position.z() < 0.0 || r.mount.position.z() > r.height)
     throw Error(source,

@@ -74,6 +74,10 @@ struct RobotProfile {
   double base_radius = 0.0;  // metres: the base is a disc on the floor
   double height = 0.0;       // metres: top of the robot (the floor
                              // projection's robot height)
+  // Radians per second: the fastest the base turns (in place or along a
+  // curve). The planners slow the robot down and turn it on the spot so
+  // that its heading never turns faster (lib/plan/turn_rate.h).
+  double max_angular_speed = 40.0 * 3.14159265358979323846 / 180.0;
   // Fixed: the camera's only pose. Eye-in-hand: the arm's default (ready)
   // pose, which must lie inside the workspace.
   CameraMount mount;
@@ -85,7 +89,9 @@ struct RobotProfile {
 //   height > 0, camera_mount {position [x, y, z], yaw_deg, pitch_deg},
 //   workspace {radius, bearing_deg, height, yaw_deg, pitch_deg}, each a
 //   [min, max] pair (eye_in_hand only; an error for fixed),
-// plus an optional free-text "note". Unknown keys are errors (a misspelt
+// plus an optional free-text "note" and an optional
+// "max_angular_speed_deg" (degrees per second, in (0, 720]; default 40, the
+// paper's a_m). Unknown keys are errors (a misspelt
 // key must not pass silently). Throws ts::Error(source, ...) naming the key
 // ("camera_mount.position", "workspace.radius") when it is missing or
 // invalid: min > max, negative radii, |pitch| > 90 degrees, a mount outside

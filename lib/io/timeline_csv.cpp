@@ -12,10 +12,19 @@ namespace ts {
 
 namespace {
 
-constexpr const char* kHeader =
+constexpr const char* kOldHeader =
     "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,"
     "trisectors,field_ms,path_ms,trajectory_ms,other_ms";
-constexpr std::size_t kColumns = 12;
+constexpr const char* kHeader =
+    "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,"
+    "trisectors,field_ms,path_ms,trajectory_ms,other_ms,coverage_normal,"
+    "field_sub,field_m,routed_sub,routed_m,skeleton_sub,skeleton_m,"
+    "geodesic_sub,geodesic_m,frontier_sub,frontier_m,wait_sub,turn_s,wait_s";
+constexpr std::size_t kOldColumns = 12;
+constexpr std::size_t kColumns = 26;
+constexpr MotionMode kModes[] = {MotionMode::kField, MotionMode::kRouted,
+                                 MotionMode::kSkeleton, MotionMode::kGeodesic,
+                                 MotionMode::kFrontier};
 constexpr const char* kProvenance = "# provenance: ";
 
 // The checks shared by the writer and the reader; `where` names the row.
@@ -42,6 +51,18 @@ void check_row(const TimelineRow& r, int expected_step, double previous_time,
   if (r.field_ms < 0.0 || r.path_ms < 0.0 || r.trajectory_ms < 0.0 ||
       r.other_ms < 0.0)
     fail("compute times must be >= 0");
+  if (!std::isfinite(r.coverage_normal) ||
+      (r.coverage_normal != -1.0 &&
+       (r.coverage_normal < 0.0 || r.coverage_normal > 1.0)))
+    fail("coverage_normal must lie in [0, 1] (or be -1)");
+  const MotionTally& m = r.motion;
+  for (MotionMode mode : kModes)
+    if (m[mode].sub_steps < 0 || !(m[mode].metres >= 0.0) ||
+        !std::isfinite(m[mode].metres))
+      fail("motion sub-steps and metres must be >= 0");
+  if (m.wait.sub_steps < 0 || !(m.turn_s >= 0.0) || !(m.wait_s >= 0.0) ||
+      !std::isfinite(m.turn_s) || !std::isfinite(m.wait_s))
+    fail("wait_sub, turn_s and wait_s must be >= 0");
 }
 
 void write_to(std::ostream& out, const std::vector<TimelineRow>& rows,
@@ -62,7 +83,13 @@ void write_to(std::ostream& out, const std::vector<TimelineRow>& rows,
         << r.wedges << ',' << r.trisectors << ',' << format_double(r.field_ms)
         << ',' << format_double(r.path_ms) << ','
         << format_double(r.trajectory_ms) << ',' << format_double(r.other_ms)
-        << '\n';
+        << ',' << format_double(r.coverage_normal);
+    for (MotionMode mode : kModes)
+      out << ',' << r.motion[mode].sub_steps << ','
+          << format_double(r.motion[mode].metres);
+    out << ',' << r.motion.wait.sub_steps << ','
+        << format_double(r.motion.turn_s) << ','
+        << format_double(r.motion.wait_s) << '\n';
   }
   if (!out) throw Error(source, "write failed");
 }
@@ -106,6 +133,7 @@ Timeline read_timeline(std::istream& in, const std::string& source) {
   std::string line;
   std::size_t number = 0;
   bool have_header = false;
+  std::size_t columns = kColumns;
   double previous = -1e300;
   while (std::getline(in, line)) {
     ++number;
@@ -117,17 +145,20 @@ Timeline read_timeline(std::istream& in, const std::string& source) {
           timeline.provenance = line.substr(std::string(kProvenance).size());
         continue;
       }
-      if (line != kHeader)
+      if (line == kOldHeader) {
+        columns = kOldColumns;
+      } else if (line != kHeader) {
         throw Error(source, where + ": expected the header '" +
                                 std::string(kHeader) + "', got '" +
                                 line.substr(0, 80) + "'");
+      }
       have_header = true;
       continue;
     }
     if (trim(line).empty()) throw Error(source, where + ": blank line");
     const std::vector<std::string> f = split_commas(line);
-    if (f.size() != kColumns)
-      throw Error(source, where + ": expected " + std::to_string(kColumns) +
+    if (f.size() != columns)
+      throw Error(source, where + ": expected " + std::to_string(columns) +
                               " comma-separated fields, got " +
                               std::to_string(f.size()));
     TimelineRow r;
@@ -144,6 +175,22 @@ Timeline read_timeline(std::istream& in, const std::string& source) {
     r.path_ms = parse_double(f[9], source, where + ": path_ms");
     r.trajectory_ms = parse_double(f[10], source, where + ": trajectory_ms");
     r.other_ms = parse_double(f[11], source, where + ": other_ms");
+    if (columns == kColumns) {
+      r.coverage_normal =
+          parse_double(f[12], source, where + ": coverage_normal");
+      std::size_t c = 13;
+      for (MotionMode mode : kModes) {
+        const std::string name = to_string(mode);
+        r.motion[mode].sub_steps =
+            parse_count(f[c++], source, where + ": " + name + "_sub");
+        r.motion[mode].metres =
+            parse_double(f[c++], source, where + ": " + name + "_m");
+      }
+      r.motion.wait.sub_steps =
+          parse_count(f[c++], source, where + ": wait_sub");
+      r.motion.turn_s = parse_double(f[c++], source, where + ": turn_s");
+      r.motion.wait_s = parse_double(f[c++], source, where + ": wait_s");
+    }
     check_row(r, static_cast<int>(timeline.rows.size()), previous, source,
               where);
     previous = r.time_s;

@@ -7,14 +7,19 @@
 // Layout: optional '#' comment lines (the first is "# provenance: ..."), then
 // the header line
 //   step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,
-//   trisectors,field_ms,path_ms,trajectory_ms,other_ms
+//   trisectors,field_ms,path_ms,trajectory_ms,other_ms,coverage_normal,
+//   field_sub,field_m,routed_sub,routed_m,skeleton_sub,skeleton_m,
+//   geodesic_sub,geodesic_m,frontier_sub,frontier_m,wait_sub,turn_s,wait_s
 // (one line), then one comma-separated row per time step, steps 0, 1, 2, ...
-// in order, times non-decreasing.
+// in order, times non-decreasing. The reader also takes the older header
+// of the first 12 columns only (then coverage_normal = -1 and no motion).
 
 #include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "core/plan_types.h"
 
 namespace ts {
 
@@ -36,6 +41,12 @@ struct TimelineRow {
   double path_ms = 0.0;
   double trajectory_ms = 0.0;
   double other_ms = 0.0;
+  // Coverage with the normal-direction tolerance (lib/eval/coverage.h; a
+  // looser figure beside the strict `coverage`), [0, 1]; -1: not measured.
+  double coverage_normal = -1.0;
+  // The step's executed sub-steps and metres by motion mode, and its
+  // seconds of in-place turns and standing (core/plan_types.h).
+  MotionTally motion;
 };
 
 // The header line without its newline.

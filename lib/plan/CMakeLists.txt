@@ -9,3 +9,7 @@ target_sources(ts_plan PRIVATE path_advect.cpp)
 # transit: shortest drivable path to the route's target (explore's exit
 # from an exhausted part of the scene)
 target_sources(ts_plan PRIVATE transit.cpp)
+# turn_rate: in-place turns and turn-rate limited timing of base paths
+target_sources(ts_plan PRIVATE turn_rate.cpp)
+# frontier: reachable floor bordering unknown space (honest termination)
+target_sources(ts_plan PRIVATE frontier.cpp)

@@ -16,9 +16,12 @@
 #include "io/robot_profile.h"
 #include "io/route_json.h"
 #include "io/tfield.h"
+#include "io/topology_json.h"
 #include "io/tum_trajectory.h"
 #include "plan/obstacle_clearance.h"
+#include "plan/route_plan.h"
 #include "plan/transit.h"
+#include "plan/turn_rate.h"
 #include "topo/free_space.h"
 
 namespace ts {
@@ -196,6 +199,8 @@ void PathAdvectOptions::validate() const {
   non_negative(wedge_distance, "--wedge-distance");
   non_negative(slow_down_distance, "--slow-down-distance");
   non_negative(branch_leave_distance, "--branch-leave-distance");
+  if (!std::isfinite(angular_speed))
+    throw Error("--angular-speed", "must be finite (<= 0: no turn-rate limit)");
   detection.validate();
   if (detection.mask)
     throw Error("--detection",
@@ -271,8 +276,18 @@ const PathAdvectOptions& PathAdvector::options() const {
 }
 
 AdvectedPath PathAdvector::advect(const Pose2D& start, const RoutePlan* route,
-                                  int start_frame) const {
-  return impl_->advect(start, route, start_frame);
+                                  int start_frame, double reference_yaw) const {
+  if (!std::isfinite(reference_yaw)) reference_yaw = start.yaw;
+  Pose2D oriented = start;
+  oriented.yaw = reference_yaw;
+  AdvectedPath out = impl_->advect(oriented, route, start_frame);
+  // A path without length keeps the robot's own heading.
+  if (out.poses.size() == 1)
+    out.poses.front().pose = Pose3D::from_2d(start);
+  // Rule 12: from the robot's physical heading.
+  limit_turn_rate(&out, start.yaw, impl_->options.angular_speed,
+                  impl_->sub_step);
+  return out;
 }
 
 AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
@@ -766,18 +781,32 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
     check_not_input(out, {files.input, files.map});
     if (!files.route.empty()) check_not_input(out, {files.route});
   }
-  if (!files.robot.empty())
-    options.robot_radius = load_robot_profile(files.robot).base_radius;
+  if (!files.robot.empty()) {
+    const RobotProfile robot = load_robot_profile(files.robot);
+    options.robot_radius = robot.base_radius;
+    options.angular_speed = robot.max_angular_speed;
+  }
+  if (!std::isnan(files.angular_speed_deg))
+    options.angular_speed = files.angular_speed_deg * 3.14159265358979323846 / 180.0;
   options.validate();
+  if (files.skeleton && files.transit)
+    throw Error("--skeleton", "and --transit exclude each other");
+  if (files.skeleton && (!files.has_target || files.route.empty() ||
+                         files.topology.empty()))
+    throw Error("--skeleton",
+                "needs --target x,y, --route route.json and --topology "
+                "topo.json");
   const TensorField seq = read_tfield(files.input);
   const FloorMap map = read_floor_map(files.map);
   for (const std::string& out : outputs)
     check_not_input(out, {resolve_beside(files.map, map.meta.image)});
   RoutePlan route;
   if (!files.route.empty()) route = read_route_json(files.route);
+  TopologyGraph graph;
+  if (files.skeleton) graph = read_topology_json(files.topology);
   AdvectedPath path;
   try {
-    if (files.transit) {
+    if (files.transit || files.skeleton) {
       if (!files.has_target && files.route.empty())
         throw Error("--transit", "needs --target x,y or --route route.json");
       if (!files.has_target && route.target_edge < 0)
@@ -794,13 +823,29 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
       t.robot_radius = options.robot_radius;
       t.arrive_distance = files.arrive_distance;
       t.step = options.step;
-      path = plan_transit(
-          map, start, files.has_target ? files.target : route.target,
-          seq.times[static_cast<std::size_t>(m)],
-          (seq.times.back() - seq.times.front()) / (frames - 1), m, t);
+      t.angular_speed = options.angular_speed;
+      const double t0 = seq.times[static_cast<std::size_t>(m)];
+      const double dt = (seq.times.back() - seq.times.front()) / (frames - 1);
+      if (files.skeleton) {
+        SkeletonCorridor corridor;
+        corridor.polylines = route_skeleton(graph, route, files.target);
+        corridor.weight = files.skeleton_weight;
+        corridor.band = files.skeleton_band;
+        if (corridor.polylines.empty())
+          throw Error(files.topology, "the topology graph has no edges");
+        path = plan_skeleton_path(map, start, files.target, corridor, t0, dt, m,
+                                  t);
+      } else {
+        path = plan_transit(map, start,
+                            files.has_target ? files.target : route.target, t0,
+                            dt, m, t);
+      }
     } else {
       path = PathAdvector(seq, map, options, files.input)
-                 .advect(start, files.route.empty() ? nullptr : &route);
+                 .advect(start, files.route.empty() ? nullptr : &route, -1,
+                         files.has_reference_yaw
+                             ? files.reference_yaw
+                             : std::numeric_limits<double>::quiet_NaN());
     }
   } catch (const Error& e) {
     if (e.file() == "route") throw Error(files.route, e.what());

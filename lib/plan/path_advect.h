@@ -90,6 +90,10 @@
 //     to it (the camera looks there first).
 // 11. Ends. The earliest of wedge stop, docking and blocking ends the path;
 //     otherwise it ends at S with an end event. Events are in time order.
+// 12. Turn rate (when angular_speed > 0): the timestamps are then re-timed
+//     by limit_turn_rate (turn_rate.h) from the robot's yaw `start.yaw`:
+//     an in-place turn first when the path leaves in another direction,
+//     slower curves, sub_step_end re-inserted at t_m + dt.
 // Timestamps: t_m plus the travel time along the polyline at the speed
 // (rule 7's profile, also applied before a dock's end). Yaw: the direction
 // of the segment leaving a pose (the last pose: the segment reaching it).
@@ -97,6 +101,7 @@
 // (every `step` of s), the end point, and one more pose exactly at t_m + dt
 // (sub_step_end, the end of the sub-step the robot executes).
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -121,6 +126,10 @@ struct PathAdvectOptions {
   double wedge_distance = 0.5;          // m, a wedge passed this close stops
   double slow_down_distance = 0.5;      // m, deceleration before a wedge stop
   double branch_leave_distance = 0.15;  // m, straight out of a trisector
+  // rad/s, the base's turn-rate limit (robot profile; lib/plan/turn_rate.h):
+  // the path starts with an in-place turn from the robot's yaw and slows
+  // down in curves. <= 0: off (timestamps of the nominal clock, rule 1).
+  double angular_speed = 40.0 * 3.14159265358979323846 / 180.0;
   DetectionOptions detection;           // degenerate points (as topo-extract)
 
   // Throws ts::Error("--<option>", ...) unless speed > 0, start_frame >=
@@ -168,8 +177,14 @@ class PathAdvector {
   // map or the field grid, inside an occupied cell or nearer than
   // robot_radius to one, or start_frame is out of range; ts::Error("route",
   // ...) for a route without a branch to follow.
+  // `reference_yaw` (radians; NaN: start.yaw) is the direction the field
+  // is oriented to without a route (rule 2): explore passes the reversed
+  // heading when the robot must turn round; start.yaw stays the robot's
+  // physical heading, from which rule 12 turns it.
   AdvectedPath advect(const Pose2D& start, const RoutePlan* route,
-                      int start_frame = -1) const;
+                      int start_frame = -1,
+                      double reference_yaw =
+                          std::numeric_limits<double>::quiet_NaN()) const;
 
   const PathAdvectOptions& options() const;
 
@@ -204,6 +219,19 @@ struct PathAdvectFiles {
   double arrive_distance = 0.5;
   bool has_target = false;
   Eigen::Vector2d target = Eigen::Vector2d::Zero();
+  // Instead of advecting: the skeleton path (plan_skeleton_path of transit.h) to
+  // `target` (has_target required) along the topology graph `topology`
+  // (topo.json with gains) and the route's spanning tree (route required).
+  bool skeleton = false;
+  std::string topology;
+  double skeleton_weight = 10.0;  // 1/m, SkeletonCorridor::weight
+  double skeleton_band = 0.3;     // m, SkeletonCorridor::band
+  // deg/s, the turn-rate limit; NaN: the robot profile's (with --robot),
+  // else PathAdvectOptions::angular_speed.
+  double angular_speed_deg = std::numeric_limits<double>::quiet_NaN();
+  // The field's reference direction (radians) instead of the pose's yaw.
+  bool has_reference_yaw = false;
+  double reference_yaw = 0.0;
 };
 
 // Reads the inputs, advects, writes path.tum (with a provenance comment)

@@ -524,4 +524,53 @@ std::string plan_route_file(const RoutePlanFiles& files, const Pose2D& pose,
   return route_summary(plan, files.output);
 }
 
+std::vector<std::vector<Eigen::Vector2d>> route_skeleton(
+    const TopologyGraph& graph, const RoutePlan& route,
+    const Eigen::Vector2d& target) {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  auto polyline = [&](int id) -> const std::vector<Eigen::Vector2d>* {
+    for (const TopoEdge& e : graph.edges)
+      if (e.id == id) return &e.polyline;
+    return nullptr;
+  };
+  // The tree edge passing nearest to the target.
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < route.tree.size(); ++k) {
+    const std::vector<Eigen::Vector2d>* line = polyline(route.tree[k].edge);
+    if (!line) continue;
+    for (const Eigen::Vector2d& p : *line) {
+      const double d = (p - target).norm();
+      if (d < best_d) {
+        best_d = d;
+        best = static_cast<int>(k);
+      }
+    }
+  }
+  if (best < 0) {
+    // No tree to follow (a graph without nodes, or a tree of no edge in
+    // this graph): the whole skeleton is the corridor.
+    for (const TopoEdge& e : graph.edges)
+      if (!e.polyline.empty()) out.push_back(e.polyline);
+    return out;
+  }
+  // Up the tree to the root: the tree edge whose child is this one's parent.
+  std::vector<int> chain{best};
+  for (std::size_t guard = 0; guard < route.tree.size(); ++guard) {
+    const int parent = route.tree[static_cast<std::size_t>(chain.back())].parent;
+    if (parent == route.root) break;
+    int up = -1;
+    for (std::size_t k = 0; k < route.tree.size(); ++k)
+      if (route.tree[k].child == parent) {
+        up = static_cast<int>(k);
+        break;
+      }
+    if (up < 0) break;
+    chain.push_back(up);
+  }
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    out.push_back(*polyline(route.tree[static_cast<std::size_t>(*it)].edge));
+  return out;
+}
+
 }  // namespace ts

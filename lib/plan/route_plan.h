@@ -56,6 +56,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/grid2d.h"
 #include "core/plan_types.h"
@@ -132,11 +133,25 @@ class ReachableSpace {
   // samples) is reachable: rule 1 above.
   bool accessible(const TopoEdge& edge) const;
   std::size_t reachable_cells() const { return cells_; }
+  // Per map cell: 1 = reachable (the map's grid).
+  const Grid2D<std::uint8_t>& cells() const { return reach_; }
 
  private:
   Grid2D<std::uint8_t> reach_;  // 1 = reachable, on the map's grid
   std::size_t cells_ = 0;
 };
+
+// The polylines the robot follows when it is routed along the skeleton to
+// `target` (metres; skeleton routing, plan_skeleton_path of transit.h): the
+// spanning-tree path of `route` from its root to the tree edge that passes
+// nearest to `target` (its polyline point nearest to the target; ties: the
+// earlier tree edge), that edge included, root first, each polyline as in
+// the graph. A route without a tree (or whose tree names no edge of the
+// graph) gives every edge polyline of the graph, in edge order; a graph
+// without edges, none.
+std::vector<std::vector<Eigen::Vector2d>> route_skeleton(
+    const TopologyGraph& graph, const RoutePlan& route,
+    const Eigen::Vector2d& target);
 
 // The files of the route-plan tool.
 struct RoutePlanFiles {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <sstream>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "core/parse.h"
 #include "plan/obstacle_clearance.h"
 #include "plan/route_plan.h"
+#include "plan/turn_rate.h"
 #include "topo/free_space.h"
 
 namespace ts {
@@ -83,12 +85,123 @@ void TransitOptions::validate() const {
     throw Error("--arrive-distance", "must be >= 0 metres");
   if (!(std::isfinite(step) && step > 0 && step <= 1))
     throw Error("--step", "must lie in (0, 1] metres");
+  if (!std::isfinite(angular_speed))
+    throw Error("--angular-speed", "must be finite (<= 0: no turn-rate limit)");
 }
 
-AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
-                          const Eigen::Vector2d& target, double start_time,
-                          double sub_step, int start_frame,
-                          const TransitOptions& o) {
+namespace {
+
+// Per map cell, the 3-4 chamfer distance (metres) to the nearest cell
+// holding a skeleton point (rule 3' of plan_skeleton_path).
+std::vector<double> skeleton_distance(const GridGeometry& g,
+                                      const SkeletonCorridor& skeleton) {
+  const double big = 1e30;
+  std::vector<double> d(static_cast<std::size_t>(g.width) * g.height, big);
+  auto mark = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2i c = g.world_to_cell(p);
+    if (c.x() >= 0 && c.y() >= 0 && c.x() < g.width && c.y() < g.height)
+      d[static_cast<std::size_t>(c.y()) * g.width + c.x()] = 0.0;
+  };
+  for (const std::vector<Eigen::Vector2d>& line : skeleton.polylines) {
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      mark(line[k]);
+      if (k + 1 == line.size()) break;
+      const double len = (line[k + 1] - line[k]).norm();
+      const int n = static_cast<int>(std::ceil(len / (0.5 * g.resolution)));
+      for (int q = 1; q < n; ++q)
+        mark(line[k] + (line[k + 1] - line[k]) * (static_cast<double>(q) / n));
+    }
+  }
+  // Two chamfer passes (3-4 mask: side res, diagonal 4/3 res).
+  const double a = g.resolution, b = g.resolution * 4.0 / 3.0;
+  auto at = [&](int i, int j) -> double& {
+    return d[static_cast<std::size_t>(j) * g.width + i];
+  };
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      double& v = at(i, j);
+      if (i > 0) v = std::min(v, at(i - 1, j) + a);
+      if (j > 0) {
+        v = std::min(v, at(i, j - 1) + a);
+        if (i > 0) v = std::min(v, at(i - 1, j - 1) + b);
+        if (i + 1 < g.width) v = std::min(v, at(i + 1, j - 1) + b);
+      }
+    }
+  for (int j = g.height - 1; j >= 0; --j)
+    for (int i = g.width - 1; i >= 0; --i) {
+      double& v = at(i, j);
+      if (i + 1 < g.width) v = std::min(v, at(i + 1, j) + a);
+      if (j + 1 < g.height) {
+        v = std::min(v, at(i, j + 1) + a);
+        if (i + 1 < g.width) v = std::min(v, at(i + 1, j + 1) + b);
+        if (i > 0) v = std::min(v, at(i - 1, j + 1) + b);
+      }
+    }
+  return d;
+}
+
+// Rule 3': the least-cost path over the drivable cells from the start cell
+// to `goal` (cell centres, start cell first), or empty when unreachable.
+std::vector<Eigen::Vector2d> skeleton_cell_path(const FloorMap& drivable,
+                                                const std::vector<double>& dist,
+                                                const Eigen::Vector2d& p0,
+                                                int goal, double weight) {
+  const GridGeometry& g = drivable.cells.geometry();
+  const int n = g.width * g.height;
+  auto free = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < g.width && j < g.height &&
+           drivable.cells.at(i, j) == kCellFree;
+  };
+  const Eigen::Vector2i s = g.world_to_cell(p0);
+  if (!free(s.x(), s.y())) return {};
+  std::vector<double> cost(static_cast<std::size_t>(n), kInf);
+  std::vector<int> parent(static_cast<std::size_t>(n), -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  const int start = s.y() * g.width + s.x();
+  cost[static_cast<std::size_t>(start)] = 0.0;
+  queue.push({0.0, start});
+  while (!queue.empty()) {
+    const auto [c, cell] = queue.top();
+    queue.pop();
+    if (c > cost[static_cast<std::size_t>(cell)]) continue;
+    if (cell == goal) break;
+    const int i = cell % g.width, j = cell / g.width;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        if (!di && !dj) continue;
+        const int ni = i + di, nj = j + dj;
+        if (!free(ni, nj)) continue;
+        if (di && dj && !(free(i + di, j) && free(i, j + dj))) continue;
+        const int next = nj * g.width + ni;
+        const double len = (di && dj ? std::sqrt(2.0) : 1.0) * g.resolution;
+        const double w =
+            1.0 + weight * 0.5 *
+                      (dist[static_cast<std::size_t>(cell)] +
+                       dist[static_cast<std::size_t>(next)]);
+        const double nc = c + len * w;
+        if (nc < cost[static_cast<std::size_t>(next)]) {
+          cost[static_cast<std::size_t>(next)] = nc;
+          parent[static_cast<std::size_t>(next)] = cell;
+          queue.push({nc, next});
+        }
+      }
+  }
+  if (goal < 0 || !std::isfinite(cost[static_cast<std::size_t>(goal)]))
+    return {};
+  std::vector<Eigen::Vector2d> path;
+  for (int c = goal; c >= 0; c = parent[static_cast<std::size_t>(c)])
+    path.push_back(g.cell_center(c % g.width, c / g.width));
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// plan_transit (skeleton == nullptr) and plan_skeleton_path.
+AdvectedPath plan_drivable_path(const FloorMap& map, const Pose2D& start,
+                                const Eigen::Vector2d& target,
+                                const SkeletonCorridor* skeleton,
+                                double start_time, double sub_step,
+                                int start_frame, const TransitOptions& o) {
   o.validate();
   const Eigen::Vector2d p0 = start.position();
   const FreeSpace space(map);
@@ -122,9 +235,19 @@ AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
       }
     }
 
-  // Rule 3: the geodesic path, robot first.
+  // Rule 3: the geodesic path, robot first (3': the skeleton's path).
   std::vector<Eigen::Vector2d> raw{p0};
-  if (goal >= 0) {
+  std::vector<double> skel;
+  if (skeleton) skel = skeleton_distance(g, *skeleton);
+  if (goal >= 0 && skeleton) {
+    std::vector<Eigen::Vector2d> cells =
+        skeleton_cell_path(drivable, skel, p0, goal, skeleton->weight);
+    if (cells.empty())
+      throw Error("--pose", "no drivable path from " + fmt_point(p0));
+    for (std::size_t k = 1; k < cells.size(); ++k) raw.push_back(cells[k]);
+    if (cells.size() == 1 && (cells[0] - p0).norm() > 0)
+      raw.push_back(cells[0]);
+  } else if (goal >= 0) {
     const GeodesicVoronoi vor =
         geodesic_voronoi(FreeSpace(drivable), std::vector<Eigen::Vector2d>{p0});
     if (vor.source[static_cast<std::size_t>(goal)] < 0)
@@ -145,10 +268,19 @@ AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
     const double len = (b - a).norm();
     const int n =
         std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution))));
-    for (int k = 0; k <= n; ++k)
-      if (space.classify(a + (b - a) * (static_cast<double>(k) / n)) !=
-          SpaceClass::kFree)
-        return false;
+    auto skel_at = [&](const Eigen::Vector2d& p) {
+      const Eigen::Vector2i c = g.world_to_cell(p);
+      if (c.x() < 0 || c.y() < 0 || c.x() >= g.width || c.y() >= g.height)
+        return kInf;
+      return skel[static_cast<std::size_t>(c.y()) * g.width + c.x()];
+    };
+    const double band =
+        skeleton ? std::max({skeleton->band, skel_at(a), skel_at(b)}) : kInf;
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k) / n);
+      if (space.classify(q) != SpaceClass::kFree) return false;
+      if (skeleton && skel_at(q) > band + 1e-9) return false;
+    }
     return true;
   };
   std::vector<Eigen::Vector2d> smooth{raw.front()};
@@ -252,19 +384,49 @@ AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
 
   // Rule 7: the event.
   PathEvent e;
-  e.type = PathEventType::kTransit;
+  e.type = skeleton ? PathEventType::kSkeletonRoute : PathEventType::kTransit;
   e.time = out.poses.back().time;
   e.position = path.back();
   e.target = target;
+  const std::string what = skeleton ? "skeleton route" : "transit";
   e.detail =
       arrived
-          ? "transit of " + fmt(out.length) + " m to within " +
+          ? what + " of " + fmt(out.length) + " m to within " +
                 fmt(o.arrive_distance) + " m of the target " + fmt_point(target)
-          : "transit of " + fmt(out.length) +
+          : what + " of " + fmt(out.length) +
                 " m to the drivable point nearest to the target " +
                 fmt_point(target) + ", " + fmt(goal_distance) + " m from it";
   out.events.events.push_back(e);
+  limit_turn_rate(&out, start.yaw, o.angular_speed, sub_step);
   return out;
+}
+
+}  // namespace
+
+AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
+                          const Eigen::Vector2d& target, double start_time,
+                          double sub_step, int start_frame,
+                          const TransitOptions& options) {
+  return plan_drivable_path(map, start, target, nullptr, start_time, sub_step,
+                            start_frame, options);
+}
+
+AdvectedPath plan_skeleton_path(const FloorMap& map, const Pose2D& start,
+                                const Eigen::Vector2d& target,
+                                const SkeletonCorridor& skeleton,
+                                double start_time, double sub_step,
+                                int start_frame,
+                                const TransitOptions& options) {
+  bool any = false;
+  for (const auto& line : skeleton.polylines) any = any || !line.empty();
+  if (!any)
+    throw Error("route", "the skeleton to follow is empty");
+  if (!(std::isfinite(skeleton.weight) && skeleton.weight >= 0) ||
+      !(std::isfinite(skeleton.band) && skeleton.band >= 0))
+    throw Error("--skeleton-weight",
+                "the skeleton weight and band must be finite and >= 0");
+  return plan_drivable_path(map, start, target, &skeleton, start_time,
+                            sub_step, start_frame, options);
 }
 
 }  // namespace ts

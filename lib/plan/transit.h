@@ -40,6 +40,7 @@
 //  7. One event, `transit`, at the end (target = the target).
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/pose.h"
 #include "io/floor_map.h"
@@ -52,6 +53,9 @@ struct TransitOptions {
   double robot_radius = 0.28;    // m, never closer to occupied cells
   double arrive_distance = 0.5;  // m, the path ends this near the target
   double step = 0.05;            // m, pose spacing along the path
+  // rad/s, the base's turn-rate limit: after rule 6 the poses are re-timed
+  // by limit_turn_rate (turn_rate.h) from the start yaw; <= 0: off.
+  double angular_speed = 40.0 * 3.14159265358979323846 / 180.0;
   // Throws ts::Error("--<option>", ...) unless speed > 0, robot_radius >=
   // 0, arrive_distance >= 0, 0 < step <= 1, all finite.
   void validate() const;
@@ -66,5 +70,34 @@ AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
                           const Eigen::Vector2d& target, double start_time,
                           double sub_step, int start_frame,
                           const TransitOptions& options);
+
+// Skeleton routing (§4.2 "Path routing with field topology", Fig. 7, 8):
+// the robot drives to `target` ALONG the topological skeleton instead of
+// straight. `skeleton` holds the polylines to follow (route_skeleton of
+// route_plan.h: the spanning-tree path from the routing root to the target
+// edge). The rules are those of plan_transit with two changes:
+//  3'. Path: the least-cost path through the drivable cells (8-connected,
+//      no corner cutting, as rule 3) where a step of length l between cell
+//      centres a and b costs l (1 + weight (d(a) + d(b)) / 2), d the
+//      distance (metres, 3-4 chamfer over the map grid) from the cell to
+//      the nearest skeleton point (polylines sampled every resolution /
+//      2). With weight = 10 per metre, a detour of 1 m that stays on the
+//      skeleton is preferred to a cut 0.1 m away from it. Ties: lower cell
+//      index first (deterministic).
+//  4'. Shortcuts as rule 4, and in addition every sampled point q of a
+//      jump [a, b] keeps d(q) <= max(band, d(a), d(b)), so that smoothing
+//      never leaves the skeleton's band.
+//  7'. The event is `skeleton_route` (target = the target).
+// An empty skeleton is an error (nothing to follow: use plan_transit).
+struct SkeletonCorridor {
+  std::vector<std::vector<Eigen::Vector2d>> polylines;  // metres
+  double weight = 10.0;  // 1/m, the cost of distance from the skeleton
+  double band = 0.3;     // m, shortcuts stay this near the skeleton
+};
+AdvectedPath plan_skeleton_path(const FloorMap& map, const Pose2D& start,
+                                const Eigen::Vector2d& target,
+                                const SkeletonCorridor& skeleton,
+                                double start_time, double sub_step,
+                                int start_frame, const TransitOptions& options);
 
 }  // namespace ts

@@ -31,6 +31,15 @@ std::vector<TimelineRow> sample() {
     r.path_ms = 3.0e-3 * t;
     r.trajectory_ms = 99.0 / 7.0;
     r.other_ms = 1e-300;
+    r.coverage_normal = t % 2 ? -1.0 : 1.0 - 1.0 / (t + 1.1);
+    r.motion.field = {t, 0.1 * t};
+    r.motion.routed = {1, 1.0 / 3.0};
+    r.motion.skeleton = {t % 3, 0.25 * (t % 3)};
+    r.motion.geodesic = {0, 0.0};
+    r.motion.frontier = {t % 2, 0.7 * (t % 2)};
+    r.motion.wait = {2, 0.0};
+    r.motion.turn_s = 0.4 * t;
+    r.motion.wait_s = 1.0 / 7.0;
     rows.push_back(r);
   }
   return rows;
@@ -78,6 +87,16 @@ TEST(TimelineCsv, RoundTripIsExact) {
     EXPECT_EQ(a.path_ms, b.path_ms);
     EXPECT_EQ(a.trajectory_ms, b.trajectory_ms);
     EXPECT_EQ(a.other_ms, b.other_ms);
+    EXPECT_EQ(a.coverage_normal, b.coverage_normal);
+    for (MotionMode m : {MotionMode::kField, MotionMode::kRouted,
+                         MotionMode::kSkeleton, MotionMode::kGeodesic,
+                         MotionMode::kFrontier, MotionMode::kWait}) {
+      EXPECT_EQ(a.motion[m].sub_steps, b.motion[m].sub_steps);
+      if (m != MotionMode::kWait)
+        EXPECT_EQ(a.motion[m].metres, b.motion[m].metres);
+    }
+    EXPECT_EQ(a.motion.turn_s, b.motion.turn_s);
+    EXPECT_EQ(a.motion.wait_s, b.motion.wait_s);
   }
   // Header only is a valid, empty timeline.
   EXPECT_TRUE(parse(text({}, "")).rows.empty());
@@ -94,11 +113,29 @@ TEST(TimelineCsv, WrittenText) {
   EXPECT_EQ(text(rows, "p"),
             "# provenance: p\n"
             "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
-            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms\n"
-            "0,4,0.25,0,0,5,3,2,1.5,0,0,0\n");
+            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms,"
+            "coverage_normal,field_sub,field_m,routed_sub,routed_m,"
+            "skeleton_sub,skeleton_m,geodesic_sub,geodesic_m,frontier_sub,"
+            "frontier_m,wait_sub,turn_s,wait_s\n"
+            "0,4,0.25,0,0,5,3,2,1.5,0,0,0,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n");
   EXPECT_EQ(std::string(timeline_header()),
             "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
-            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms");
+            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms,"
+            "coverage_normal,field_sub,field_m,routed_sub,routed_m,"
+            "skeleton_sub,skeleton_m,geodesic_sub,geodesic_m,frontier_sub,"
+            "frontier_m,wait_sub,turn_s,wait_s");
+}
+
+// Timelines written before the motion columns existed still read.
+TEST(TimelineCsv, ReadsTheOlderTwelveColumnLayout) {
+  const Timeline t = parse(
+      "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
+      "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms\n"
+      "0,4,0.25,0,0,5,3,2,1.5,0,0,0\n");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0].coverage, 0.25);
+  EXPECT_EQ(t.rows[0].coverage_normal, -1.0);
+  EXPECT_EQ(t.rows[0].motion.sub_steps(), 0);
 }
 
 TEST(TimelineCsv, ReaderErrors) {
@@ -108,25 +145,33 @@ TEST(TimelineCsv, ReaderErrors) {
   EXPECT_NE(
       error_of("time,coverage\n0,1\n").find("line 1: expected the header"),
       std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5\n").find("line 2: expected 12"),
+  EXPECT_NE(error_of(header + "0,4,0.5\n").find("line 2: expected 26"),
             std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,x\n").find("other_ms"),
-            std::string::npos);
-  EXPECT_NE(
-      error_of(header + "1,4,0.5,1,1,1,1,0,1,1,1,1\n").find("step must be 0"),
-      std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,1.5,1,1,1,1,0,1,1,1,1\n").find("coverage"),
+  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,x,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("other_ms"),
             std::string::npos);
   EXPECT_NE(
-      error_of(header + "0,4,0.5,1,1,-1,1,0,1,1,1,1\n").find("degenerate"),
+      error_of(header + "1,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("step must be 0"),
       std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,-1,1,1,1\n").find("compute"),
+  EXPECT_NE(error_of(header + "0,4,1.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("coverage"),
             std::string::npos);
-  EXPECT_NE(error_of(header + "0,8,0.5,1,1,1,1,0,1,1,1,1\n"
-                              "1,4,0.5,1,1,1,1,0,1,1,1,1\n")
+  EXPECT_NE(
+      error_of(header + "0,4,0.5,1,1,-1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("degenerate"),
+      std::string::npos);
+  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,-1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("compute"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "0,8,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n"
+                              "1,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n")
                 .find("line 3: time_s 4 is before"),
             std::string::npos);
   EXPECT_NE(error_of(header + "\n").find("blank line"), std::string::npos);
+  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,1,2,0,0,0,0,0,0,0,0,0,"
+                              "0,0,0,0\n")
+                .find("coverage_normal"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,-1,0,0,0,0,0,0,"
+                              "0,0,0,0,0\n")
+                .find("motion"),
+            std::string::npos);
   // CRLF line ends are accepted.
   std::string crlf;
   for (char c : good) {

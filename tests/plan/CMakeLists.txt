@@ -8,3 +8,5 @@ ts_test(plan path_advect_tool_test.cpp ts_plan ts_field nlohmann_json::nlohmann_
 add_dependencies(test_plan_path_advect_tool path-advect)
 ts_test(plan transit_test.cpp ts_plan ts_field nlohmann_json::nlohmann_json)
 add_dependencies(test_plan_transit path-advect)
+ts_test(plan turn_rate_test.cpp ts_plan)
+ts_test(plan frontier_test.cpp ts_plan ts_field)

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -18,6 +20,7 @@
 #include "io/tfield.h"
 #include "io/tum_trajectory.h"
 #include "plan/advect_scenes.h"
+#include "plan/route_plan.h"
 #include "plan/transit.h"
 #include "support/test_support.h"
 
@@ -53,6 +56,7 @@ TEST(Transit, LCorridorFollowsTheGeodesicRoundTheCorner) {
   TransitOptions o;
   o.robot_radius = 0.28;
   o.arrive_distance = 0.0;  // all the way
+  o.angular_speed = 0.0;    // the nominal clock (turn_rate_test.cpp)
   const AdvectedPath p = plan_transit(map, start, target, 2.0, 0.4, 5, o);
   const double exact = corner_geodesic(start.position(), target,
                                        Eigen::Vector2d(-0.6, 0.6), 0.28);
@@ -210,6 +214,96 @@ TEST(Transit, ToolEqualsTheLibrary) {
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("route2.json"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("no target"), std::string::npos) << bad.err;
+}
+
+// Skeleton routing (plan_skeleton_path): in an open 4 m x 4 m room the
+// geodesic from corner to corner is the diagonal (~4.2 m), but along an
+// L-shaped skeleton the path follows the L (~6 m), keeps within the band
+// of it, and ends with a skeleton_route event at the target.
+double distance_to_polylines(
+    const Eigen::Vector2d& p,
+    const std::vector<std::vector<Eigen::Vector2d>>& lines) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& line : lines)
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const Eigen::Vector2d a = line[k - 1], d = line[k] - a;
+      const double u = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (a + u * d - p).norm());
+    }
+  return best;
+}
+
+TEST(SkeletonPath, FollowsTheSkeletonNotTheDiagonal) {
+  const FloorMap map =
+      testing::corridor_map({{0.0, 0.0, 4.0, 4.0}}, {0.0, 0.0}, {4.0, 4.0});
+  const Pose2D start{0.6, 0.6, 0.0};
+  const Eigen::Vector2d target(3.4, 3.4);
+  TransitOptions o;
+  o.robot_radius = 0.28;
+  o.arrive_distance = 0.0;
+  const AdvectedPath straight = plan_transit(map, start, target, 0.0, 0.4, 5, o);
+  EXPECT_LT(straight.length, 4.2);  // the diagonal, 2.8 sqrt(2) = 3.96
+  SkeletonCorridor sk;
+  sk.polylines = {{{0.6, 0.6}, {3.4, 0.6}}, {{3.4, 0.6}, {3.4, 3.4}}};
+  const AdvectedPath p =
+      plan_skeleton_path(map, start, target, sk, 0.0, 0.4, 5, o);
+  // The L is 5.6 m long; shortcuts within the band cut its corner by up
+  // to ~0.3 m.
+  EXPECT_GT(p.length, 5.1);
+  EXPECT_LT(p.length, 5.7);
+  double worst = 0.0;
+  for (const StampedPose& q : p.poses)
+    worst = std::max(worst, distance_to_polylines(
+                                q.pose.translation.head<2>(), sk.polylines));
+  EXPECT_LE(worst, sk.band + 0.05);
+  EXPECT_GE(testing::brute_clearance(p.poses, map), 0.28 - 1e-9);
+  ASSERT_FALSE(p.events.events.empty());
+  EXPECT_EQ(p.events.events.back().type, PathEventType::kSkeletonRoute);
+  EXPECT_LE((p.poses.back().pose.translation.head<2>() - target).norm(), 0.05);
+  // The yaw never turns faster than the limit (40 deg/s by default).
+  for (std::size_t k = 1; k < p.poses.size(); ++k) {
+    const double dt = p.poses[k].time - p.poses[k - 1].time;
+    const double dy = std::abs(std::remainder(
+        p.poses[k].pose.to_2d().yaw - p.poses[k - 1].pose.to_2d().yaw,
+        2.0 * kPi));
+    EXPECT_LE(dy, o.angular_speed * dt * (1 + 1e-9) + 1e-12) << k;
+  }
+  // Without a skeleton there is nothing to follow.
+  EXPECT_THROW(plan_skeleton_path(map, start, target, SkeletonCorridor{}, 0.0,
+                                  0.4, 5, o),
+               Error);
+}
+
+// route_skeleton: the tree path from the root to the tree edge nearest the
+// target, root first; the whole graph without a tree.
+TEST(SkeletonPath, RouteSkeletonWalksTheTreeFromTheRoot) {
+  TopologyGraph g;
+  auto edge = [&](int id, Eigen::Vector2d a, Eigen::Vector2d b) {
+    TopoEdge e;
+    e.id = id;
+    e.polyline = {a, b};
+    g.edges.push_back(e);
+  };
+  edge(0, {0, 0}, {1, 0});   // node 0 -> node 1
+  edge(1, {1, 0}, {1, 1});   // node 1 -> node 2
+  edge(2, {0, 0}, {-1, 0});  // node 0 -> node 3
+  RoutePlan r;
+  r.root = 0;
+  RouteTreeEdge t0, t1, t2;
+  t0.edge = 0, t0.parent = 0, t0.child = 1;
+  t1.edge = 1, t1.parent = 1, t1.child = 2;
+  t2.edge = 2, t2.parent = 0, t2.child = 3;
+  r.tree = {t0, t2, t1};
+  const auto to_e1 = route_skeleton(g, r, {1.1, 0.9});
+  ASSERT_EQ(to_e1.size(), 2u);
+  EXPECT_EQ(to_e1[0], g.edges[0].polyline);
+  EXPECT_EQ(to_e1[1], g.edges[1].polyline);
+  const auto to_e2 = route_skeleton(g, r, {-0.9, 0.1});
+  ASSERT_EQ(to_e2.size(), 1u);
+  EXPECT_EQ(to_e2[0], g.edges[2].polyline);
+  r.tree.clear();
+  EXPECT_EQ(route_skeleton(g, r, {0, 0}).size(), 3u);
+  EXPECT_TRUE(route_skeleton(TopologyGraph{}, r, {0, 0}).empty());
 }
 
 }  // namespace
