@@ -59,10 +59,12 @@ $(OUT)/$(1)/path_$(2).tum: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml \
 	  --pose $(POSE_$(1)_$(2)) --start-frame $(2) --speed $(ROBOT_SPEED) \
 	  --step $(ADVECT_STEP) \
 	  $(if $(filter 1,$(ROUTED_$(1)_$(2))),--route $(OUT)/$(1)/route_$(2).json) \
-	  $(if $(filter 1,$(TRANSIT_$(1)_$(2))),--transit --target $(TARGET_$(1)_$(2))) \
+	  $(if $(filter 1,$(TRANSIT_$(1)_$(2))),--transit --target $(TARGET_$(1)_$(2)) \
+	    --arrive-distance $(ARRIVE_DISTANCE)) \
 	  $(if $(filter 1,$(SKELETON_$(1)_$(2))),--skeleton --topology $(OUT)/$(1)/topo.json \
 	    --route $(OUT)/$(1)/route_$(2).json --target $(TARGET_$(1)_$(2)) \
-	    --skeleton-weight $(SKELETON_WEIGHT) --skeleton-band $(SKELETON_BAND)) \
+	    --skeleton-weight $(SKELETON_WEIGHT) --skeleton-band $(SKELETON_BAND) \
+	    --arrive-distance $(ARRIVE_DISTANCE)) \
 	  $(if $(REFYAW_$(1)_$(2)),--reference-yaw $(REFYAW_$(1)_$(2))) \
 	  --events $(OUT)/$(1)/events_$(2).json $(ADVECT_FLAGS) -o $$@ $(Q)
 $(OUT)/$(1)/events_$(2).json: $(OUT)/$(1)/path_$(2).tum

@@ -1112,6 +1112,7 @@ void Explorer::write_outputs() {
     p.stop_gain = o_.stop_gain;
     p.skeleton_weight = o_.skeleton_weight;
     p.skeleton_band = o_.skeleton_band;
+    p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;
     p.traj_samples = o_.traj_samples;

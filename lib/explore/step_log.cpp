@@ -120,6 +120,7 @@ void StepLog::commit(const StepLogParams& p) {
      << "STOP_GAIN := " << format_double(p.stop_gain) << "\n"
      << "SKELETON_WEIGHT := " << format_double(p.skeleton_weight) << "\n"
      << "SKELETON_BAND := " << format_double(p.skeleton_band) << "\n"
+     << "ARRIVE_DISTANCE := " << format_double(p.arrive_distance) << "\n"
      << "TRAJ_SAMPLES := " << p.traj_samples << "\n"
      << "TRAJ_CANDIDATES := " << p.traj_candidates << "\n"
      << "TAU0 := " << format_double(tau0_) << "\n";

@@ -108,6 +108,7 @@ struct StepLogParams {
   double stop_gain = 0.01;  // route-plan --stop-gain
   double skeleton_weight = 10.0;  // path-advect --skeleton-weight
   double skeleton_band = 0.3;     // path-advect --skeleton-band
+  double arrive_distance = 0.5;   // path-advect --arrive-distance
   int traj_samples = 10;
   int traj_candidates = 10;
 };
