@@ -1,8 +1,10 @@
 // eval: the metrics of an explore run against its scene's ground truth
-// (§7.1; lib/eval/metrics.h): coverage of the ground-truth surface voxels,
-// travel, scanning time, mean absolute angular acceleration of the path,
-// degenerate points and compute times over time, mesh accuracy and
-// completeness, frame-to-model ICP RMSE. Writes metrics.json and prints it.
+// (§7.1; lib/eval/metrics.h): coverage of the ground-truth surface voxels
+// (strict, and with one voxel of tolerance along the surface normal), time
+// and travel to 90 % / 99 % coverage, travel, scanning time, mean absolute
+// angular acceleration of the path, degenerate points and compute times over
+// time, mesh accuracy and completeness, frame-to-model ICP RMSE. Writes
+// metrics.json and prints it.
 //
 //   eval --scene SCENE_DIR --run RUN_DIR -o metrics.json
 
@@ -17,7 +19,11 @@ int main(int argc, char** argv) {
       "Evaluate an explore run folder (map.ot, mesh.ply, path.tum, "
       "camera.tum, timeline.csv, optional scans/) against a scene-gen "
       "scene: coverage rate of the ground-truth surface voxels below the "
-      "robot height (paper §7.1), travel distance, scanning time, mean "
+      "robot height (paper §7.1) - 'coverage': the voxel itself observed "
+      "occupied (strict); 'coverage_normal_tolerance': it or one of its two "
+      "neighbours along the surface normal - with the robot time and travel "
+      "to 90 % and 99 % (strict) coverage, travel distance, scanning time, "
+      "mean "
       "absolute angular acceleration of the robot path, the timeline's "
       "curves and compute times (Table 2), mesh accuracy and completeness "
       "(% within a threshold) and the RMSE of frame-to-model ICP. Writes "
@@ -34,9 +40,6 @@ int main(int argc, char** argv) {
   cli.add_option("--robot-height", o.robot_height,
                  "Top of the ground-truth band (m); 0: the scene's "
                  "robot_height");
-  cli.add_option("--coverage-tolerance", o.coverage_tolerance,
-                 "A ground-truth voxel counts as observed when an occupied "
-                 "voxel lies within this many voxels of it");
   cli.add_option("--resample-dt", o.resample_dt,
                  "Time step of the uniform resampling of the path for the "
                  "angular acceleration (s)");

@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
                  "Camera profile (name or .json); default: the robot's");
   cli.add_option("--events", o.files.events,
                  "events.json of path-advect: enters_unknown events trigger "
-                 "look-at views (§6)");
+                 "look-at views (§6) at the samples within --look-radius of "
+                 "their target, whatever the event's time (also after the "
+                 "path's end)");
   cli.add_option("--report", o.files.report,
                  "Write the report (.json): energies, chosen candidates, "
                  "relaxation, measured speeds");
@@ -91,8 +93,10 @@ int main(int argc, char** argv) {
                  "Samples within this distance (m) of unknown space the path "
                  "enters look at it (§6)");
   cli.add_option("--tangents", o.traj.tangents,
-                 "Hermite tangents: paper (along the look-at x up cross "
-                 "product, §5.2) or central (Catmull-Rom)")
+                 "Hermite tangents: paper (§5.2: along the look-at x up "
+                 "cross product as far as the motion runs along it, else "
+                 "along the motion; always the motion's speed) or central "
+                 "(Catmull-Rom)")
       ->check(CLI::IsMember({"paper", "central"}));
   cli.add_flag("--fixed-camera", o.traj.fixed_camera,
                "Keep the camera at the robot's mount: base pose composed "

@@ -191,12 +191,20 @@ std::vector<Eigen::Vector3d> knot_tangents(const std::vector<double>& t,
     }
     const Eigen::Vector3d look = v[s].rotation * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d side = look.cross(Eigen::Vector3d::UnitZ());
-    if (side.norm() < 1e-6) {
-      m[s] = d;  // a vertical optical axis leaves no direction
-    } else {
-      const Eigen::Vector3d u = side.normalized();
-      m[s] = d.dot(u) * u;
+    const double speed = d.norm();
+    if (side.norm() < 1e-6 || speed < 1e-12) {
+      m[s] = d;  // a vertical optical axis leaves no direction; at rest
+      continue;
     }
+    // The paper's direction u (signed along the motion), weighted by how
+    // much of the motion it carries, c = |cos(d, u)|; the rest the motion's
+    // own direction. Length: the central-difference speed.
+    const Eigen::Vector3d u = side.normalized();
+    const double along = d.dot(u) / speed;  // cos(d, u)
+    const double c = std::abs(along);
+    const Eigen::Vector3d dir =
+        (std::copysign(c, along) * u + (1.0 - c) * (d / speed)).normalized();
+    m[s] = speed * dir;
   }
   return m;
 }

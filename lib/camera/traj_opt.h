@@ -17,7 +17,12 @@
 //  3. Look first (§6): at samples within look_radius of the unknown point of
 //     an enters_unknown event of path-advect, every candidate instead looks
 //     at that point (at half the robot's height), yaw and pitch clamped to
-//     Psi; its quality is that view's.
+//     Psi; its quality is that view's. The rule is by distance only: an
+//     event's time is not used, so events the path reaches after this
+//     path's end (those path-advect's look-ahead probe finds beyond the
+//     executed part) trigger look-first exactly like the others, at every
+//     sample whose base lies within look_radius of the target. Of several
+//     events a sample takes the nearest target.
 //  4. One candidate per sample by the exact DP of eq. 8
 //     (camera/view_selection.h). No feasible chain: both limits are scaled
 //     by the smallest common factor that leaves one (reported).
@@ -25,12 +30,23 @@
 //     orientations: between two selected views, the rotation-minimising
 //     frame of the optical axis along its great circle with both views as
 //     boundary conditions (camera/rmf.h rmf_orientations).
-//     Hermite tangent at sample s (tangents = "paper", §5.2): the direction
-//     of the cross product of the optical axis and the up axis (+z; the
-//     paper's y-axis in its y-up convention), i.e. the camera's horizontal
-//     right axis, scaled to the component of the central-difference
-//     velocity (q_{s+1} - q_{s-1}) / (2 dt) along it (one-sided at the two
-//     ends); where the optical axis is vertical, that velocity itself.
+//     Hermite tangent at sample s (tangents = "paper", §5.2). The paper
+//     gives the tangent's direction only: the cross product of the optical
+//     axis and the up axis (+z; the paper's y-axis in its y-up convention),
+//     i.e. the camera's horizontal right axis u, which is the direction of
+//     travel of a camera looking sideways at the surface it passes. Its
+//     length, and what to do when the camera looks along its motion (u
+//     then lies across the path: a tangent along u, or the velocity's
+//     component along it, would stall the camera at every view and rush
+//     it between them), it leaves open. Our rule: with the central-
+//     difference velocity d = (q_{s+1} - q_{s-1}) / (t_{s+1} - t_{s-1})
+//     (one-sided at the two ends) and c = |cos(d, u)|, the tangent is
+//     |d| normalise(c sign(d.u) u + (1 - c) d / |d|): the paper's
+//     direction as far as the motion runs along it, the motion's own
+//     direction as far as it does not, and always the motion's speed. A
+//     sideways-looking camera (c = 1) gets the paper's tangent, a forward-
+//     looking one (c = 0) the velocity; |m_s| = |d| never stalls it. Where
+//     the optical axis is vertical or the views do not move: d itself.
 //     tangents = "central": the central-difference velocity (Catmull-Rom).
 //  6. Output poses at `rate` Hz from the path's first time (scan_sim.h
 //     frame_poses); each position is projected into Psi of its base pose.
@@ -91,7 +107,8 @@ struct CameraTrajectory {
 
 // The camera trajectory along `robot_path` (base poses on the floor, TUM,
 // times increasing, >= 2 poses). `events`: path-advect's events (only
-// kEntersUnknown is used). Throws ts::Error("robot path", ...) for an empty
+// kEntersUnknown is used, whatever its time, even after the path's end;
+// step 3). Throws ts::Error("robot path", ...) for an empty
 // or one-pose path or a pose off the floor, and ts::Error("map", ...) when
 // some path sample has no free candidate position in Psi.
 CameraTrajectory optimise_camera_trajectory(

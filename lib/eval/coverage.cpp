@@ -2,9 +2,13 @@
 
 #include <octomap/OcTree.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <deque>
+#include <cstdint>
+#include <numeric>
+#include <unordered_map>
 
 #include "core/error.h"
 #include "core/parse.h"
@@ -28,7 +32,45 @@ void band_layers(const SurfaceVoxelOptions& o, int* k_lo, int* k_hi) {
   while ((*k_hi + 0.5) * r > o.robot_height) --*k_hi;
 }
 
+// The 13 lattice directions up to sign, in the order of the tie rule.
+constexpr int kSteps[13][3] = {{1, 0, 0},  {0, 1, 0}, {0, 0, 1},  {1, 1, 0},
+                               {1, -1, 0}, {1, 0, 1}, {1, 0, -1}, {0, 1, 1},
+                               {0, 1, -1}, {1, 1, 1}, {1, 1, -1}, {1, -1, 1},
+                               {1, -1, -1}};
+
+// Area-weighted scatter sum_i a_i n_i n_i^T of one voxel's samples (upper
+// triangle: xx, xy, xz, yy, yz, zz).
+using Scatter = std::array<double, 6>;
+
+// The principal eigenvector of a scatter, signed by the rule of coverage.h.
+Eigen::Vector3d normal_axis(const Scatter& s) {
+  Eigen::Matrix3d m;
+  m << s[0], s[1], s[2], s[1], s[3], s[4], s[2], s[4], s[5];
+  // computeDirect: closed form for 3x3, ample for unit-normal scatters.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(m);
+  Eigen::Vector3d n = eig.eigenvectors().col(2).normalized();  // largest
+  int big = 0;
+  for (int c = 1; c < 3; ++c)
+    if (std::abs(n[c]) > std::abs(n[big])) big = c;
+  return n[big] < 0.0 ? Eigen::Vector3d(-n) : n;
+}
+
 }  // namespace
+
+Eigen::Vector3i normal_lattice_step(const Eigen::Vector3d& axis) {
+  int best = 0;
+  double best_cos = -1.0;
+  for (int q = 0; q < 13; ++q) {
+    const Eigen::Vector3d d(kSteps[q][0], kSteps[q][1], kSteps[q][2]);
+    const double c = std::abs(axis.dot(d)) / d.norm();
+    if (c > best_cos) {
+      best_cos = c;
+      best = q;
+    }
+  }
+  return Eigen::Vector3i(kSteps[best][0], kSteps[best][1], kSteps[best][2]);
+}
 
 void SurfaceVoxelOptions::validate() const {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
@@ -73,7 +115,15 @@ GroundTruthSurface ground_truth_surface(const TriangleMesh& mesh,
   };
   // 0 free, 1 surface, 2 free and reached by the flood.
   std::vector<std::uint8_t> grid(cells, 0);
-  // Bin the mesh samples (r / 3 apart) of the triangles reaching the band.
+  // Bin the mesh samples (r / 3 apart) of the triangles reaching the band,
+  // summing each surface cell's normal scatter (slot per cell; consecutive
+  // samples mostly share a cell and a triangle, so the last is cached).
+  std::unordered_map<std::size_t, std::uint32_t> slot_of;
+  std::vector<Scatter> scatter;
+  std::size_t last_cell = cells;
+  std::uint32_t last_slot = 0;
+  int last_triangle = -1;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
   for_each_surface_sample(
       mesh, r / 3.0,
       [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -81,12 +131,35 @@ GroundTruthSurface ground_truth_surface(const TriangleMesh& mesh,
         return std::max({a.z(), b.z(), c.z()}) >= z_lo &&
                std::min({a.z(), b.z(), c.z()}) < z_hi;
       },
-      [&](const Eigen::Vector3d& p, int, double) {
+      [&](const Eigen::Vector3d& p, int triangle, double area) {
         const int k = static_cast<int>(std::floor(p.z() / r)) - k_lo;
         if (k < 0 || k >= nz) return;
         const int i = static_cast<int>(std::floor(p.x() / r)) - i0;
         const int j = static_cast<int>(std::floor(p.y() / r)) - j0;
-        grid[index(i, j, k)] = 1;
+        const std::size_t cell = index(i, j, k);
+        grid[cell] = 1;
+        if (cell != last_cell) {
+          const auto [it, added] =
+              slot_of.emplace(cell, static_cast<std::uint32_t>(scatter.size()));
+          if (added) scatter.push_back(Scatter{});
+          last_cell = cell;
+          last_slot = it->second;
+        }
+        if (triangle != last_triangle) {
+          const Eigen::Vector3i& t = mesh.triangles[triangle];
+          const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>();
+          n = (mesh.vertices[t[1]].cast<double>() - a)
+                  .cross(mesh.vertices[t[2]].cast<double>() - a)
+                  .normalized();
+          last_triangle = triangle;
+        }
+        Scatter& m = scatter[last_slot];
+        m[0] += area * n.x() * n.x();
+        m[1] += area * n.x() * n.y();
+        m[2] += area * n.x() * n.z();
+        m[3] += area * n.y() * n.y();
+        m[4] += area * n.y() * n.z();
+        m[5] += area * n.z() * n.z();
       });
 
   // Flood from the start column: the middle layer first, then outwards.
@@ -127,6 +200,8 @@ GroundTruthSurface ground_truth_surface(const TriangleMesh& mesh,
   GroundTruthSurface truth;
   truth.resolution = r;
   truth.free_voxels_reached = queue.size();
+  std::vector<Eigen::Vector3i> voxels;
+  std::vector<Eigen::Vector3f> normals;
   // Lattice order (k, j, i) sorted afterwards into (i, j, k) order.
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
@@ -140,52 +215,66 @@ GroundTruthSurface ground_truth_surface(const TriangleMesh& mesh,
             (j + 1 < ny && grid[index(i, j + 1, k)] == 2) ||
             (k > 0 && grid[index(i, j, k - 1)] == 2) ||
             (k + 1 < nz && grid[index(i, j, k + 1)] == 2);
-        if (touches_free) truth.voxels.emplace_back(i + i0, j + j0, k + k_lo);
+        if (!touches_free) continue;
+        voxels.emplace_back(i + i0, j + j0, k + k_lo);
+        normals.push_back(
+            normal_axis(scatter[slot_of.at(index(i, j, k))]).cast<float>());
       }
-  std::sort(truth.voxels.begin(), truth.voxels.end(),
-            [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
-              return std::lexicographical_compare(a.data(), a.data() + 3,
-                                                  b.data(), b.data() + 3);
-            });
+  std::vector<std::size_t> order(voxels.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::lexicographical_compare(voxels[a].data(), voxels[a].data() + 3,
+                                        voxels[b].data(), voxels[b].data() + 3);
+  });
+  truth.voxels.reserve(order.size());
+  truth.normals.reserve(order.size());
+  truth.normal_steps.reserve(order.size());
+  for (std::size_t q : order) {
+    truth.voxels.push_back(voxels[q]);
+    truth.normals.push_back(normals[q]);
+    truth.normal_steps.push_back(
+        normal_lattice_step(normals[q].cast<double>()));
+  }
   return truth;
 }
 
-CoverageCount surface_coverage(const octomap::OcTree& map,
-                               const GroundTruthSurface& truth, int tolerance) {
-  if (tolerance < 0) throw Error("", "coverage tolerance must be >= 0");
+CoverageRates surface_coverage(const octomap::OcTree& map,
+                               const GroundTruthSurface& truth) {
   if (std::abs(map.getResolution() - truth.resolution) > 1e-9)
     throw Error("", "the map's resolution " +
                         format_double(map.getResolution()) +
                         " m differs from the ground truth's " +
                         format_double(truth.resolution) + " m");
   const std::size_t n = truth.voxels.size();
-  std::vector<std::uint8_t> seen(n, 0);
-  auto occupied = [&](int i, int j, int k) {
-    const int a = i + kKeyOffset, b = j + kKeyOffset, c = k + kKeyOffset;
+  if (truth.normal_steps.size() != n)
+    throw Error("", "the ground-truth surface has no normal steps");
+  auto occupied = [&](const Eigen::Vector3i& v) {
+    const int a = v.x() + kKeyOffset, b = v.y() + kKeyOffset,
+              c = v.z() + kKeyOffset;
     if (a < 0 || b < 0 || c < 0 || a > 65535 || b > 65535 || c > 65535)
       return false;
     const octomap::OcTreeNode* node = map.search(octomap::OcTreeKey(a, b, c));
     return node != nullptr && map.isNodeOccupied(node);
   };
-  // Per-voxel flags, then a serial count: the same answer on any number of
-  // threads (OcTree::search is read-only).
+  // Per-voxel flags (1 strict, 2 normal only), then a serial count: the
+  // same answer on any number of threads (OcTree::search is read-only).
+  std::vector<std::uint8_t> seen(n, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::ptrdiff_t q = 0; q < static_cast<std::ptrdiff_t>(n); ++q) {
     const Eigen::Vector3i& v = truth.voxels[q];
-    if (occupied(v.x(), v.y(), v.z())) {
+    const Eigen::Vector3i& d = truth.normal_steps[q];
+    if (occupied(v))
       seen[q] = 1;
-      continue;
-    }
-    for (int dk = -tolerance; dk <= tolerance && !seen[q]; ++dk)
-      for (int dj = -tolerance; dj <= tolerance && !seen[q]; ++dj)
-        for (int di = -tolerance; di <= tolerance && !seen[q]; ++di)
-          if ((di || dj || dk) && occupied(v.x() + di, v.y() + dj, v.z() + dk))
-            seen[q] = 1;
+    else if (occupied(v + d) || occupied(v - d))
+      seen[q] = 2;
   }
-  CoverageCount count;
-  count.total = n;
-  for (std::uint8_t s : seen) count.observed += s;
-  return count;
+  CoverageRates rates;
+  rates.strict.total = rates.normal.total = n;
+  for (std::uint8_t s : seen) {
+    rates.strict.observed += s == 1;
+    rates.normal.observed += s != 0;
+  }
+  return rates;
 }
 
 }  // namespace ts

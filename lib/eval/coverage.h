@@ -19,12 +19,33 @@
 //     inside the mesh's bounding box plus one voxel) from the start position.
 //     This drops surfaces no sensor in the building can see: the outer faces
 //     of outer walls, the insides of walls, the floor under a wardrobe.
-// Observed: a ground-truth voxel counts as observed when an occupied leaf of
-// the map (log-odds above the tree's occupancy threshold) lies within
-// `tolerance` voxels of it (Chebyshev distance; default 1). One voxel of
-// slack absorbs the lattice ambiguity of faces lying on voxel boundaries
-// (scene-gen walls sit on the centimetre lattice) and the sensor noise,
-// which put a surface's hits into either of two neighbouring voxels.
+// Normal axis (our definition). Each ground-truth voxel carries the unit
+// axis n of the surface through it: the principal eigenvector of the
+// area-weighted scatter sum_i a_i n_i n_i^T of the unit normals n_i of the
+// triangles owning its mesh samples (a_i the samples' areas). It is the
+// area-weighted mean normal direction, blind to the normals' signs, so the
+// two faces of a thin object sharing a voxel agree instead of cancelling.
+// Sign: its largest-magnitude component is made positive (ties: x before
+// y before z). Its lattice step d is the one of the 13 lattice directions
+// up to sign (3 faces, 6 edges, 4 corners of the 26-neighbourhood) at the
+// smallest angle to the line of n: largest |n . d| / |d|, ties to the first
+// in that order (faces, then edges, then corners). A wall along a lattice
+// plane has d = its axis; a wall at 45 degrees in x-y the diagonal.
+//
+// Observed (two rates, both always computed, surface_coverage):
+//  - strict: the voxel itself is an occupied leaf of the map (log-odds
+//    above the tree's occupancy threshold). The headline rate: metrics.json
+//    "coverage", timeline.csv "coverage".
+//  - normal tolerance: the voxel v, or v + d, or v - d is an occupied leaf.
+//    One voxel of slack along the surface normal only, for the hits a
+//    surface on a voxel boundary (scene-gen walls sit on the centimetre
+//    lattice) or the sensor noise puts into the voxel in front of or
+//    behind it; a hit beside the voxel along the surface (another voxel of
+//    the same surface, or beyond its edge) never counts. metrics.json
+//    "coverage_normal_tolerance".
+// There is no 3D (Chebyshev) dilation: it counts a voxel observed when
+// the scan of a neighbouring patch of the surface reached one voxel beside
+// it, which overstates coverage along every observed boundary.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -51,7 +72,11 @@ struct SurfaceVoxelOptions {
 
 struct GroundTruthSurface {
   double resolution = 0.05;
-  std::vector<Eigen::Vector3i> voxels;     // sorted (i, j, k) lattice indices
+  std::vector<Eigen::Vector3i> voxels;  // sorted (i, j, k) lattice indices
+  // Per voxel (same order): the unit normal axis n (floor frame) and its
+  // lattice step d (components in {-1, 0, 1}, not all 0); rules above.
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<Eigen::Vector3i> normal_steps;
   std::size_t surface_voxels_in_band = 0;  // before the free-space rule 3
   std::size_t free_voxels_reached = 0;     // size of the flood fill
 };
@@ -68,11 +93,21 @@ struct CoverageCount {
   double rate() const { return total ? double(observed) / total : 0.0; }
 };
 
-// The ground-truth voxels observed occupied in `map` (rules above). Throws
-// ts::Error("", ...) when the map's resolution differs from the ground
-// truth's by more than 1e-9 m or tolerance is negative.
-CoverageCount surface_coverage(const octomap::OcTree& map,
-                               const GroundTruthSurface& truth,
-                               int tolerance = 1);
+struct CoverageRates {
+  CoverageCount strict;  // the voxel itself occupied (the headline rate)
+  CoverageCount normal;  // it or a neighbour along its normal step occupied
+};
+
+// Both coverage counts of `map` against `truth` (rules above; one pass, the
+// same answer on any number of threads). normal.observed >= strict.observed,
+// equal totals. Throws ts::Error("", ...) when the map's resolution differs
+// from the ground truth's by more than 1e-9 m or `truth` lacks its normals.
+CoverageRates surface_coverage(const octomap::OcTree& map,
+                               const GroundTruthSurface& truth);
+
+// The lattice step of a unit axis (rule above): one of the 13 directions
+// (1,0,0), (0,1,0), (0,0,1), (1,1,0), (1,-1,0), (1,0,1), (1,0,-1), (0,1,1),
+// (0,1,-1), (1,1,1), (1,1,-1), (1,-1,1), (1,-1,-1).
+Eigen::Vector3i normal_lattice_step(const Eigen::Vector3d& axis);
 
 }  // namespace ts

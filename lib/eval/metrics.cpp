@@ -63,6 +63,20 @@ Json time_stats(const std::vector<TimelineRow>& rows,
   return j;
 }
 
+// Robot time and travel at the end of the first step reaching `level`.
+void time_to(const std::vector<TimelineRow>& rows, double level, Json& c,
+             const std::string& percent) {
+  Json time = nullptr, travel = nullptr;
+  for (const TimelineRow& r : rows)
+    if (r.coverage >= level) {
+      time = r.time_s;
+      travel = r.travel_m;
+      break;
+    }
+  c["time_to_" + percent + "_s"] = time;
+  c["travel_to_" + percent + "_m"] = travel;
+}
+
 }  // namespace
 
 void EvalOptions::validate() const {
@@ -71,8 +85,6 @@ void EvalOptions::validate() const {
   if (output.empty()) throw Error("--output", "is required");
   if (!std::isfinite(robot_height) || robot_height < 0.0)
     throw Error("--robot-height", "must be >= 0 (0: the scene's)");
-  if (coverage_tolerance < 0)
-    throw Error("--coverage-tolerance", "must be >= 0 voxels");
   if (!(resample_dt > 0.0) || !std::isfinite(resample_dt))
     throw Error("--resample-dt", "must be > 0 s");
   if (!(mesh.spacing > 0.0) || !std::isfinite(mesh.spacing))
@@ -125,9 +137,9 @@ std::string evaluate_run(const EvalOptions& o) {
   } catch (const Error& e) {
     throw Error(scene_json, e.what());
   }
-  CoverageCount cov;
+  CoverageRates cov;
   try {
-    cov = surface_coverage(*map.tree, truth, o.coverage_tolerance);
+    cov = surface_coverage(*map.tree, truth);
   } catch (const Error& e) {
     throw Error(map_path, e.what());
   }
@@ -154,13 +166,18 @@ std::string evaluate_run(const EvalOptions& o) {
   j["provenance"] = o.provenance;
   j["scene"] = o.scene;
   j["run"] = o.run;
-  Json& c = j["coverage"];
-  c["rate"] = cov.rate();
-  c["observed_voxels"] = cov.observed;
-  c["ground_truth_voxels"] = cov.total;
+  Json& c = j["coverage"];  // strict: the voxel itself occupied
+  c["rate"] = cov.strict.rate();
+  c["observed_voxels"] = cov.strict.observed;
+  c["ground_truth_voxels"] = cov.strict.total;
   c["resolution_m"] = r;
   c["band_m"] = {sv.epsilon, sv.robot_height};
-  c["tolerance_voxels"] = o.coverage_tolerance;
+  time_to(timeline.rows, 0.9, c, "90");
+  time_to(timeline.rows, 0.99, c, "99");
+  Json& cn = j["coverage_normal_tolerance"];  // or one step along the normal
+  cn["rate"] = cov.normal.rate();
+  cn["observed_voxels"] = cov.normal.observed;
+  cn["ground_truth_voxels"] = cov.normal.total;
   Json& p = j["path"];
   p["poses"] = pm.poses;
   p["travel_m"] = pm.travel_m;

@@ -9,6 +9,11 @@
 // frame), path.tum (robot base, z = 0), camera.tum, timeline.csv
 // (io/timeline_csv.h) and optionally scans/ (TUM RGB-D; then the ICP RMSE
 // is measured).
+//
+// Time and travel to 90 % and 99 % coverage: the robot time (timeline
+// time_s, s, the run's clock from 0 at the start pose) and the path length
+// so far (travel_m) at the end of the first time step whose timeline
+// `coverage` (strict) is >= 0.9 (0.99); null when no step reaches it.
 
 #include <string>
 
@@ -24,16 +29,14 @@ struct EvalOptions {
   // Top of the ground-truth band, metres; 0: the scene's robot_height (its
   // floor map's band). The band's bottom is the scene's epsilon.
   double robot_height = 0.0;
-  int coverage_tolerance = 1;  // voxels (coverage.h)
-  double resample_dt = 0.4;    // s, angular acceleration (path_metrics.h)
+  double resample_dt = 0.4;  // s, angular acceleration (path_metrics.h)
   MeshCompareOptions mesh;
   bool icp = true;  // measure the ICP RMSE when the run has scans/
   IcpOptions icp_options;
   std::string provenance;
 
   // Throws ts::Error(<option>, ...) on a missing scene, run or output, a
-  // negative robot height or tolerance, dt <= 0, or invalid mesh / ICP
-  // options.
+  // negative robot height, dt <= 0, or invalid mesh / ICP options.
   void validate() const;
 };
 

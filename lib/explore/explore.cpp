@@ -779,7 +779,7 @@ void Explorer::refresh_measures() {
   refresh_camera_volume(*stages_.cam, *tree_);
   volume_ms_ += ms_since(c0);
   c0 = Clock::now();
-  coverage_ = coverage(*stages_.measure, *tree_);
+  coverage_ = coverage(*stages_.measure, *tree_).strict.rate();
   coverage_ms_ += ms_since(c0);
   log_debug("totals: render " + format_double(std::round(render_ms_)) +
             " ms, octomap " + format_double(std::round(insert_ms_)) +

@@ -34,8 +34,8 @@ void integrate_frame(MeasureState& s, const DepthImage& depth,
   s.tsdf->integrate(depth, intrinsics, camera_to_world);
 }
 
-double coverage(const MeasureState& s, const octomap::OcTree& tree) {
-  return surface_coverage(tree, s.truth).rate();
+CoverageRates coverage(const MeasureState& s, const octomap::OcTree& tree) {
+  return surface_coverage(tree, s.truth);
 }
 
 void write_fused_mesh(const MeasureState& s, const std::string& path,

@@ -16,6 +16,7 @@
 #include "core/plan_types.h"
 #include "core/pose.h"
 #include "core/topology.h"
+#include "eval/coverage.h"
 #include "explore/explore.h"
 #include "io/camera_profile.h"
 #include "io/depth_image.h"
@@ -89,8 +90,9 @@ std::shared_ptr<MeasureState> make_measure_state(
 void integrate_frame(MeasureState& state, const DepthImage& depth,
                      const CameraIntrinsics& intrinsics,
                      const Pose3D& camera_to_world);
-// Coverage of the ground-truth surface by `tree`, [0, 1].
-double coverage(const MeasureState& state, const octomap::OcTree& tree);
+// Coverage of the ground-truth surface by `tree`: the strict and the
+// normal-tolerance counts (rates in [0, 1] by .rate(); lib/eval/coverage.h).
+CoverageRates coverage(const MeasureState& state, const octomap::OcTree& tree);
 // mesh.ply (marching cubes of the TSDF) into `path`.
 void write_fused_mesh(const MeasureState& state, const std::string& path,
                       const std::string& provenance);

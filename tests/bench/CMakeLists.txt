@@ -62,6 +62,7 @@ target_link_libraries(bench_tsdf_fusion PRIVATE ts_recon ts_sim ts_testing
 set_target_properties(bench_tsdf_fusion PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)
 add_executable(bench_coverage coverage_bench.cpp)
-target_link_libraries(bench_coverage PRIVATE ts_eval ts_sim benchmark::benchmark)
+target_link_libraries(bench_coverage PRIVATE ts_eval ts_sim OpenMP::OpenMP_CXX
+                      benchmark::benchmark)
 set_target_properties(bench_coverage PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/bench)

@@ -1,11 +1,14 @@
 // optimise_camera_trajectory (camera/traj_opt.h) on synthetic OctoMaps:
 // speed limits at the output rate, the arm workspace, turning towards
-// unknown space, look first, the fixed camera, determinism, bad input.
+// unknown space, look first (also for events after the path's end), the
+// Hermite tangent rule and a forward-looking camera that does not stall,
+// the fixed camera, determinism, bad input.
 
 #include "camera/traj_opt.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -192,6 +195,154 @@ TEST(TrajOpt, LooksFirstWhereThePathEntersUnknownSpace) {
   }
   EXPECT_GE(looking, 3);
   EXPECT_LT(looking, 10);
+}
+
+TEST(TrajOpt, LooksFirstAtEventsWhateverTheirTime) {
+  // Events the path reaches only after this path's end (path-advect's
+  // look-ahead probe beyond the executed part, t = 40 s for a path ending
+  // at 15 s) or that lie before its start trigger look-first exactly like
+  // one inside it: the rule is by distance alone.
+  Fixture& fx = fixture();
+  const auto path = straight_path(0.0, 1.5, 1.2, 5.0);  // t in [10, 15] s
+  PathEvent late;
+  late.type = PathEventType::kEntersUnknown;
+  late.time = 40.0;  // after the path's end
+  late.position = {2.6, 1.2};
+  late.target = {2.6, 2.2};  // beyond the path's end, on the known side
+  PathEvent early = late;
+  early.time = 0.0;  // before its start
+  early.target = {-0.8, 2.0};
+  const CameraTrajectory t = optimise_camera_trajectory(
+      path, fx.volume, fx.fetch, fx.kinect, {late, early}, TrajOptOptions());
+  EXPECT_EQ(t.report.look_at_events, 2);
+  int at_late = 0, at_early = 0;
+  for (const TrajOptReportSample& s : t.report.samples) {
+    const double dl = (s.base.position() - late.target).norm();
+    const double de = (s.base.position() - early.target).norm();
+    EXPECT_EQ(s.look_at, std::min(dl, de) < 2.0) << "t = " << s.time;
+    if (!s.look_at) continue;
+    // Towards the nearer target (both lie on the left, +y, of the path).
+    const Eigen::Vector2d target = dl < de ? late.target : early.target;
+    (dl < de ? at_late : at_early) += 1;
+    const Eigen::Vector2d to = target - s.position.head<2>();
+    const double want = std::clamp(
+        std::remainder(std::atan2(to.y(), to.x()) - s.base.yaw, 2 * M_PI),
+        fx.fetch.workspace->min_yaw, fx.fetch.workspace->max_yaw);
+    EXPECT_NEAR(std::remainder(s.yaw - s.base.yaw - want, 2 * M_PI), 0.0, 1e-9);
+  }
+  // Samples every 5/9 s at 0.3 m/s: x = 0, 0.167, ..., 1.5. Within 2 m of
+  // (2.6, 2.2): x > 0.868 (4 samples); of (-0.8, 2.0): x < 1.032 (7).
+  // The one in both (x = 1) looks at the nearer, (2.6, 2.2).
+  EXPECT_EQ(at_late + at_early, 10);
+  EXPECT_EQ(at_late, 4);
+  EXPECT_EQ(at_early, 6);
+}
+
+// Views at knots t = 0, 1, 2, 3 s moving at 0.5 m/s along +x, all looking
+// along world yaw `yaw`, pitch `pitch`.
+std::vector<CandidateView> moving_views(double yaw, double pitch) {
+  std::vector<CandidateView> v;
+  for (int k = 0; k < 4; ++k)
+    v.push_back(make_candidate({0.5 * k, 1.0, 1.0}, yaw, pitch, 0.5));
+  return v;
+}
+
+TEST(TrajOpt, HermiteTangentsFollowThePaperSidewaysAndTheMotionForwards) {
+  const std::vector<double> t = {0.0, 1.0, 2.0, 3.0};
+  const Eigen::Vector3d d(0.5, 0.0, 0.0);  // the motion, m/s
+  // Looking sideways (right, -y): the paper's direction u = look x up is
+  // the motion's; the tangent is the paper's (d . u) u, i.e. d itself.
+  const std::vector<CandidateView> side = moving_views(-M_PI / 2, 0.0);
+  for (const Eigen::Vector3d& m : knot_tangents(t, side, "paper")) {
+    const Eigen::Vector3d u = (side[0].rotation * Eigen::Vector3d::UnitZ())
+                                  .cross(Eigen::Vector3d::UnitZ());
+    EXPECT_LT((m - d.dot(u) * u).norm(), 1e-12);
+    EXPECT_LT((m - d).norm(), 1e-12);
+  }
+  // Looking forwards: u lies across the motion, (d . u) u = 0 would stall
+  // the camera at every knot; the tangent is the velocity.
+  const std::vector<CandidateView> ahead = moving_views(0.0, 0.2);
+  for (const Eigen::Vector3d& m : knot_tangents(t, ahead, "paper"))
+    EXPECT_LT((m - d).norm(), 1e-12);
+  // 45 degrees to the right: c = cos 45; the direction c u' + (1 - c) x
+  // normalised, u' = (cos 45, sin 45, 0) (u signed along the motion);
+  // 32.2 degrees left of the motion, at its speed.
+  const double c = std::sqrt(0.5);
+  const Eigen::Vector3d want =
+      0.5 * Eigen::Vector3d(c * c + 1.0 - c, c * c, 0.0).normalized();
+  for (const Eigen::Vector3d& m :
+       knot_tangents(t, moving_views(-M_PI / 4, 0.0), "paper")) {
+    EXPECT_LT((m - want).norm(), 1e-12);
+    EXPECT_NEAR(std::atan2(m.y(), m.x()) * 180.0 / M_PI, 32.24, 0.01);
+  }
+  // Any orientation: |m| = |d|, never against the motion. Uneven knots,
+  // a turning path: the ends one-sided, the inner knots central.
+  const std::vector<double> tu = {0.0, 0.4, 1.5, 2.0, 3.2};
+  std::vector<CandidateView> v;
+  for (std::size_t k = 0; k < tu.size(); ++k)
+    v.push_back(make_candidate(
+        {std::cos(0.7 * tu[k]), std::sin(0.7 * tu[k]), 1.0 + 0.1 * tu[k]},
+        -1.3 + 0.9 * k, 0.3 - 0.15 * k, 0.5));
+  const std::vector<Eigen::Vector3d> m = knot_tangents(tu, v, "paper");
+  const std::vector<Eigen::Vector3d> central = knot_tangents(tu, v, "central");
+  ASSERT_EQ(m.size(), tu.size());
+  for (std::size_t k = 0; k < tu.size(); ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1,
+                      b = k + 1 == tu.size() ? k : k + 1;
+    const Eigen::Vector3d dk =
+        (v[b].position - v[a].position) / (tu[b] - tu[a]);
+    EXPECT_LT((central[k] - dk).norm(), 1e-12) << k;
+    EXPECT_NEAR(m[k].norm(), dk.norm(), 1e-12) << k;
+    EXPECT_GT(m[k].dot(dk), 0.0) << k;
+  }
+  // A vertical optical axis leaves no direction: the velocity. At rest: 0.
+  for (const Eigen::Vector3d& mk :
+       knot_tangents(t, moving_views(0.3, M_PI / 2), "paper"))
+    EXPECT_LT((mk - d).norm(), 1e-9);
+  std::vector<CandidateView> still(3, make_candidate({1, 1, 1}, 0.4, 0, 0.5));
+  for (const Eigen::Vector3d& mk : knot_tangents({0, 1, 2}, still, "paper"))
+    EXPECT_EQ(mk, Eigen::Vector3d::Zero());
+}
+
+TEST(TrajOpt, ForwardLookingCameraDoesNotStall) {
+  // Fetch along +x at 0.3 m/s, every sample looking at unknown space the
+  // path will enter ahead of it (an event beyond the path's end): the
+  // camera looks forwards, along its motion. Its speed over the output
+  // frames varies by at most 25 % (coefficient of variation), and it
+  // never nearly stops between two frames.
+  Fixture& fx = fixture();
+  const auto path = straight_path(0.0, 1.5, 2.0, 5.0);
+  PathEvent e;
+  e.type = PathEventType::kEntersUnknown;
+  e.time = 25.0;
+  e.position = {3.0, 2.0};
+  e.target = {3.5, 2.0};
+  TrajOptOptions o;
+  o.look_radius = 4.0;  // every sample (x <= 1.5) looks
+  o.rate = 10.0;
+  const CameraTrajectory tr =
+      optimise_camera_trajectory(path, fx.volume, fx.fetch, fx.kinect, {e}, o);
+  for (const TrajOptReportSample& s : tr.report.samples) {
+    ASSERT_TRUE(s.look_at);
+    EXPECT_LT(std::abs(std::remainder(s.yaw - s.base.yaw, 2 * M_PI)),
+              15.0 * M_PI / 180.0);
+  }
+  std::vector<double> speed;
+  for (std::size_t k = 0; k + 1 < tr.poses.size(); ++k)
+    speed.push_back(
+        (tr.poses[k + 1].pose.translation - tr.poses[k].pose.translation)
+            .norm() /
+        (tr.poses[k + 1].time - tr.poses[k].time));
+  ASSERT_EQ(speed.size(), 50u);
+  double mean = 0.0, var = 0.0;
+  for (double v : speed) mean += v / speed.size();
+  for (double v : speed) var += (v - mean) * (v - mean) / speed.size();
+  const double cv = std::sqrt(var) / mean;
+  std::printf("forward camera: mean speed %.4f m/s, cv %.4f, min %.4f\n", mean,
+              cv, *std::min_element(speed.begin(), speed.end()));
+  EXPECT_NEAR(mean, 0.3, 0.06);
+  EXPECT_LE(cv, 0.25);
+  EXPECT_GT(*std::min_element(speed.begin(), speed.end()), 0.5 * mean);
 }
 
 TEST(TrajOpt, FixedCameraIsTheBasePoseComposedWithTheMount) {

@@ -153,6 +153,21 @@ TEST(EvalTool, MetricsOfTheRun) {
   EXPECT_LT(coverage, 0.9);
   EXPECT_GT(m["coverage"]["ground_truth_voxels"].get<int>(), 1000);
   EXPECT_EQ(m["coverage"]["resolution_m"], 0.05);
+  // The normal tolerance adds the hits one voxel in front of or behind the
+  // surface (noise, walls on voxel boundaries): more, over the same voxels.
+  const nlohmann::json& cn = m["coverage_normal_tolerance"];
+  EXPECT_EQ(cn["ground_truth_voxels"], m["coverage"]["ground_truth_voxels"]);
+  EXPECT_GT(cn["rate"].get<double>(), coverage);
+  EXPECT_LT(cn["rate"].get<double>(), 0.95);
+  EXPECT_EQ(cn["observed_voxels"].get<double>() /
+                cn["ground_truth_voxels"].get<double>(),
+            cn["rate"].get<double>());
+  EXPECT_EQ(m["coverage"].count("tolerance_voxels"), 0u);
+  // The two-row timeline (coverage 0.1, 0.2) reaches neither 90 nor 99 %.
+  for (const char* key :
+       {"time_to_90_s", "travel_to_90_m", "time_to_99_s", "travel_to_99_m"})
+    EXPECT_TRUE(m["coverage"][key].is_null()) << key;
+  EXPECT_EQ(m["timeline"]["coverage"], nlohmann::json({0.1, 0.2}));
   // The sinusoid's analytic angular acceleration and its length.
   const double expected = 2.0 * kA * kK * kK * kK * kV * kV / M_PI;
   EXPECT_NEAR(m["path"]["mean_abs_angular_acceleration_rad_s2"].get<double>(),
@@ -221,6 +236,31 @@ void expect_error(const testing::CommandResult& r, int status,
   EXPECT_TRUE(r.out.empty());
 }
 
+TEST(EvalTool, TimeAndTravelToNinetyAndNinetyNinePercent) {
+  // A timeline crossing 90 % at its third step and 99 % at its fifth.
+  Fixture& f = fixture();
+  const std::string run = broken_run(f, "t90", "timeline.csv", "x");
+  std::vector<TimelineRow> rows(6);
+  const double coverage[] = {0.3, 0.8, 0.9, 0.95, 0.991, 0.999};
+  for (int i = 0; i < 6; ++i) {
+    rows[i].step = i;
+    rows[i].time_s = 10.0 + 4.0 * i;
+    rows[i].travel_m = 1.5 * i;
+    rows[i].coverage = coverage[i];
+  }
+  write_timeline(run + "/timeline.csv", rows, "test");
+  const std::string out = f.dir.file("t90.json");
+  const testing::CommandResult r = run_tool(
+      "eval", "--scene " + quote(f.scene) + " --run " + quote(run) +
+                  " --no-icp --sample-spacing 0.04 -q -o " + quote(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json c = nlohmann::json::parse(read_file(out))["coverage"];
+  EXPECT_EQ(c["time_to_90_s"], 18.0);  // >= 0.9 at step 2
+  EXPECT_EQ(c["travel_to_90_m"], 3.0);
+  EXPECT_EQ(c["time_to_99_s"], 26.0);  // 0.991 at step 4
+  EXPECT_EQ(c["travel_to_99_m"], 6.0);
+}
+
 TEST(EvalTool, BadInput) {
   Fixture& f = fixture();
   const std::string out = f.dir.file("bad.json");
@@ -263,6 +303,8 @@ TEST(EvalTool, BadInput) {
   EXPECT_EQ(run_tool("eval", "--run " + quote(f.run) + " -o x.json").status, 2);
   EXPECT_EQ(eval(f.run, "--resample-dt 0").status, 2);
   EXPECT_EQ(eval(f.run, "--icp-frames 0").status, 2);
+  // The Chebyshev tolerance option is gone (both rates are always given).
+  EXPECT_EQ(eval(f.run, "--coverage-tolerance 1").status, 2);
   EXPECT_FALSE(file_exists(out));
 }
 
