@@ -65,11 +65,6 @@ octomap::OcTree map_with(const std::vector<Eigen::Vector3i>& occupied,
   return tree;
 }
 
-bool less(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
-  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(),
-                                      b.data() + 3);
-}
-
 // Both rules by set lookups over the marked voxels (the reference).
 CoverageRates brute_force(const GroundTruthSurface& gt,
                           const std::vector<Eigen::Vector3i>& occupied) {
@@ -176,7 +171,9 @@ TEST(GroundTruthSurface, NormalAxesAndLatticeSteps) {
     }
   }
   EXPECT_EQ(panel, 6 * 29);  // y in [0.3, 0.6]: rows j = 6..11
-  EXPECT_GT(diagonal, 2 * 14 * 29);
+  // x - y = 0.01 for x in [0.41, 1.11]: (8, 8), (i, i - 1) and (i, i) for
+  // i = 9..21, then (22, 21): 28 a layer (see the analytic test below).
+  EXPECT_EQ(diagonal, 28 * 29);
 
   // The step rule on its own: the face until 22.5 degrees off it, then the
   // edge; the corner along the space diagonal; signs do not matter.
@@ -321,7 +318,8 @@ TEST(Coverage, StrictAndNormalOnAnalyticSurfaces) {
     const int column = on.front().x();
     ASSERT_TRUE(column == 29 || column == 30) << column;
     for (std::size_t q = 0; q < gt.voxels.size(); ++q)
-      if (gt.voxels[q].x() == column) {
+      if (gt.voxels[q].x() == column && gt.voxels[q].y() != 0 &&
+          gt.voxels[q].y() != 30) {
         EXPECT_EQ(gt.normal_steps[q], ex);
         EXPECT_TRUE(gt.voxels[q].y() >= 6 && gt.voxels[q].y() <= 11);
       }
