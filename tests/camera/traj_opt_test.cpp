@@ -48,6 +48,17 @@ double relative_yaw(const Pose3D& camera, const Pose2D& base) {
   return std::remainder(std::atan2(f.y(), f.x()) - base.yaw, 2 * M_PI);
 }
 
+// How far (radians) sample s's yaw is from looking at `target` from its
+// camera position, the relative yaw clamped to the workspace's range.
+double look_yaw_error(const Fixture& fx, const TrajOptReportSample& s,
+                      const Eigen::Vector2d& target) {
+  const Eigen::Vector2d to = target - s.position.head<2>();
+  const double want = std::clamp(
+      std::remainder(std::atan2(to.y(), to.x()) - s.base.yaw, 2 * M_PI),
+      fx.fetch.workspace->min_yaw, fx.fetch.workspace->max_yaw);
+  return std::remainder(s.yaw - s.base.yaw - want, 2 * M_PI);
+}
+
 TEST(TrajOpt, RespectsSpeedLimitsAndWorkspaceAtTheOutputRate) {
   Fixture& fx = fixture();
   // 0.3 m/s along +x, 1.2 m from the known side.
@@ -186,11 +197,7 @@ TEST(TrajOpt, LooksFirstWhereThePathEntersUnknownSpace) {
     if (!s.look_at) continue;
     ++looking;
     // Towards the target, clamped to the workspace's yaw range.
-    const Eigen::Vector2d to = e.target - s.position.head<2>();
-    const double want = std::clamp(
-        std::remainder(std::atan2(to.y(), to.x()) - s.base.yaw, 2 * M_PI),
-        fx.fetch.workspace->min_yaw, fx.fetch.workspace->max_yaw);
-    EXPECT_NEAR(std::remainder(s.yaw - s.base.yaw - want, 2 * M_PI), 0.0, 1e-9);
+    EXPECT_NEAR(look_yaw_error(fx, s, e.target), 0.0, 1e-9);
     EXPECT_GT(std::remainder(s.yaw - s.base.yaw, 2 * M_PI), 0.0);  // left
   }
   EXPECT_GE(looking, 3);
@@ -224,11 +231,7 @@ TEST(TrajOpt, LooksFirstAtEventsWhateverTheirTime) {
     // Towards the nearer target (both lie on the left, +y, of the path).
     const Eigen::Vector2d target = dl < de ? late.target : early.target;
     (dl < de ? at_late : at_early) += 1;
-    const Eigen::Vector2d to = target - s.position.head<2>();
-    const double want = std::clamp(
-        std::remainder(std::atan2(to.y(), to.x()) - s.base.yaw, 2 * M_PI),
-        fx.fetch.workspace->min_yaw, fx.fetch.workspace->max_yaw);
-    EXPECT_NEAR(std::remainder(s.yaw - s.base.yaw - want, 2 * M_PI), 0.0, 1e-9);
+    EXPECT_NEAR(look_yaw_error(fx, s, target), 0.0, 1e-9);
   }
   // Samples every 5/9 s at 0.3 m/s: x = 0, 0.167, ..., 1.5. Within 2 m of
   // (2.6, 2.2): x > 0.868 (4 samples); of (-0.8, 2.0): x < 1.032 (7).
@@ -315,15 +318,16 @@ TEST(TrajOpt, ForwardLookingCameraDoesNotStall) {
   PathEvent e;
   e.type = PathEventType::kEntersUnknown;
   e.time = 25.0;
-  e.position = {3.0, 2.0};
-  e.target = {3.5, 2.0};
+  e.position = {4.5, 2.0};
+  e.target = {5.0, 2.0};  // 3.5 m to 5 m ahead
   TrajOptOptions o;
-  o.look_radius = 4.0;  // every sample (x <= 1.5) looks
+  o.look_radius = 5.5;  // every sample (x <= 1.5) looks
   o.rate = 10.0;
   const CameraTrajectory tr =
       optimise_camera_trajectory(path, fx.volume, fx.fetch, fx.kinect, {e}, o);
   for (const TrajOptReportSample& s : tr.report.samples) {
     ASSERT_TRUE(s.look_at);
+    EXPECT_NEAR(look_yaw_error(fx, s, e.target), 0.0, 1e-9);
     EXPECT_LT(std::abs(std::remainder(s.yaw - s.base.yaw, 2 * M_PI)),
               15.0 * M_PI / 180.0);
   }
