@@ -1030,7 +1030,9 @@ void Explorer::refresh_measures() {
   refresh_camera_volume(*stages_.cam, *tree_);
   volume_ms_ += ms_since(c0);
   c0 = Clock::now();
-  coverage_ = coverage(*stages_.measure, *tree_).strict.rate();
+  const CoverageRates rates = coverage(*stages_.measure, *tree_);
+  coverage_ = rates.strict.rate();
+  coverage_normal_ = rates.normal.rate();
   coverage_ms_ += ms_since(c0);
   log_debug("totals: render " + format_double(std::round(render_ms_)) +
             " ms, octomap " + format_double(std::round(insert_ms_)) +
