@@ -302,6 +302,7 @@ class Explorer {
   bool frontier_unobservable_ = false;
   bool locally_exhausted(const TopologyGraph& graph) const;
   bool entropy_stalled(int t) const;
+  bool no_progress_at(int t) const;
   bool transit_goal(const TopologyGraph& graph, int* edge,
                     Eigen::Vector2d* target) const;
   bool inside_scene(const Eigen::Vector2d& p) const;
@@ -364,6 +365,22 @@ bool Explorer::entropy_stalled(int t) const {
       rows_[rows_.size() - static_cast<std::size_t>(n)].entropy_bits;
   const double now = rows_.back().entropy_bits;
   return now <= before && before - now < o_.transit_stall_fraction * before;
+}
+
+// No progress (trigger (e)): over the last kProgressSteps time steps, all
+// after the last travel ended, the robot stayed within stuck_distance of
+// where it is (it turns back and forth between stops: every turn round
+// costs an in-place turn, so the field alone does not get it out).
+constexpr int kProgressSteps = 3;
+bool Explorer::no_progress_at(int t) const {
+  if (static_cast<int>(step_positions_.size()) < kProgressSteps ||
+      t - kProgressSteps <= travel_ended_step_)
+    return false;
+  for (std::size_t k = step_positions_.size() - kProgressSteps;
+       k < step_positions_.size(); ++k)
+    if ((step_positions_[k] - pose_.position()).norm() >= o_.stuck_distance)
+      return false;
+  return true;
 }
 
 // The geodesic transit target: the target point (sample of largest gain,
@@ -614,11 +631,10 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
   ++share.sub_steps;
   share.metres += metres;
   // Less than half the nominal run of a sub-step: the robot has come to
-  // (or near) a halt, where the route must steer; an in-place turn that
-  // goes on is motion.
+  // (or near) a halt, where the route must steer (an in-place turn that
+  // goes on is not a halt: plan_field continues it, turning_).
   const double dt = o_.time_step / o_.sub_steps;
-  moved_ = (pose_.position() - before).norm() > 0.5 * o_.robot_speed * dt ||
-           turning_;
+  moved_ = (pose_.position() - before).norm() > 0.5 * o_.robot_speed * dt;
 }
 
 void Explorer::prepare() {
@@ -859,19 +875,23 @@ bool Explorer::time_step(int t) {
     const bool too_near =
         routing &&
         ContactTest(floor_, robot_.base_radius).touches(pose_.position());
-    if (!travelling_ && routing && !turning_ && sub.route.target_edge >= 0 &&
+    if (!travelling_ && routing && sub.route.target_edge >= 0 &&
         (too_near || t - travel_ended_step_ > o_.transit_cooldown)) {
       // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
-      // (c) too near a wall, (d) a wedge stop far from the target.
+      // (c) too near a wall, (d) a wedge stop far from the target, (e) no
+      // progress.
       const bool wedge_stop =
           !moved_ && last_end_ == PathEventType::kWedgeStop &&
           (sub.route.target - pose_.position()).norm() > o_.transit_radius;
       const bool stall = !too_near && s == m && entropy_stalled(t);
-      const char* why = too_near     ? "too near a wall"
-                        : stall      ? "the map's entropy stalled"
-                        : wedge_stop ? "a wedge stop far from the target"
-                                     : "nothing to gain nearby";
-      if (too_near || stall || wedge_stop || locally_exhausted(graph)) {
+      const bool no_progress = !too_near && s == m && no_progress_at(t);
+      const char* why = too_near      ? "too near a wall"
+                        : stall       ? "the map's entropy stalled"
+                        : wedge_stop  ? "a wedge stop far from the target"
+                        : no_progress ? "no progress"
+                                      : "nothing to gain nearby";
+      if (too_near || stall || wedge_stop || no_progress ||
+          locally_exhausted(graph)) {
         bool found = false;
         int edge = sub.route.target_edge;
         if (o_.transit == "skeleton") {
@@ -884,9 +904,9 @@ bool Explorer::time_step(int t) {
           found = transit_goal(graph, &edge, &travel_target_);
         }
         if (!found && too_near) {
-          // Nowhere new to go: just get clear of the wall (the geodesic to
-          // the robot's own position, transit.h rule 5).
-          travel_mode_ = MotionMode::kGeodesic;
+          // Nowhere new to go: just get clear of the wall, by the routing
+          // in use, to the robot's own position (the drivable point nearest
+          // to it, transit.h rule 5).
           travel_target_ = pose_.position();
           found = true;
         }

@@ -38,7 +38,10 @@
 //     wall the newest scans revealed: no pathline can start there; (c)
 //     ignores the cooldown); or (d) the last pathline stopped the robot at
 //     a wedge (wedge_stop, it moved less than half a sub-step) and the
-//     route's target lies farther than transit_radius.
+//     route's target lies farther than transit_radius; or (e) at the first
+//     sub-step of a time step: the robot stayed within stuck_distance of
+//     its position at the end of each of the last 3 time steps (all after
+//     the last travel ended): it turns back and forth between stops.
 //     transit = "skeleton" (default): SKELETON ROUTING to the route's own
 //     target (the least-cost exploration of the minimum-cost spanning tree
 //     at the root, route_plan.h rule 5, c(e) = 1 / gain): the robot drives
@@ -53,7 +56,9 @@
 //     robot. A travel ends at the start of the first sub-step where the
 //     robot is within arrive_distance of the target, transit_max_steps
 //     time steps after it began, or when its path has no length; that
-//     sub-step already advects.
+//     sub-step already advects. Trigger (c) without a target farther than
+//     arrive_distance travels, by the routing in use, to the robot's own
+//     position: the drivable point nearest to it, clear of the wall.
 //     Honest termination (issue 13 item 2): when the §4.2 rule fires, the
 //     run only terminates if no reachable floor cell borders unknown space
 //     inside the scene (lib/plan/frontier.h; the scene's extent is its

@@ -66,7 +66,7 @@ std::vector<std::uint8_t> summary_picture(
     const auto colour = [](MotionMode mode) {
       switch (mode) {
         case MotionMode::kField: return cv::Scalar(0, 120, 40);
-        case MotionMode::kRouted: return cv::Scalar(0, 90, 230);
+        case MotionMode::kRouted: return cv::Scalar(0, 190, 190);
         case MotionMode::kSkeleton: return cv::Scalar(190, 0, 190);
         case MotionMode::kGeodesic: return cv::Scalar(255, 140, 0);
         case MotionMode::kFrontier: return cv::Scalar(220, 0, 0);

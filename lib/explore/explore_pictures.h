@@ -22,7 +22,7 @@ namespace ts {
 // topology colours), then the path (floor frame, metres), each segment in
 // the colour of the motion mode `modes` gives its end pose (same length as
 // path; empty or short: field advection's colour) with a legend: field
-// green, routed blue, skeleton magenta, geodesic orange, frontier red,
+// green, routed teal, skeleton magenta, geodesic orange, frontier red,
 // wait grey.
 std::vector<std::uint8_t> summary_picture(
     const FloorMap& map, const TensorField& field, const TopologyGraph& graph,

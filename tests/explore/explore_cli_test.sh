@@ -10,9 +10,12 @@ OUT="$WORK/run"
 "$TS_BIN/$T" --help >"$WORK/help.txt" 2>&1 || fail "--help exit $?"
 for opt in --scene --robot --log-steps --force --interp --no-global-routing \
            --no-topo-control --fixed-camera --no-smoothing --time-step \
-           --sub-steps --scan-rate --max-steps --max-time; do
+           --sub-steps --scan-rate --max-steps --max-time --transit \
+           --stop-gain --no-frontier-net --skeleton-weight; do
   grep -q -- "$opt" "$WORK/help.txt" || fail "--help lacks $opt"
 done
+# The help says which routing is not the paper's.
+grep -q "not in the paper" "$WORK/help.txt" || fail "--help does not say what is not in the paper"
 "$TS_BIN/$T" --version | grep -q "^explore (tensorscan) [0-9]" || fail "--version"
 
 # Usage errors.
@@ -24,6 +27,10 @@ expect_error $T 2 "$OUT" -- --start-frame 10 -o "$OUT"
 expect_error $T 2 "$OUT" -- --scan-rate 0 -o "$OUT"
 expect_error $T 2 "$OUT" -- --start 1,2 -o "$OUT"
 expect_error $T 2 "$OUT" -- --map-stride 0 -o "$OUT"
+expect_error $T 2 "$OUT" -- --transit straight -o "$OUT"
+expect_error $T 2 "$OUT" -- --stop-gain -0.1 -o "$OUT"
+expect_error $T 2 "$OUT" -- --skeleton-band -1 -o "$OUT"
+expect_error $T 2 "$OUT" -- --frontier-min-cells 0 -o "$OUT"
 
 # A scene (scene-gen) and what can be wrong with it.
 "$TS_BIN/scene-gen" --preset small --seed 7 -o "$WORK/scene" >/dev/null ||

@@ -51,6 +51,12 @@ expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.
 expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --step 0
 expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --sub-steps 0
 expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --start-frame -2
+# Skeleton routing needs a target, a route and the graph; the turn rate and
+# the reference direction must be numbers that make sense.
+expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --skeleton --target 1,1
+expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --topology "$WORK/t.json"
+expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --angular-speed -5
+expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --reference-yaw inf
 expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --dock-distance -1
 expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --robot fetch --robot-radius 0.2
 expect_error $T 2 "$WORK/a.tum" -- "$SEQ" --map "$MAP" --pose $POSE -o "$WORK/a.tum" --no-such-option
