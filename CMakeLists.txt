@@ -25,9 +25,10 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# Real data written by others lives beside the checkout (never copied in).
-set(TS_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Folder holding the shared real data (../shared/data)")
+# The data the tests, benchmarks and examples read is part of the checkout
+# (tests/data/, each real set with its source and licence): a clone is
+# complete, nothing outside the source tree is read at build or test time.
+set(TS_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)

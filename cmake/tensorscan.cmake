@@ -1,7 +1,7 @@
 # Helpers shared by every module, tool and test.
 
 # ts_module(<name> [SOURCES ...] [PUBLIC ...] [PRIVATE ...])
-# One static library per module of DESIGN.md §2; headers are included as
+# One static library per module of docs/design.md §2; headers are included as
 # "<module>/<file>.h" from lib/. More sources may be added afterwards with
 # target_sources(ts_<name> PRIVATE ...), one line per component.
 function(ts_module name)
@@ -40,5 +40,5 @@ function(ts_shell_test module script)
   add_test(NAME ${module}/${short}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(${module}/${short} PROPERTIES ENVIRONMENT
-    "TS_BIN=${PROJECT_BINARY_DIR}/bin;TS_DATA=${TS_SHARED_DATA_DIR};TS_SOURCE=${PROJECT_SOURCE_DIR};TS_LIB_SH=${PROJECT_SOURCE_DIR}/tests/e2e/lib.sh")
+    "TS_BIN=${PROJECT_BINARY_DIR}/bin;TS_DATA=${TS_TEST_DATA_DIR};TS_SOURCE=${PROJECT_SOURCE_DIR};TS_LIB_SH=${PROJECT_SOURCE_DIR}/tests/e2e/lib.sh")
 endfunction()

@@ -1,4 +1,4 @@
-# Modules in dependency order (DESIGN.md §2); each links only to those above.
+# Modules in dependency order (design.md §2); each links only to those above.
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(map)

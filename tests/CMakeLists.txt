@@ -5,7 +5,7 @@ add_library(ts_testing STATIC support/test_support.cpp)
 target_include_directories(ts_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_testing PUBLIC GTest::gtest)
 target_compile_definitions(ts_testing PUBLIC
-  TS_TEST_DATA_DIR="${TS_SHARED_DATA_DIR}"
+  TS_TEST_DATA_DIR="${TS_TEST_DATA_DIR}"
   TS_TEST_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
   TS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

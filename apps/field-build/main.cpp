@@ -1,5 +1,5 @@
 // field-build: the key-frame tensor field of a floor map (§4.1 of the paper,
-// DESIGN.md §5): boundary constraints by farthest-point sampling, tangents
+// design.md §5): boundary constraints by farthest-point sampling, tangents
 // from the local boundary geometry, Gaussian blend (eq. 3) stored normalised
 // by the total weight (lib/field/key_frame.h). Writes a
 // one-frame .tfield (and optionally the constraints as CSV) and prints its

@@ -1,5 +1,5 @@
 // info-gain: the information gain of the topology graph's edges (§4.2,
-// DESIGN.md §5): the entropy of the OctoMap's voxels (unknown = 1 bit,
+// docs/design.md §5): the entropy of the OctoMap's voxels (unknown = 1 bit,
 // known = 0, voxels above the robot's height known), the quality of the
 // views a robot has at points along each edge (rays marched through a
 // dense voxel copy, weighted by scanning distance and slope, normalised by

@@ -1,5 +1,5 @@
 // map-project: projects an OctoMap onto the floor as a 2D occupancy map
-// (ROS map_server YAML + PGM), DESIGN.md §5. Prints the map's JSON summary.
+// (ROS map_server YAML + PGM), design.md §5. Prints the map's JSON summary.
 //
 //   map-project map.ot -o floor.yaml
 

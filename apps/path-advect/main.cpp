@@ -1,6 +1,6 @@
 // path-advect: the robot path advected through the sub-step field sequence
 // (§4.2 "Path generation by particle advection", "Path splitting at
-// degenerate points"; §6 "Handling of collisions", docking; DESIGN.md §5):
+// degenerate points"; §6 "Handling of collisions", docking; design.md §5):
 // RK4 pathline over three sub-steps oriented to the heading, wedge stop
 // with slow-down, trisector docking, leaving along a routed branch, wall
 // retreat, blocking and the unknown-space look-ahead (lib/plan/path_advect.h

@@ -1,5 +1,5 @@
 // route-plan: global routing at a trisector (§4.2 "Path routing at
-// trisectors", "Terminating condition"; DESIGN.md §5): the minimum-cost
+// trisectors", "Terminating condition"; docs/design.md §5): the minimum-cost
 // spanning tree of the topology graph rooted at the trisector the robot is
 // at, c(e) = 1 / mean gain over the accessible edges; the branch whose
 // cheapest target (an edge with gain >= the stop gain) is reached at least

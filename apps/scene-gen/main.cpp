@@ -1,5 +1,5 @@
 // scene-gen: procedural indoor scenes and extruded HouseExpo plans for the
-// simulator, with a ground-truth floor map and a start pose (DESIGN.md §1,
+// simulator, with a ground-truth floor map and a start pose (design.md §1,
 // docs/formats.md "Scenes"). Prints the scene's JSON summary.
 //
 //   scene-gen --preset medium --seed 7 -o scenes/medium_7

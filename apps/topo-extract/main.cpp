@@ -1,5 +1,5 @@
 // topo-extract: the topological skeleton of one frame of a tensor field
-// (§4.2, §6; DESIGN.md §5): degenerate points (wedges, trisectors) as nodes,
+// (§4.2, §6; design.md §5): degenerate points (wedges, trisectors) as nodes,
 // separatrices traced over the major eigenvector field as edges, open edges
 // into unknown space, missed connections repaired by free-space shortest
 // paths (lib/topo/topo_graph.h). Writes topo.json and prints its summary.

@@ -1,4 +1,4 @@
-// topo-simplify: topological control of a key frame (§4.3; DESIGN.md §5),
+// topo-simplify: topological control of a key frame (§4.3; design.md §5),
 // run before interpolation: cancel close wedge-trisector pairs, move sharp
 // corner wedges into their corners, dead-end wedges without information
 // left (with --gain) inward, and trisectors away from obstacles; every edit

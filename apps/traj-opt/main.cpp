@@ -1,5 +1,5 @@
 // traj-opt: the 6-DoF camera trajectory under the robot path of the next
-// interval (§5, §6; DESIGN.md §5; lib/camera/traj_opt.h). Eye-in-hand
+// interval (§5, §6; docs/design.md §5; lib/camera/traj_opt.h). Eye-in-hand
 // robots: candidate views in the arm workspace, the exact DP of eq. 8,
 // Hermite positions and rotation-minimising orientations; fixed cameras:
 // the base pose composed with the mount. Writes the camera trajectory

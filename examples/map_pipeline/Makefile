@@ -2,14 +2,14 @@
 # floor map -> picture, one target per file, so `make -j2` works and a
 # parameter can be changed for one stage (e.g. make ROBOT_HEIGHT=1.2).
 #
-#   make -C examples/map_pipeline            # on the shared ICL-NUIM frames
+#   make -C examples/map_pipeline            # on the repo's ICL-NUIM frames
 #   make -C examples/map_pipeline SCANS=/path/to/tum_rgbd_folder UP_AXIS=+z
 #
 # Tools are taken from build/bin (scripts/build makes them).
 
 ROOT       ?= $(abspath ../..)
 BIN        ?= $(ROOT)/build/bin
-SCANS      ?= $(ROOT)/../shared/data/real/icl_nuim_5
+SCANS      ?= $(ROOT)/tests/data/real/icl_nuim_5
 INTRINSICS ?= $(ROOT)/data/cameras/icl-nuim.json
 UP_AXIS    ?= +y
 RESOLUTION ?= 0.05

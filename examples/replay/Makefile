@@ -6,7 +6,7 @@
 #
 #   make -f examples/replay/Makefile LOG=run_log OUT=replay [BIN=build/bin] -j2
 #
-# Per step (DESIGN.md §1):
+# Per step (docs/design.md §1):
 #   map-build --until -> map-project -> field-build -> topo-simplify ->
 #   field-interp -> topo-extract -> info-gain -> per sub-step route-plan and
 #   path-advect (--transit for the sub-steps explore ran in transit,

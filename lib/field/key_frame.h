@@ -1,5 +1,5 @@
 #pragma once
-// Key-frame tensor fields (the field-build tool, §4.1 of the paper, DESIGN.md
+// Key-frame tensor fields (the field-build tool, §4.1 of the paper, design.md
 // §5): boundary constraints sampled from a floor map, blended by Gaussian
 // radial basis functions (eq. 3).
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Space-time interpolation between two key frames (the field-interp tool,
-// §4.1 eq. 4-5 of the paper, DESIGN.md §5).
+// §4.1 eq. 4-5 of the paper, docs/design.md §5).
 //
 // Given the previous key frame T^{t-1} = a and the current one T^t = b, both
 // on the same floor grid of W x H cells, the sequence tau_0..tau_K (K + 1

@@ -21,7 +21,7 @@ namespace ts {
 // Noise of the measured depth along the optical axis. "none": exact depths;
 // "axial_quadratic": zero-mean Gaussian noise with standard deviation
 // sigma(z) = a + b (z - z0)^2 metres at z-depth z metres (the Kinect v1
-// model of Nguyen et al. 2012, DESIGN.md §4).
+// model of Nguyen et al. 2012, docs/design.md §4).
 struct DepthNoise {
   enum class Type { kNone, kAxialQuadratic };
   Type type = Type::kNone;

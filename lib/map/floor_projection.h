@@ -1,5 +1,5 @@
 #pragma once
-// Projecting an OctoMap onto the floor (the map-project tool, DESIGN.md §5).
+// Projecting an OctoMap onto the floor (the map-project tool, design.md §5).
 //
 // A cell of the 2D map is occupied if any occupied voxel overlaps the height
 // band (floor_z + epsilon, floor_z + robot_height]; free if the column has an

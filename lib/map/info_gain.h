@@ -1,6 +1,6 @@
 #pragma once
 // The information gain of the topology graph's edges (§4.2 "Extraction and
-// utility of field topology", DESIGN.md §5 info-gain): the gain of a floor
+// utility of field topology", design.md §5 info-gain): the gain of a floor
 // point is the best view quality (map/view_quality.h) over the candidate
 // views a robot has there; the gain of an edge is the mean of the point
 // gain along it, i.e. the integral of §4.2 divided by the edge length

@@ -1,6 +1,6 @@
 #pragma once
 // Reconstruction uncertainty and the quality of a camera view (§4.2 "the
-// information gain of a view", §5 V(q, a); DESIGN.md §5 info-gain). Used by
+// information gain of a view", §5 V(q, a); design.md §5 info-gain). Used by
 // info-gain (gain of topology edges), traj-opt (candidate views) and
 // path-advect / explore.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// TSDF fusion of depth scans and mesh extraction (DESIGN.md §2 lib/recon; the
+// TSDF fusion of depth scans and mesh extraction (design.md §2 lib/recon; the
 // paper fused its scans with VoxelHashing on the GPU, §6). A truncated signed
 // distance function is accumulated in a voxel-hashed volume (Open3D's
 // ScalableTSDFVolume: blocks of 16^3 voxels allocated where depth is seen)

@@ -1,6 +1,6 @@
 #pragma once
 // Topological control of a key frame (topo-simplify, §4.3 of the paper;
-// DESIGN.md §5), run on every key frame before interpolation. The rules
+// docs/design.md §5), run on every key frame before interpolation. The rules
 // decide WHICH degenerate points to move or cancel; the edits themselves
 // (on V = (t11, t12), with their verification and undo) are in
 // topo/field_edit.h.

@@ -1,5 +1,5 @@
 # Shared helpers for the shell end-to-end tests (sourced via $TS_LIB_SH).
-# Environment from CMake: TS_BIN (build/bin), TS_DATA (shared data),
+# Environment from CMake: TS_BIN (build/bin), TS_DATA (tests/data),
 # TS_SOURCE (source tree). Each test gets a private $WORK folder.
 set -u
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/tensorscan_e2e.XXXXXX")

@@ -1,4 +1,4 @@
-// Camera profiles: the built-in Kinect v1 profile against DESIGN.md §4,
+// Camera profiles: the built-in Kinect v1 profile against docs/design.md §4,
 // round trip, every built-in profile readable, one error per required key,
 // and the resolution of built-in names.
 

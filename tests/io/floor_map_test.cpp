@@ -36,7 +36,8 @@ std::vector<std::int8_t> cells_of(const FloorMap& map) {
 }
 
 // map_server's own test maps, with the arrays its tests assert (row-major,
-// lower-left pixel first), as listed in shared/data/README.md.
+// lower-left pixel first), as listed in
+// tests/data/real/map_server_test/README.md.
 TEST(FloorMap, ReadsMapServerTestMap) {
   const FloorMap map =
       read_floor_map(data_path("real/map_server_test/testmap.yaml"));

@@ -1,4 +1,4 @@
-// The HouseExpo plan reader on the shared real plan and on broken plans:
+// The HouseExpo plan reader on the repo's real plan and on broken plans:
 // every malformed input is a ts::Error naming the source and the key.
 
 #include "io/house_expo.h"

@@ -1,4 +1,4 @@
-// Extruding the shared HouseExpo plan (../shared/data/real/house_expo/
+// Extruding the repo's HouseExpo plan (tests/data/real/house_expo/
 // 0004d52d.json): walls stand outside the contour, so the free area of the
 // ground-truth map is the contour's shoelace area (computed here from the
 // raw JSON) within 2%; the map equals the one rebuilt from the OBJ text;

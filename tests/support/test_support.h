@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the tests: a private temporary folder, the shared real data and
+// Helpers for the tests: a private temporary folder, the in-repo test data and
 // the built tools, found through compile definitions (never the working dir).
 
 #include <string>
@@ -22,7 +22,7 @@ class TempDir {
   std::string path_;
 };
 
-// "<shared data>/<relative>", e.g. data_path("real/willow/x.yaml").
+// "<source>/tests/data/<relative>", e.g. data_path("real/willow/x.yaml").
 std::string data_path(const std::string& relative);
 // "<build>/bin/<tool>".
 std::string tool_path(const std::string& tool);
