@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
                  "Robot profile: a built-in name (fetch, turtlebot) or a "
                  "profile .json; its camera profile gives intrinsics and "
                  "range");
+  cli.add_option("--camera", o.gain.camera,
+                 "Camera profile (kinect-v1, tum-fr1, tum-fr2, tum-fr3, "
+                 "icl-nuim or a .json file) instead of the robot's");
   cli.add_option("--robot-height", o.gain.robot_height,
                  "Voxels above this height (m over the floor) are known "
                  "(paper: parts above the robot); 0: the profile's height");

@@ -2,7 +2,7 @@
 // poses into an OctoMap by OctoMap's ray casting, in the floor frame, and
 // prints a JSON summary (frames used / skipped, points, leaves, bbox).
 //
-//   map-build SCANS_DIR [--intrinsics cam.json] [--map-in prev.ot]
+//   map-build SCANS_DIR [--camera tum-fr2|cam.json] [--map-in prev.ot]
 //             [--from T0] [--until T1] -o map.ot
 
 #include <iostream>
@@ -41,8 +41,11 @@ int main(int argc, char** argv) {
       "camera pose and the world-to-floor transform, and inserted with "
       "OctoMap's ray casting (free along each ray, occupied at its end). "
       "SCANS_DIR is a TUM RGB-D folder (depth.txt, groundtruth.txt, depth/), "
-      "a depth/ + pose.txt folder, or clouds.txt + groundtruth.txt. Prints a "
-      "JSON summary on stdout.");
+      "a depth/ + pose.txt folder (frames named by number or timestamp), "
+      "depth/<timestamp> files + groundtruth.txt, or clouds.txt + "
+      "groundtruth.txt; depth images are 16-bit PNG or PGM (stored value / "
+      "depth_scale = metres) or 32-bit float TIFF (metres). A folder that "
+      "yields no usable frame is an error. Prints a JSON summary on stdout.");
   Options o;
   ts::MapBuildOptions& b = o.build;
   CLI::App& cli = tool.cli();
@@ -51,8 +54,10 @@ int main(int argc, char** argv) {
   cli.add_option("-o,--output", b.output,
                  "Output OctoMap: .ot (full log-odds) or .bt (binary)")
       ->required();
-  cli.add_option("--intrinsics", b.intrinsics,
-                 "Camera intrinsics JSON; overrides SCANS_DIR/intrinsics.json");
+  cli.add_option("--camera,--intrinsics", b.intrinsics,
+                 "Camera of the depth images: a built-in profile (kinect-v1, "
+                 "tum-fr1, tum-fr2, tum-fr3, icl-nuim) or a profile / "
+                 "intrinsics .json file; overrides SCANS_DIR/intrinsics.json");
   cli.add_option("--map-in", b.map_in,
                  "Previous map (.ot/.bt) to continue; its resolution must "
                  "equal --resolution");

@@ -2,7 +2,8 @@
 // (lib/recon/tsdf_fusion.h): Open3D's voxel-hashed ScalableTSDFVolume, then
 // marching cubes. Writes the mesh atomically and prints a JSON summary.
 //
-//   recon-fuse SCANS_DIR [--voxel-size M] [--truncation M]
+//   recon-fuse SCANS_DIR [--camera NAME|cam.json] [--voxel-size M]
+//   [--truncation M]
 //              [--min-depth M] [--max-depth M] [--frame-stride N] -o mesh.ply
 
 #include <iostream>
@@ -26,6 +27,10 @@ int main(int argc, char** argv) {
       ->required();
   cli.add_option("-o,--output", o.output, "Mesh to write (.ply or .obj)")
       ->required();
+  cli.add_option("--camera,--intrinsics", o.camera,
+                 "Camera of the depth images: a built-in profile (kinect-v1, "
+                 "tum-fr1, tum-fr2, tum-fr3, icl-nuim) or a profile / "
+                 "intrinsics .json file; overrides scans/intrinsics.json");
   cli.add_option("--voxel-size", o.tsdf.voxel_size, "TSDF voxel edge (m)");
   cli.add_option("--truncation", o.tsdf.truncation,
                  "Truncation distance of the signed distance (m)");

@@ -274,17 +274,22 @@ Json point_cloud_json(const PointList& points, const std::string& path) {
 
 Json depth_image_json(const DepthImage& image, const std::string& path) {
   std::size_t valid = 0;
-  Range raw;
-  for (std::uint16_t v : image.raw) {
-    if (v == 0) continue;
+  Range values;
+  for (std::size_t k = 0; k < image.pixels(); ++k) {
+    // Scale 1: stored values for 16-bit images, metres for float ones.
+    const double v = image.depth_m(k, 1.0);
+    if (v == 0.0) continue;
     ++valid;
-    raw.add(v);
+    values.add(v);
   }
   Json j = head(path, FileFormat::kDepthImage);
   j["width"] = image.width;
   j["height"] = image.height;
   j["valid_pixels"] = valid;
-  j["raw"] = raw.json();  // stored values; metres = raw / depth_scale
+  if (image.is_metric())
+    j["metres"] = values.json();  // 32-bit float image: depth in metres
+  else
+    j["raw"] = values.json();  // stored values; metres = raw / depth_scale
   return j;
 }
 
@@ -296,6 +301,8 @@ const char* layout_name(ScanLayout layout) {
       return "simple";
     case ScanLayout::kPointClouds:
       return "point-clouds";
+    case ScanLayout::kStampedFiles:
+      return "stamped-files";
   }
   return "unknown";
 }
@@ -428,7 +435,7 @@ Json artifact_json(const std::string& path) {
           return Json::parse(route_summary(read_route_json(path), path));
         if (tag == "tensorscan-path-events")  // events.json of path-advect
           return path_events_json(read_path_events_json(path), path);
-        if (tag == "tensorscan-metrics") {  // eval's metrics.json
+        if (tag == "tensorscan-metrics") {           // eval's metrics.json
           std::ifstream in(path, std::ios::binary);  // a summary: shown whole
           Json j = head(path, FileFormat::kJson);
           j["content"] = "run metrics";
@@ -440,7 +447,7 @@ Json artifact_json(const std::string& path) {
     case FileFormat::kPointCloud:
       return point_cloud_json(read_point_cloud(path), path);
     case FileFormat::kDepthImage:
-      return depth_image_json(read_depth_png(path), path);
+      return depth_image_json(read_depth_image(path), path);
     case FileFormat::kScanFolder:
       return scan_log_json(ScanLog::open(path), path);
     case FileFormat::kCsv:

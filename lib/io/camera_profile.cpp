@@ -123,4 +123,8 @@ CameraProfile load_camera_profile(const std::string& name_or_path) {
   return read_camera_profile(profile_path("cameras", name_or_path));
 }
 
+CameraIntrinsics load_camera_intrinsics(const std::string& name_or_path) {
+  return read_intrinsics(profile_path("cameras", name_or_path));
+}
+
 }  // namespace ts

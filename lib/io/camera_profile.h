@@ -66,4 +66,10 @@ std::string profile_path(const std::string& kind,
 // read_camera_profile(profile_path("cameras", name_or_path)).
 CameraProfile load_camera_profile(const std::string& name_or_path);
 
+// The intrinsics of a built-in camera profile (kinect-v1, tum-fr1, tum-fr2,
+// tum-fr3, icl-nuim, ...) or of a file, which may be a full profile or a
+// plain intrinsics file: read_intrinsics(profile_path("cameras", ...)).
+// For the tools that only back-project depth (map-build, recon-fuse).
+CameraIntrinsics load_camera_intrinsics(const std::string& name_or_path);
+
 }  // namespace ts

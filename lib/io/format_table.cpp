@@ -19,6 +19,8 @@ const std::vector<FormatEntry>& format_table() {
       {".pcd", FileFormat::kPointCloud, "point cloud (PCD)"},
       {".ply", FileFormat::kPointCloud, "point cloud (PLY)"},
       {".png", FileFormat::kDepthImage, "16-bit depth image (PNG)"},
+      {".tif", FileFormat::kDepthImage, "32-bit float depth image (TIFF)"},
+      {".tiff", FileFormat::kDepthImage, "32-bit float depth image (TIFF)"},
       {".csv", FileFormat::kCsv,
        "CSV table (explore timeline, key-frame constraints)"},
   };

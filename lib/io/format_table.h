@@ -15,7 +15,7 @@ enum class FileFormat {
   kTrajectory,   // .tum / .txt (TUM)
   kJson,         // .json (camera intrinsics; later topology, routes ...)
   kPointCloud,   // .pcd / .ply
-  kDepthImage,   // .png (16-bit depth)
+  kDepthImage,   // .png (16-bit depth), .tif/.tiff (float metres)
   kScanFolder,   // a folder of logged scans
   kCsv,          // .csv (explore timelines, key-frame constraints)
 };

@@ -1,6 +1,8 @@
 #include "io/scan_log.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <numeric>
@@ -115,7 +117,71 @@ std::vector<ScanEntry> associated_entries(const std::string& folder,
   return entries;
 }
 
-// Layout 2: depth/<n>.png and pose.txt (line n = frame n, 7 columns).
+// A depth frame of depth/ named by its number or timestamp.
+struct NamedFrame {
+  double time = 0.0;  // the number in the name
+  std::string file;
+};
+
+// The depth images of `folder`/depth named <number>.<ext> (ext one of
+// .png, .pgm, .tif, .tiff), sorted by number. `numbered` tells whether
+// every name is a whole number >= 0 (frame numbers) rather than a decimal
+// timestamp. Other files are ignored with a warning; two files with the same
+// number are an error (which one is meant cannot be told).
+std::vector<NamedFrame> named_frames(const std::string& folder,
+                                     bool& numbered) {
+  const std::string dir = folder + "/depth";
+  std::vector<NamedFrame> frames;
+  std::vector<std::string> stems;
+  numbered = true;
+  std::vector<fs::path> items;
+  for (const auto& item : fs::directory_iterator(dir))
+    items.push_back(item.path());
+  std::sort(items.begin(), items.end());  // deterministic warnings
+  for (const fs::path& item : items) {
+    const std::string name = item.filename().string();
+    const std::string ext = item.extension().string();
+    const std::string stem = name.substr(0, name.size() - ext.size());
+    DepthFormat format;
+    // A whole number ("42", "000042") or a decimal timestamp
+    // ("1305031102.175304"): digits with at most one point.
+    const bool digits_only =
+        !stem.empty() &&
+        std::all_of(stem.begin(), stem.end(),
+                    [](unsigned char c) { return std::isdigit(c); });
+    const bool number =
+        !stem.empty() && std::isdigit(static_cast<unsigned char>(stem[0])) &&
+        std::count(stem.begin(), stem.end(), '.') <= 1 &&
+        std::all_of(stem.begin(), stem.end(), [](unsigned char c) {
+          return std::isdigit(c) || c == '.';
+        });
+    const double t = number ? std::strtod(stem.c_str(), nullptr) : 0.0;
+    if (!depth_format_for_path(name, format) || !number) {
+      log_warning(dir + "/" + name +
+                  ": not a depth frame named <number>.png|pgm|tif|tiff, "
+                  "ignored");
+      continue;
+    }
+    numbered = numbered && digits_only;
+    frames.push_back({t, dir + "/" + name});
+  }
+  std::stable_sort(
+      frames.begin(), frames.end(),
+      [](const NamedFrame& a, const NamedFrame& b) { return a.time < b.time; });
+  for (std::size_t k = 1; k < frames.size(); ++k)
+    if (frames[k].time == frames[k - 1].time)
+      throw Error(frames[k].file, "has the same frame number as " +
+                                      frames[k - 1].file +
+                                      "; keep one file per frame");
+  return frames;
+}
+
+// Layout 2: depth/<number>.<ext> and pose.txt, one "tx ty tz qx qy qz qw"
+// line per frame. The pose list must match a frame list: either one pose
+// per frame in the order of the names (numbers or timestamps), or, for
+// numbered frames 1..max, one pose per number (line n for frame n, so a
+// removed frame leaves its line unused). Any other count is an error: the
+// pairing would be a guess.
 std::vector<ScanEntry> simple_entries(const std::string& folder) {
   const std::string pose_path = folder + "/pose.txt";
   std::vector<Pose3D> poses;
@@ -130,36 +196,72 @@ std::vector<ScanEntry> simple_entries(const std::string& folder) {
           poses.push_back(pose_from_tum_values(v, pose_path, where));
         });
   }
-  std::vector<std::pair<long, std::string>> frames;
-  for (const auto& item : fs::directory_iterator(folder + "/depth")) {
-    const std::string name = item.path().filename().string();
-    const std::string stem = name.substr(0, name.find('.'));
-    char* end = nullptr;
-    const long n = std::strtol(stem.c_str(), &end, 10);
-    if (name != stem + ".png" || stem.empty() || *end != '\0' || n < 1) {
-      log_warning(folder + "/depth/" + name + ": not named <n>.png, ignored");
-      continue;
-    }
-    frames.emplace_back(n, folder + "/depth/" + name);
+  bool numbered = true;
+  const std::vector<NamedFrame> frames = named_frames(folder, numbered);
+  if (frames.empty())
+    throw Error(folder + "/depth",
+                "holds no depth frame named <number>.png, .pgm, .tif or "
+                ".tiff");
+  const double last = frames.back().time;
+  const bool by_number = numbered && frames.front().time >= 1.0 &&
+                         poses.size() != frames.size() &&
+                         static_cast<double>(poses.size()) == last;
+  if (poses.size() != frames.size() && !by_number) {
+    std::ostringstream why;
+    why << "holds " << poses.size() << " poses, but depth/ holds "
+        << frames.size() << " frames";
+    if (numbered)
+      why << " numbered " << format_double(frames.front().time) << " to "
+          << format_double(last);
+    why << ": the pose list matches no frame list (expected one pose per "
+           "frame"
+        << (numbered ? ", or one per number 1.." + format_double(last) : "")
+        << ")";
+    throw Error(pose_path, why.str());
   }
-  std::sort(frames.begin(), frames.end());
   std::vector<ScanEntry> entries;
-  for (const auto& [n, file] : frames) {
+  for (std::size_t k = 0; k < frames.size(); ++k) {
     ScanEntry e;
-    e.time = static_cast<double>(n);
-    e.file = file;
-    if (static_cast<std::size_t>(n) <= poses.size()) {
+    e.time = frames[k].time;
+    e.file = frames[k].file;
+    e.has_pose = true;
+    e.camera_to_world =
+        poses[by_number ? static_cast<std::size_t>(frames[k].time) - 1 : k];
+    entries.push_back(e);
+  }
+  return entries;
+}
+
+// Layout 4: depth/<timestamp>.<ext> and groundtruth.txt without depth.txt:
+// the frame times come from the names and are associated with the
+// groundtruth poses as in layout 1.
+std::vector<ScanEntry> stamped_entries(const std::string& folder,
+                                       double tolerance) {
+  bool numbered = true;
+  const std::vector<NamedFrame> frames = named_frames(folder, numbered);
+  if (frames.empty())
+    throw Error(folder + "/depth",
+                "holds no depth frame named <timestamp>.png, .pgm, .tif or "
+                ".tiff (and there is no depth.txt)");
+  const std::vector<StampedPose> truth = read_tum(folder + "/groundtruth.txt");
+  std::vector<double> frame_times, pose_times;
+  for (const NamedFrame& f : frames) frame_times.push_back(f.time);
+  for (const StampedPose& p : truth) pose_times.push_back(p.time);
+  const std::vector<long> match = associate(frame_times, pose_times, tolerance);
+  std::vector<ScanEntry> entries;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    ScanEntry e;
+    e.time = frames[k].time;
+    e.file = frames[k].file;
+    if (match[k] >= 0) {
       e.has_pose = true;
-      e.camera_to_world = poses[static_cast<std::size_t>(n - 1)];
+      e.camera_to_world = truth[static_cast<std::size_t>(match[k])].pose;
     } else {
-      e.skip_reason = "pose.txt has no pose for frame " + std::to_string(n);
+      e.skip_reason = "no pose in groundtruth.txt within " +
+                      format_double(tolerance) + " s";
     }
     entries.push_back(e);
   }
-  if (poses.size() > frames.size())
-    log_warning(pose_path + ": " + std::to_string(poses.size()) +
-                " poses for " + std::to_string(frames.size()) +
-                " depth frames");
   return entries;
 }
 
@@ -180,8 +282,8 @@ ScanLog ScanLog::open(const std::string& folder_in,
   const bool depth_txt = is_file(folder + "/depth.txt");
   const bool clouds_txt = is_file(folder + "/clouds.txt");
   const bool truth = is_file(folder + "/groundtruth.txt");
-  const bool simple =
-      is_file(folder + "/pose.txt") && is_folder(folder + "/depth");
+  const bool depth_dir = is_folder(folder + "/depth");
+  const bool simple = is_file(folder + "/pose.txt") && depth_dir;
 
   ScanLog log;
   log.folder_ = folder;
@@ -195,11 +297,14 @@ ScanLog ScanLog::open(const std::string& folder_in,
     log.layout_ = ScanLayout::kPointClouds;
   } else if (simple) {
     log.layout_ = ScanLayout::kSimple;
+  } else if (depth_dir && truth && !depth_txt) {
+    log.layout_ = ScanLayout::kStampedFiles;
   } else {
     throw Error(folder,
                 "matches no scan layout: expected depth.txt + "
-                "groundtruth.txt + depth/ (TUM RGB-D), depth/ + pose.txt, or "
-                "clouds.txt + groundtruth.txt");
+                "groundtruth.txt + depth/ (TUM RGB-D), depth/ + pose.txt, "
+                "depth/<timestamp> files + groundtruth.txt, or clouds.txt + "
+                "groundtruth.txt");
   }
 
   const std::string json = folder + "/intrinsics.json";
@@ -223,6 +328,9 @@ ScanLog ScanLog::open(const std::string& folder_in,
       break;
     case ScanLayout::kSimple:
       log.entries_ = simple_entries(folder);
+      break;
+    case ScanLayout::kStampedFiles:
+      log.entries_ = stamped_entries(folder, options.association_tolerance);
       break;
   }
   std::stable_sort(
@@ -255,7 +363,7 @@ std::vector<Eigen::Vector3f> ScanLog::load_points(std::size_t index,
       points.push_back(cloud[k]);
     return points;
   }
-  return depth_points(read_depth_png(entry.file), intrinsics(), stride,
+  return depth_points(read_depth_image(entry.file), intrinsics(), stride,
                       entry.file);
 }
 
@@ -271,15 +379,19 @@ std::vector<Eigen::Vector3f> depth_points(const DepthImage& image,
                             std::to_string(cam.width) + "x" +
                             std::to_string(cam.height));
   std::vector<Eigen::Vector3f> points;
-  points.reserve(image.raw.size() / (static_cast<std::size_t>(stride) *
-                                     static_cast<std::size_t>(stride)));
+  if (image.pixels() != static_cast<std::size_t>(image.width) *
+                            static_cast<std::size_t>(image.height))
+    throw Error(source, "depth image of " + std::to_string(image.width) + "x" +
+                            std::to_string(image.height) + " pixels holds " +
+                            std::to_string(image.pixels()) + " values");
+  points.reserve(image.pixels() / (static_cast<std::size_t>(stride) *
+                                   static_cast<std::size_t>(stride)));
   for (int v = 0; v < image.height; v += stride) {
-    const std::uint16_t* row =
-        &image.raw[static_cast<std::size_t>(v) * image.width];
+    const std::size_t row = static_cast<std::size_t>(v) * image.width;
     for (int u = 0; u < image.width; u += stride) {
-      if (row[u] == 0) continue;                  // no measurement
-      const double z = row[u] / cam.depth_scale;  // metres
-      if (z < cam.min_range) continue;
+      // metres; 0 = no measurement (raw 0, or a float 0 / NaN / inf)
+      const double z = image.depth_m(row + u, cam.depth_scale);
+      if (z == 0.0 || z < cam.min_range) continue;
       points.push_back(cam.backproject(u, v, z).cast<float>());
     }
   }

@@ -1,16 +1,23 @@
 #pragma once
-// Logged scans (docs/formats.md "Logged scans"): three folder layouts.
+// Logged scans (docs/formats.md "Logged scans"): four folder layouts. Depth
+// images are 16-bit PNG or PGM or 32-bit float TIFF (io/depth_image.h),
+// recognised by their content.
 //  1. TUM RGB-D: depth.txt ("timestamp depth/<name>.png"), groundtruth.txt
 //     (TUM trajectory of the camera), depth/*.png, optional intrinsics.json.
 //     Poses are associated to depth frames as TUM's associate.py does:
 //     pairs closer than the tolerance, closest first, each frame and each
 //     pose used once; frames without a pose keep a skip_reason (reported and
 //     skipped by map-build, not an error).
-//  2. Simple: depth/<n>.png (n = 1, 2, ...) and pose.txt with one
-//     "tx ty tz qx qy qz qw" line per frame (camera-to-world); the frame
-//     number is its timestamp.
+//  2. Simple: depth/<number>.<ext> (ext .png, .pgm, .tif or .tiff; the
+//     number a frame number or a timestamp) and pose.txt with one
+//     "tx ty tz qx qy qz qw" line per frame (camera-to-world), in the order
+//     of the numbers; for frames numbered from 1 the list may instead hold
+//     one line per number 1..max (line n for frame n). Any other pose count
+//     is an error. The number in the name is the frame's time.
 //  3. Point clouds: clouds.txt ("timestamp clouds/<name>.pcd|ply", points in
 //     the sensor frame) and groundtruth.txt, associated as in layout 1.
+//  4. Stamped files: depth/<timestamp>.<ext> and groundtruth.txt but no
+//     depth.txt; the times in the names are associated as in layout 1.
 
 #include <Eigen/Core>
 #include <optional>
@@ -23,10 +30,10 @@
 
 namespace ts {
 
-enum class ScanLayout { kTumRgbd, kSimple, kPointClouds };
+enum class ScanLayout { kTumRgbd, kSimple, kPointClouds, kStampedFiles };
 
 struct ScanEntry {
-  double time = 0.0;  // seconds (frame number for the simple layout)
+  double time = 0.0;  // seconds (the number in the name for layout 2)
   std::string file;   // path of the depth image or cloud
   bool has_pose = false;
   Pose3D camera_to_world;   // valid when has_pose

@@ -48,7 +48,7 @@ std::vector<double> spread(double lo, double hi, int n) {
 }  // namespace
 
 std::vector<GainView> candidate_views(const RobotProfile& robot,
-                                           const InfoGainOptions& options) {
+                                      const InfoGainOptions& options) {
   options.validate();
   std::vector<double> heights, pitches;
   if (robot.mounting == CameraMounting::kEyeInHand) {
@@ -190,7 +190,8 @@ std::string info_gain_file(const std::string& map_path,
     throw Error(output, "the output must be a .json file");
   check_not_input(output, {map_path, topo_path});
   const RobotProfile robot = load_robot_profile(robot_name);
-  const CameraProfile camera = load_camera_profile(robot.camera);
+  const CameraProfile camera = load_camera_profile(
+      options.camera.empty() ? robot.camera : options.camera);
   const OctreeFile map = read_octree(map_path);
   TopologyGraph graph = read_topology_json(topo_path);
   ViewQualityOptions view = options.view;

@@ -35,7 +35,10 @@ struct InfoGainOptions {
   // robot profile's height unless robot_height below is > 0). The reduced
   // ray grid of info-gain defaults to 16 x 12 rays per view.
   ViewQualityOptions view;
-  double robot_height = 0.0;    // metres; 0: the robot profile's height
+  double robot_height = 0.0;  // metres; 0: the robot profile's height
+  // Camera profile (name or path) replacing the robot's own; empty: the
+  // robot's.
+  std::string camera;
   double sample_spacing = 0.5;  // metres of arc length between edge samples
   int yaws = 8;                 // yaw samples all around (the base can turn)
   int heights = 1;  // eye-in-hand: camera heights across the workspace
@@ -70,7 +73,7 @@ struct GainView {
 //    stands above the point; the arm's reach (the workspace radius) is the
 //    business of traj-opt, which places real camera poses.
 std::vector<GainView> candidate_views(const RobotProfile& robot,
-                                           const InfoGainOptions& options);
+                                      const InfoGainOptions& options);
 
 // Samples along a polyline (metres): n + 1 points evenly spaced in arc
 // length, n = ceil(length / spacing) >= 1, both ends included; one point
@@ -86,8 +89,7 @@ double mean_edge_gain(const std::vector<double>& sample_gain);
 // The gain of one floor point: the best view quality over `views` with the
 // optical centre at (p, floor_z + height). `camera` needs a valid range.
 double point_gain(const EntropyVolume& volume, const CameraIntrinsics& camera,
-                  const std::vector<GainView>& views,
-                  const Eigen::Vector2d& p);
+                  const std::vector<GainView>& views, const Eigen::Vector2d& p);
 
 struct InfoGainSummary {
   int edges = 0;

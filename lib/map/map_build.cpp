@@ -14,6 +14,7 @@
 #include "core/log.h"
 #include "core/parse.h"
 #include "io/camera_intrinsics.h"
+#include "io/camera_profile.h"
 #include "io/octomap_io.h"
 
 namespace ts {
@@ -203,7 +204,7 @@ MapBuildSummary build_map(const MapBuildOptions& options) {
   ScanLogOptions log_options;
   log_options.association_tolerance = options.association_tolerance;
   if (!options.intrinsics.empty())
-    log_options.intrinsics = read_intrinsics(options.intrinsics);
+    log_options.intrinsics = load_camera_intrinsics(options.intrinsics);
   const ScanLog log = ScanLog::open(options.scans, log_options);
 
   std::unique_ptr<octomap::OcTree> tree;
@@ -223,6 +224,19 @@ MapBuildSummary build_map(const MapBuildOptions& options) {
 
   MapBuildSummary summary = insert_scans(log, options, *tree);
   summary.output = options.output;
+  if (summary.frames_used == 0) {
+    // A map without a single frame in it is never what was asked for (a
+    // misnamed folder, a time window that misses the log, poses that pair
+    // with nothing); fail instead of writing an empty map.
+    std::ostringstream why;
+    why << "no usable frame: " << log.entries().size() << " frames";
+    if (summary.frames_out_of_window > 0)
+      why << ", " << summary.frames_out_of_window << " outside --from/--until";
+    if (!summary.skipped.empty())
+      why << ", " << summary.skipped.size() << " without a pose ("
+          << summary.skipped.front().reason << ")";
+    throw Error(options.scans, why.str());
+  }
   {
     std::ostringstream msg;
     msg << summary.frames_used << " frames, " << summary.points_inserted

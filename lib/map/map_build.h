@@ -39,10 +39,13 @@ struct OctreeParams {
 };
 
 struct MapBuildOptions {
-  std::string scans;       // scan folder
-  std::string intrinsics;  // optional intrinsics.json override
-  std::string map_in;      // optional previous map (.ot/.bt)
-  std::string output;      // .ot or .bt
+  std::string scans;  // scan folder
+  // Optional camera, overriding <scans>/intrinsics.json: a built-in camera
+  // profile name (tum-fr2, icl-nuim, kinect-v1, ...) or a profile or
+  // intrinsics JSON file (load_camera_intrinsics).
+  std::string intrinsics;
+  std::string map_in;  // optional previous map (.ot/.bt)
+  std::string output;  // .ot or .bt
   OctreeParams octree;
   int stride = 1;                       // depth pixel stride in u and v
   double association_tolerance = 0.02;  // seconds

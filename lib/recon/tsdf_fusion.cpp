@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/parse.h"
+#include "io/camera_profile.h"
 #include "io/mesh.h"
 #include "io/scan_log.h"
 
@@ -164,7 +165,7 @@ void TsdfFusion::integrate(const DepthImage& depth,
                         " but the intrinsics are " +
                         std::to_string(intrinsics.width) + "x" +
                         std::to_string(intrinsics.height));
-  if (depth.raw.size() !=
+  if (depth.pixels() !=
       static_cast<std::size_t>(depth.width) * std::size_t(depth.height))
     throw Error("", "depth image holds the wrong number of pixels");
   if (intrinsics.fx == 0.0 || intrinsics.fy == 0.0 ||
@@ -181,11 +182,10 @@ void TsdfFusion::integrate(const DepthImage& depth,
   o3d::geometry::RGBDImage rgbd;
   rgbd.depth_.Prepare(depth.width, depth.height, 1, 4);
   float* out = rgbd.depth_.PointerAs<float>();
-  const double scale = 1.0 / intrinsics.depth_scale;
-  for (std::size_t i = 0; i < depth.raw.size(); ++i) {
-    const double z = depth.raw[i] * scale;
-    out[i] = (depth.raw[i] != 0 && z >= lo && z <= hi) ? static_cast<float>(z)
-                                                       : 0.0f;
+  for (std::size_t i = 0; i < depth.pixels(); ++i) {
+    // metres (raw / depth_scale, or a float image's value); 0 = none
+    const double z = depth.depth_m(i, intrinsics.depth_scale);
+    out[i] = (z != 0.0 && z >= lo && z <= hi) ? static_cast<float>(z) : 0.0f;
   }
   const o3d::camera::PinholeCameraIntrinsic k(
       intrinsics.width, intrinsics.height, intrinsics.fx, intrinsics.fy,
@@ -299,7 +299,10 @@ std::string ReconFuseSummary::to_json() const {
 
 ReconFuseSummary fuse_scans(const ReconFuseOptions& options) {
   options.validate();
-  const ScanLog log = ScanLog::open(options.scans);
+  ScanLogOptions log_options;
+  if (!options.camera.empty())
+    log_options.intrinsics = load_camera_intrinsics(options.camera);
+  const ScanLog log = ScanLog::open(options.scans, log_options);
   if (log.layout() == ScanLayout::kPointClouds)
     throw Error(options.scans,
                 "holds point clouds; TSDF fusion needs depth images");
@@ -325,7 +328,7 @@ ReconFuseSummary fuse_scans(const ReconFuseOptions& options) {
     }
     if (with_pose++ % static_cast<std::size_t>(options.frame_stride) != 0)
       continue;
-    const DepthImage depth = read_depth_png(e.file);
+    const DepthImage depth = read_depth_image(e.file);
     try {
       fusion.integrate(depth, k, e.camera_to_world);
     } catch (const Error& err) {

@@ -86,6 +86,9 @@ class TsdfFusion {
 struct ReconFuseOptions {
   std::string scans;   // scan folder (lib/io/scan_log.h layouts with depth)
   std::string output;  // mesh: .ply (binary) or .obj
+  // Optional camera overriding <scans>/intrinsics.json: a built-in profile
+  // name or a profile / intrinsics file (load_camera_intrinsics).
+  std::string camera;
   TsdfOptions tsdf;
   int frame_stride = 1;    // fuse every n-th frame that has a pose
   std::string provenance;  // written as the mesh header comment

@@ -23,6 +23,8 @@ TEST(FormatTable, EveryExtensionMapsToItsFormat) {
       {"cloud.pcd", FileFormat::kPointCloud},
       {"mesh.ply", FileFormat::kPointCloud},
       {"depth/0001.png", FileFormat::kDepthImage},
+      {"depth/1305031102.175304.tiff", FileFormat::kDepthImage},
+      {"depth/0001.TIF", FileFormat::kDepthImage},
       {"run/timeline.csv", FileFormat::kCsv},
       {"dir.v2/FLOOR.YAML", FileFormat::kFloorMap},  // case-insensitive
       {"floor.pgm", FileFormat::kUnknown},
@@ -40,9 +42,10 @@ TEST(FormatTable, EveryExtensionMapsToItsFormat) {
     EXPECT_EQ(format_for_path(std::string("x") + e.extension), e.format);
     EXPECT_NE(std::string(e.description), "");
   }
-  EXPECT_EQ(extensions, (std::set<std::string>{
-                            ".tfield", ".yaml", ".yml", ".ot", ".bt", ".tum",
-                            ".txt", ".json", ".pcd", ".ply", ".png", ".csv"}));
+  EXPECT_EQ(extensions,
+            (std::set<std::string>{".tfield", ".yaml", ".yml", ".ot", ".bt",
+                                   ".tum", ".txt", ".json", ".pcd", ".ply",
+                                   ".png", ".tif", ".tiff", ".csv"}));
 }
 
 TEST(FormatTable, FoldersAreScanLogs) {

@@ -1,13 +1,17 @@
 // Scan folders: the TUM RGB-D layout generated in a temporary folder (with a
 // frame whose pose is missing), the simple layout on the real ICL-NUIM
-// frames, the point-cloud layout, and the error paths.
+// frames and on generated PGM / float TIFF frames named by number or by
+// timestamp, the stamped-files layout, the point-cloud layout, and the error
+// paths (pose lists that match no frame list, empty depth folders).
 
 #include "io/scan_log.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include "core/error.h"
 #include "io/camera_intrinsics.h"
@@ -254,6 +258,177 @@ TEST(ScanLog, Errors) {
   expect_error(dir.path(), dir.file("depth.txt"), "line 1 timestamp");
   write_file(dir.file("clouds.txt"), "");
   expect_error(dir.path(), dir.path(), "both depth.txt and clouds.txt");
+}
+
+// The plane of plane_image() as a float TIFF in metres (NaN for the invalid
+// pixel), so that metric frames give the same points as the PNG.
+DepthImage plane_metres() {
+  const DepthImage raw = plane_image();
+  DepthImage d;
+  d.width = raw.width;
+  d.height = raw.height;
+  for (std::uint16_t v : raw.raw)
+    d.metres.push_back(v == 0 ? std::numeric_limits<float>::quiet_NaN()
+                              : static_cast<float>(v / 5000.0));
+  return d;
+}
+
+// pose.txt with `n` poses, pose k (1-based) at x = k.
+std::string pose_lines(int n) {
+  std::string text = "# tx ty tz qx qy qz qw\n";
+  for (int k = 1; k <= n; ++k) text += std::to_string(k) + " 0 0 0 0 0 1\n";
+  return text;
+}
+
+TEST(ScanLog, SimpleLayoutPgmFramesByNumber) {
+  TempDir dir;
+  mkdir(dir.file("depth").c_str(), 0755);
+  // Zero-padded numbers sort numerically; a README is ignored.
+  for (const char* name : {"0010", "0002", "0001"})
+    write_depth_image(dir.file(std::string("depth/") + name + ".pgm"),
+                      plane_image());
+  write_file(dir.file("depth/README.txt"), "not a frame");
+  write_file(dir.file("pose.txt"), pose_lines(3));
+  write_intrinsics(dir.file("intrinsics.json"), small_camera());
+  const ScanLog log = ScanLog::open(dir.path());
+  EXPECT_EQ(log.layout(), ScanLayout::kSimple);
+  ASSERT_EQ(log.entries().size(), 3u);
+  // One pose per frame in the order of the numbers (3 poses, 3 frames).
+  const double times[3] = {1, 2, 10};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(log.entries()[k].time, times[k]);
+    ASSERT_TRUE(log.entries()[k].has_pose);
+    EXPECT_EQ(log.entries()[k].camera_to_world.translation.x(), k + 1.0);
+  }
+  EXPECT_EQ(log.entries()[2].file, dir.file("depth/0010.pgm"));
+  EXPECT_EQ(log.load_points(2).size(), 16u * 12u - 2u);
+
+  // Ten poses for frames 1, 2, 10: one line per number, line n for frame n.
+  write_file(dir.file("pose.txt"), pose_lines(10));
+  const ScanLog by_number = ScanLog::open(dir.path());
+  EXPECT_EQ(by_number.entries()[2].camera_to_world.translation.x(), 10.0);
+  EXPECT_EQ(by_number.entries()[1].camera_to_world.translation.x(), 2.0);
+
+  // Any other count matches no frame list.
+  for (int n : {2, 4, 11}) {
+    write_file(dir.file("pose.txt"), pose_lines(n));
+    try {
+      ScanLog::open(dir.path());
+      FAIL() << n << " poses accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.file(), dir.file("pose.txt"));
+      EXPECT_NE(e.message().find("holds " + std::to_string(n) +
+                                 " poses, but depth/ holds 3 frames "
+                                 "numbered 1 to 10: the pose list matches no "
+                                 "frame list"),
+                std::string::npos)
+          << e.message();
+    }
+  }
+
+  // Two files for one number.
+  write_file(dir.file("pose.txt"), pose_lines(3));
+  write_depth_png(dir.file("depth/1.png"), plane_image());
+  try {
+    ScanLog::open(dir.path());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("has the same frame number as"),
+              std::string::npos)
+        << e.message();
+  }
+}
+
+TEST(ScanLog, SimpleLayoutFloatTiffFramesByTimestamp) {
+  TempDir dir;
+  mkdir(dir.file("depth").c_str(), 0755);
+  const char* stamps[3] = {"1305031102.275", "1305031102.175304",
+                           "1305031103.0"};
+  for (const char* t : stamps)
+    write_depth_image(dir.file(std::string("depth/") + t + ".tiff"),
+                      plane_metres());
+  write_file(dir.file("pose.txt"), pose_lines(3));
+  // A depth scale that would be wrong for raw values: metres ignore it.
+  CameraIntrinsics cam = small_camera();
+  cam.depth_scale = 1000.0;
+  ScanLogOptions o;
+  o.intrinsics = cam;
+  const ScanLog log = ScanLog::open(dir.path(), o);
+  ASSERT_EQ(log.entries().size(), 3u);
+  EXPECT_DOUBLE_EQ(log.entries()[0].time, 1305031102.175304);
+  EXPECT_DOUBLE_EQ(log.entries()[1].time, 1305031102.275);
+  EXPECT_EQ(log.entries()[2].time, 1305031103.0);
+  // Line k for the k-th frame in time order.
+  EXPECT_EQ(log.entries()[0].camera_to_world.translation.x(), 1.0);
+  EXPECT_EQ(log.entries()[0].file, dir.file("depth/1305031102.175304.tiff"));
+  const auto points = log.load_points(0);
+  ASSERT_EQ(points.size(), 16u * 12u - 2u);  // NaN and too close dropped
+  for (const auto& p : points) EXPECT_FLOAT_EQ(p.z(), 2.0f);
+  EXPECT_FLOAT_EQ(points[0].x(), -1.6f);
+
+  // Timestamps are not frame numbers: only one pose per frame matches.
+  write_file(dir.file("pose.txt"), pose_lines(4));
+  try {
+    ScanLog::open(dir.path(), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("holds 4 poses, but depth/ holds 3 frames: "
+                               "the pose list matches no frame list"),
+              std::string::npos)
+        << e.message();
+  }
+}
+
+TEST(ScanLog, StampedFilesWithGroundtruth) {
+  // depth/<timestamp>.png and groundtruth.txt, no depth.txt.
+  TempDir dir;
+  mkdir(dir.file("depth").c_str(), 0755);
+  for (const char* t : {"10.000", "10.250", "10.500"})
+    write_depth_png(dir.file(std::string("depth/") + t + ".png"),
+                    plane_image());
+  write_file(dir.file("groundtruth.txt"),
+             "10.005 1 2 3 0 0 0 1\n10.260 4 5 6 0 0 1 0\n10.600 7 7 7 0 0 0 "
+             "1\n");
+  write_intrinsics(dir.file("intrinsics.json"), small_camera());
+  const ScanLog log = ScanLog::open(dir.path());
+  EXPECT_EQ(log.layout(), ScanLayout::kStampedFiles);
+  const auto& e = log.entries();
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0].time, 10.0);
+  ASSERT_TRUE(e[0].has_pose);
+  EXPECT_EQ(e[0].camera_to_world.translation, Eigen::Vector3d(1, 2, 3));
+  ASSERT_TRUE(e[1].has_pose);
+  EXPECT_EQ(e[1].camera_to_world.translation, Eigen::Vector3d(4, 5, 6));
+  EXPECT_FALSE(e[2].has_pose);  // 0.1 s away
+  EXPECT_NE(e[2].skip_reason.find("within 0.02 s"), std::string::npos);
+}
+
+TEST(ScanLog, EmptyDepthFolders) {
+  TempDir dir;
+  mkdir(dir.file("depth").c_str(), 0755);
+  write_file(dir.file("depth/frame_a.png"), "x");  // not a number: ignored
+  write_file(dir.file("pose.txt"), pose_lines(1));
+  ScanLogOptions o;
+  o.intrinsics = small_camera();
+  try {
+    ScanLog::open(dir.path(), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), dir.file("depth"));
+    EXPECT_NE(e.message().find("holds no depth frame named <number>.png"),
+              std::string::npos)
+        << e.message();
+  }
+  std::remove(dir.file("pose.txt").c_str());
+  write_file(dir.file("groundtruth.txt"), "1.0 0 0 0 0 0 0 1\n");
+  try {
+    ScanLog::open(dir.path(), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("holds no depth frame named <timestamp>"),
+              std::string::npos)
+        << e.message();
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // End-to-end runs of the real map-build binary: the ICL-NUIM frames (y up,
-// negative fy), determinism of the output file, and bad input through the
-// tool frame (exit status, one error line, no output file).
+// negative fy), determinism of the output file, the same frames stored as
+// 16-bit PGMs and as float TIFFs named by timestamp (the same map), camera
+// profiles by name, and bad input through the tool frame (exit status, one
+// error line, no output file), including folders without a usable frame.
 
 #include <gtest/gtest.h>
 #include <octomap/AbstractOcTree.h>
@@ -8,9 +10,12 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "io/depth_image.h"
 #include "io/octomap_io.h"
 #include "support/test_support.h"
 
@@ -203,6 +208,137 @@ TEST(MapBuildTool, BadInput) {
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("--association-tolerance"), std::string::npos);
   expect_no_temp_files(dir.path());
+}
+
+// The ICL-NUIM frames copied into `folder` as depth/<name>.<ext>, written
+// by `convert`, with the data's pose.txt.
+void copy_icl(
+    const std::string& folder, const std::function<std::string(int)>& name,
+    const std::function<void(const std::string&, const DepthImage&)>& write) {
+  mkdir(folder.c_str(), 0755);
+  mkdir((folder + "/depth").c_str(), 0755);
+  for (int k = 1; k <= 5; ++k)
+    write(folder + "/depth/" + name(k),
+          read_depth_png(kIcl + "/depth/" + std::to_string(k) + ".png"));
+  testing::write_file(folder + "/pose.txt", read_file(kIcl + "/pose.txt"));
+}
+
+nlohmann::json build(const std::string& scans, const std::string& out,
+                     const std::string& extra = "") {
+  const auto r = run_tool("map-build", quote(scans) +
+                                           " --camera icl-nuim --up-axis +y "
+                                           "--stride 4 --resolution 0.1 -q " +
+                                           extra + " -o " + quote(out));
+  EXPECT_EQ(r.status, 0) << r.err;
+  return r.status == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+}
+
+TEST(MapBuildTool, PgmAndFloatTiffLogsGiveThePngMap) {
+  TempDir dir;
+  // 16-bit PGMs named 1.pgm ... 5.pgm (the layout of many SLAM tutorials).
+  copy_icl(
+      dir.file("pgm"), [](int k) { return std::to_string(k) + ".pgm"; },
+      [](const std::string& path, const DepthImage& d) {
+        write_depth_image(path, d);
+      });
+  // Float TIFFs in metres, named by timestamp (30 Hz from t0).
+  copy_icl(
+      dir.file("tiff"),
+      [](int k) {
+        char name[64];
+        std::snprintf(name, sizeof name, "1341847980.%06d.tiff",
+                      (k - 1) * 33333);
+        return std::string(name);
+      },
+      [](const std::string& path, const DepthImage& d) {
+        DepthImage m;
+        m.width = d.width;
+        m.height = d.height;
+        for (std::uint16_t v : d.raw)
+          m.metres.push_back(static_cast<float>(v / 5000.0));
+        write_depth_image(path, m);
+      });
+  const nlohmann::json png = build(kIcl, dir.file("png.bt"));
+  const nlohmann::json pgm = build(dir.file("pgm"), dir.file("pgm.bt"));
+  const nlohmann::json tiff = build(dir.file("tiff"), dir.file("tiff.bt"));
+  ASSERT_FALSE(png.is_null());
+  ASSERT_FALSE(pgm.is_null());
+  ASSERT_FALSE(tiff.is_null());
+  for (const auto* j : {&png, &pgm, &tiff}) {
+    EXPECT_EQ((*j)["frames_used"], 5);
+    EXPECT_EQ((*j)["points_inserted"], 5 * 160 * 120);
+  }
+  // The same stored values: the same tree, voxel for voxel.
+  const OctreeFile a = read_octree(dir.file("png.bt"));
+  const OctreeFile b = read_octree(dir.file("pgm.bt"));
+  EXPECT_TRUE(*a.tree == *b.tree);
+  EXPECT_EQ(pgm["occupied_leaves"], png["occupied_leaves"]);
+  // Metres rounded to float32 move a point by < 1 um: at most a voxel or
+  // two of the ~2000 may change sides.
+  EXPECT_NEAR(tiff["occupied_leaves"].get<double>(),
+              png["occupied_leaves"].get<double>(), 2.0);
+  EXPECT_NEAR(tiff["leaves"].get<double>(), png["leaves"].get<double>(), 8.0);
+
+  // --camera takes a built-in name or a file: the profile file gives the
+  // same map as its name.
+  const nlohmann::json by_file =
+      build(kIcl, dir.file("file.bt"),
+            "--camera " + quote(testing::source_path("data/cameras/"
+                                                     "icl-nuim.json")));
+  EXPECT_TRUE(*read_octree(dir.file("file.bt")).tree == *a.tree);
+  (void)by_file;
+}
+
+TEST(MapBuildTool, NoUsableFrameIsAnError) {
+  TempDir dir;
+  const std::string out = dir.file("m.ot");
+  const std::string cam = " --camera icl-nuim -o " + quote(out);
+  // depth/ holds nothing named by a number.
+  const std::string named = dir.file("named");
+  mkdir(named.c_str(), 0755);
+  mkdir((named + "/depth").c_str(), 0755);
+  testing::write_file(named + "/depth/frame_a.png",
+                      read_file(kIcl + "/depth/1.png"));
+  testing::write_file(named + "/pose.txt", read_file(kIcl + "/pose.txt"));
+  expect_failure(quote(named) + cam, 1,
+                 "holds no depth frame named <number>.png, .pgm, .tif or "
+                 ".tiff",
+                 out);
+  // A TUM folder whose only frame has no pose within the tolerance.
+  const std::string tum = dir.file("tum");
+  mkdir(tum.c_str(), 0755);
+  mkdir((tum + "/depth").c_str(), 0755);
+  testing::write_file(tum + "/depth/a.png", read_file(kIcl + "/depth/1.png"));
+  testing::write_file(tum + "/depth.txt", "1.0 depth/a.png\n");
+  testing::write_file(tum + "/groundtruth.txt", "5.0 0 0 0 0 0 0 1\n");
+  expect_failure(quote(tum) + cam, 1,
+                 "no usable frame: 1 frames, 1 without a pose (no pose in "
+                 "groundtruth.txt within 0.02 s)",
+                 out);
+  // A time window that misses the log, even with a map to continue.
+  expect_failure(quote(kIcl) + " --from 100" + cam, 1,
+                 "no usable frame: 5 frames, 5 outside --from/--until", out);
+  // Four poses for five frames numbered 1..5.
+  const std::string four = dir.file("four");
+  copy_icl(
+      four, [](int k) { return std::to_string(k) + ".png"; },
+      [](const std::string& path, const DepthImage& d) {
+        write_depth_png(path, d);
+      });
+  std::string poses = read_file(kIcl + "/pose.txt");
+  poses.resize(poses.rfind('\n', poses.size() - 2) + 1);  // drop line 5
+  testing::write_file(four + "/pose.txt", poses);
+  expect_failure(quote(four) + cam, 1,
+                 "pose.txt: holds 4 poses, but depth/ holds 5 frames "
+                 "numbered 1 to 5: the pose list matches no frame list",
+                 out);
+  // An unknown profile name.
+  expect_failure(quote(kIcl) + " --camera tum-fr9 -o " + quote(out), 1,
+                 "tum-fr9: no built-in profile of that name", out);
+  expect_no_temp_files(dir.path());
+  const auto help = run_tool("map-build", "--help");
+  EXPECT_NE(help.out.find("--camera"), std::string::npos);
+  EXPECT_NE(help.out.find("tum-fr2"), std::string::npos);
 }
 
 }  // namespace
