@@ -1,6 +1,7 @@
 // Camera profiles: the built-in Kinect v1 profile against docs/design.md §4,
-// round trip, every built-in profile readable, one error per required key,
-// and the resolution of built-in names.
+// the public data sets' profiles (TUM RGB-D fr1/fr2/fr3, ICL-NUIM) against
+// their published intrinsics, round trip, every built-in profile readable,
+// one error per required key, and the resolution of built-in names.
 
 #include "io/camera_profile.h"
 
@@ -55,6 +56,56 @@ TEST(CameraProfile, EveryBuiltInProfileReads) {
         load_camera_profile(name.substr(0, name.size() - 5));
     EXPECT_EQ(p.name + ".json", name) << "the name key matches the file";
   }
+}
+
+// The TUM RGB-D benchmark's published colour-camera calibration per
+// Freiburg sensor (the depth images are registered to the colour images),
+// depth stored x 5000; and the ICL-NUIM camera with its flipped y axis.
+TEST(CameraProfile, PublicDataSetProfiles) {
+  struct Expected {
+    const char* name;
+    double fx, fy, cx, cy;
+  };
+  const Expected cases[] = {
+      {"tum-fr1", 517.306408, 516.469215, 318.643040, 255.313989},
+      {"tum-fr2", 520.908620, 521.007327, 325.141442, 249.701764},
+      {"tum-fr3", 535.4, 539.2, 320.1, 247.6},
+      {"icl-nuim", 481.2, -480.0, 319.5, 239.5},
+  };
+  for (const Expected& x : cases) {
+    const CameraProfile p = load_camera_profile(x.name);
+    EXPECT_EQ(p.name, x.name);
+    const CameraIntrinsics& c = p.intrinsics;
+    EXPECT_EQ(c.width, 640) << x.name;
+    EXPECT_EQ(c.height, 480) << x.name;
+    EXPECT_EQ(c.fx, x.fx) << x.name;
+    EXPECT_EQ(c.fy, x.fy) << x.name;
+    EXPECT_EQ(c.cx, x.cx) << x.name;
+    EXPECT_EQ(c.cy, x.cy) << x.name;
+    EXPECT_EQ(c.depth_scale, 5000.0) << x.name;
+    // The intrinsics-only loader reads the same numbers from the name.
+    const CameraIntrinsics k = load_camera_intrinsics(x.name);
+    EXPECT_EQ(k.fx, c.fx);
+    EXPECT_EQ(k.cy, c.cy);
+    EXPECT_EQ(k.max_range, c.max_range);
+  }
+  // The TUM sequences were recorded with Kinect v1s: its range and noise.
+  const CameraProfile kinect = load_camera_profile("kinect-v1");
+  for (const char* name : {"tum-fr1", "tum-fr2", "tum-fr3"}) {
+    const CameraProfile p = load_camera_profile(name);
+    EXPECT_EQ(p.intrinsics.min_range, kinect.intrinsics.min_range);
+    EXPECT_EQ(p.intrinsics.max_range, kinect.intrinsics.max_range);
+    EXPECT_EQ(p.noise.sigma(3.0), kinect.noise.sigma(3.0));
+  }
+  // A plain intrinsics file (no name, no noise) is fine for the
+  // intrinsics-only loader, not for a profile.
+  testing::TempDir dir;
+  testing::write_file(dir.file("k.json"),
+                      R"({"width": 4, "height": 3, "fx": 2, "fy": 2,
+                          "cx": 1.5, "cy": 1})");
+  EXPECT_EQ(load_camera_intrinsics(dir.file("k.json")).width, 4);
+  EXPECT_THROW(load_camera_profile(dir.file("k.json")), Error);
+  EXPECT_THROW(load_camera_intrinsics("tum-fr4"), Error);
 }
 
 TEST(CameraProfile, RoundTrip) {

@@ -224,11 +224,11 @@ void copy_icl(
 }
 
 nlohmann::json build(const std::string& scans, const std::string& out,
-                     const std::string& extra = "") {
-  const auto r = run_tool("map-build", quote(scans) +
-                                           " --camera icl-nuim --up-axis +y "
-                                           "--stride 4 --resolution 0.1 -q " +
-                                           extra + " -o " + quote(out));
+                     const std::string& camera = "icl-nuim") {
+  const auto r = run_tool("map-build", quote(scans) + " --camera " + camera +
+                                           " --up-axis +y --stride 4 "
+                                           "--resolution 0.1 -q -o " +
+                                           quote(out));
   EXPECT_EQ(r.status, 0) << r.err;
   return r.status == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
 }
@@ -283,16 +283,16 @@ TEST(MapBuildTool, PgmAndFloatTiffLogsGiveThePngMap) {
   // same map as its name.
   const nlohmann::json by_file =
       build(kIcl, dir.file("file.bt"),
-            "--camera " + quote(testing::source_path("data/cameras/"
-                                                     "icl-nuim.json")));
+            quote(testing::source_path("data/cameras/icl-nuim.json")));
+  EXPECT_EQ(by_file["occupied_leaves"], png["occupied_leaves"]);
   EXPECT_TRUE(*read_octree(dir.file("file.bt")).tree == *a.tree);
-  (void)by_file;
 }
 
 TEST(MapBuildTool, NoUsableFrameIsAnError) {
   TempDir dir;
   const std::string out = dir.file("m.ot");
-  const std::string cam = " --camera icl-nuim -o " + quote(out);
+  // -q: warnings about the skipped files stay out of the one error line.
+  const std::string cam = " -q --camera icl-nuim -o " + quote(out);
   // depth/ holds nothing named by a number.
   const std::string named = dir.file("named");
   mkdir(named.c_str(), 0755);
@@ -333,7 +333,7 @@ TEST(MapBuildTool, NoUsableFrameIsAnError) {
                  "numbered 1 to 5: the pose list matches no frame list",
                  out);
   // An unknown profile name.
-  expect_failure(quote(kIcl) + " --camera tum-fr9 -o " + quote(out), 1,
+  expect_failure(quote(kIcl) + " -q --camera tum-fr9 -o " + quote(out), 1,
                  "tum-fr9: no built-in profile of that name", out);
   expect_no_temp_files(dir.path());
   const auto help = run_tool("map-build", "--help");
