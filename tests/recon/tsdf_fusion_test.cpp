@@ -2,7 +2,9 @@
 // (lib/sim's Embree depth simulator, with and without the Kinect's noise):
 // the fused mesh lies on the room's five faces (distance of every vertex to
 // the analytic box), covers the faces the camera saw, is canonical and
-// deterministic; the depth window and the checks on bad input.
+// deterministic; float depth images (metres) fuse like 16-bit ones; a scan
+// folder of float TIFFs without intrinsics.json fused with a named camera
+// profile; the depth window and the checks on bad input.
 
 #include "recon/tsdf_fusion.h"
 
@@ -12,6 +14,7 @@
 #include <open3d/geometry/TriangleMesh.h>
 #include <open3d/pipelines/integration/ScalableTSDFVolume.h>
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,9 +22,11 @@
 #include "core/error.h"
 #include "eval/mesh_metrics.h"
 #include "io/camera_profile.h"
+#include "io/depth_image.h"
 #include "io/robot_profile.h"
 #include "sim/depth_sim.h"
 #include "sim/sim_scenes.h"
+#include "support/test_support.h"
 
 namespace ts {
 namespace {
@@ -227,6 +232,75 @@ TEST(TsdfFusion, EqualsOpen3DStockIntegration) {
   for (const Eigen::Vector3i& t : theirs->triangles_)
     degenerate += t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
   EXPECT_EQ(mine.triangles.size(), theirs->triangles_.size() - degenerate);
+}
+
+// A 16-bit frame as a float image in metres (0 stays 0).
+DepthImage to_metres(const DepthImage& raw, double scale) {
+  DepthImage m;
+  m.width = raw.width;
+  m.height = raw.height;
+  for (std::uint16_t v : raw.raw)
+    m.metres.push_back(static_cast<float>(v / scale));
+  return m;
+}
+
+TEST(TsdfFusion, FloatDepthFusesLikeSixteenBit) {
+  const CameraProfile cam = load_camera_profile("kinect-v1");
+  const DepthSimulator sim(testing::box_room(kW, kD, kH, 3), cam);
+  TsdfFusion raw(test_options()), metric(test_options());
+  const std::vector<Pose3D> poses = shots();
+  for (std::size_t f = 0; f < poses.size(); f += 3) {
+    const DepthImage d = sim.render(poses[f], {false, 11, f});
+    raw.integrate(d, cam.intrinsics, poses[f]);
+    metric.integrate(to_metres(d, cam.intrinsics.depth_scale), cam.intrinsics,
+                     poses[f]);
+  }
+  const TriangleMesh a = raw.extract_mesh(), b = metric.extract_mesh();
+  ASSERT_GT(a.vertices.size(), 1000u);
+  // raw / scale and float(raw / scale) agree to a float's rounding, far
+  // below a voxel: the same surface, vertex counts within 0.1 %.
+  EXPECT_NEAR(double(b.vertices.size()), double(a.vertices.size()),
+              0.001 * a.vertices.size());
+  EXPECT_GT(vertex_fit(b, 0.01).first, 0.95);
+}
+
+TEST(TsdfFusion, FloatTiffFolderWithANamedCamera) {
+  const CameraProfile cam = load_camera_profile("kinect-v1");
+  const DepthSimulator sim(testing::box_room(kW, kD, kH, 3), cam);
+  testing::TempDir dir;
+  mkdir(dir.file("depth").c_str(), 0755);
+  std::string poses_txt;
+  const std::vector<Pose3D> poses = shots();
+  int n = 0;
+  for (std::size_t f = 0; f < poses.size(); f += 6) {
+    ++n;
+    write_depth_image(dir.file("depth/" + std::to_string(n) + ".tiff"),
+                      to_metres(sim.render(poses[f], {false, 11, f}),
+                                cam.intrinsics.depth_scale));
+    const Pose3D& p = poses[f];
+    char line[256];
+    std::snprintf(
+        line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+        p.translation.x(), p.translation.y(), p.translation.z(), p.rotation.x(),
+        p.rotation.y(), p.rotation.z(), p.rotation.w());
+    poses_txt += line;
+  }
+  testing::write_file(dir.file("pose.txt"), poses_txt);
+  ReconFuseOptions o;
+  o.scans = dir.path();
+  o.output = dir.file("mesh.ply");
+  o.tsdf = test_options();
+  // No intrinsics.json: the camera must be named.
+  EXPECT_THROW(fuse_scans(o), Error);
+  EXPECT_FALSE(testing::file_exists(o.output));
+  o.camera = "kinect-v1";
+  const ReconFuseSummary s = fuse_scans(o);
+  EXPECT_EQ(s.frames_fused, static_cast<std::size_t>(n));
+  EXPECT_GT(s.vertices, 1000u);
+  // The box room's extent: x in [0, 2.5], y in [0, 2], floor at 0.
+  EXPECT_NEAR(s.bbox_min.z(), 0.0, 0.05);
+  EXPECT_NEAR(s.bbox_min.x(), 0.0, 0.05);
+  EXPECT_NEAR(s.bbox_max.x(), kW, 0.05);
 }
 
 TEST(TsdfFusion, RejectsBadInput) {
