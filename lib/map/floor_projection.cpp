@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/log.h"
 #include "core/parse.h"
 #include "io/artifact_info.h"
 #include "io/octomap_io.h"
@@ -114,11 +118,18 @@ GridGeometry projection_grid(const octomap::OcTree& tree,
 
 namespace {
 
-// The projection onto a given grid (options already validated).
+// The projection onto a given grid (options already validated). When `top`
+// is given it receives, per cell (row-major, lower row first as the map),
+// the highest top (metres, floor frame) of the occupied leaves that mark the
+// cell, -inf where none does.
 FloorMap project_onto(const octomap::OcTree& tree,
                       const ProjectionOptions& options,
-                      const GridGeometry& grid) {
+                      const GridGeometry& grid,
+                      std::vector<double>* top_z = nullptr) {
   FloorMap map = make_floor_map(grid, kCellUnknown);
+  if (top_z)
+    top_z->assign(static_cast<std::size_t>(grid.width) * grid.height,
+                  -std::numeric_limits<double>::infinity());
   if (tree.size() == 0) return map;
 
   const double band_lo = options.floor_z + options.epsilon;
@@ -161,9 +172,13 @@ FloorMap project_onto(const octomap::OcTree& tree,
     for (int j = j_begin; j < j_end; ++j) {
       for (int i = i_begin; i < i_end; ++i) {
         std::int8_t& c = cells.at(i, j);
-        if (occupied)
+        if (occupied) {
           c = kCellOccupied;
-        else if (c == kCellUnknown)
+          if (top_z) {
+            double& t = (*top_z)[static_cast<std::size_t>(j) * grid.width + i];
+            t = std::max(t, cz + half);
+          }
+        } else if (c == kCellUnknown)
           c = kCellFree;
       }
     }
@@ -171,7 +186,33 @@ FloorMap project_onto(const octomap::OcTree& tree,
   return map;
 }
 
+// The share of occupied cells whose highest occupied leaf top (`top`, from
+// project_onto) is at most options.low_height above the floor.
+double low_fraction_of(const FloorMap& map, const std::vector<double>& top,
+                       const ProjectionOptions& options) {
+  std::size_t occupied = 0, low = 0;
+  const double limit = options.floor_z + options.low_height + kTouchSlack;
+  for (int j = 0; j < map.cells.height(); ++j)
+    for (int i = 0; i < map.cells.width(); ++i) {
+      if (map.cells.at(i, j) != kCellOccupied) continue;
+      ++occupied;
+      if (top[static_cast<std::size_t>(j) * map.cells.width() + i] <= limit)
+        ++low;
+    }
+  return occupied == 0 ? 0.0 : static_cast<double>(low) / occupied;
+}
+
 }  // namespace
+
+double low_occupied_fraction(const octomap::OcTree& tree,
+                             const ProjectionOptions& options,
+                             const FloorMap& map) {
+  options.validate();
+  std::vector<double> top;
+  const FloorMap again =
+      project_onto(tree, options, map.cells.geometry(), &top);
+  return low_fraction_of(again, top, options);
+}
 
 FloorMap project_floor(const octomap::OcTree& tree,
                        const ProjectionOptions& options) {
@@ -193,11 +234,55 @@ std::string project_floor_file(const std::string& input,
   check_not_input(output, {input});
   check_not_input(pgm, {input});
   const OctreeFile file = read_octree(input);
-  FloorMap map = project_onto(*file.tree, options,
-                              projection_grid(*file.tree, options, input));
+  ProjectionOptions used = options;
+  nlohmann::ordered_json floor;
+  if (options.floor_auto) {
+    const FloorEstimate est =
+        estimate_floor(*file.tree, options.floor_estimate, input);
+    used.floor_z = est.floor_z;
+    if (!options.epsilon_given)
+      used.epsilon = est.suggested_epsilon(options.epsilon);
+    used.validate();
+    floor["mode"] = "auto";
+    floor["floor_z"] = used.floor_z;
+    floor["epsilon"] = used.epsilon;
+    floor["tilt_deg"] = est.tilt_deg;
+    floor["normal"] = {est.normal.x(), est.normal.y(), est.normal.z()};
+    floor["plane_z"] = est.plane_z;
+    floor["spread"] = est.spread;
+    floor["residual_rms"] = est.residual_rms;
+    floor["inliers"] = est.inliers;
+    floor["area_m2"] = est.area_m2;
+    floor["area_m2"] = est.area_m2;
+    floor["points"] = est.points;
+    floor["planes"] = est.planes;
+    log_info(input + ": floor at z = " + format_double(used.floor_z) +
+             " m, tilt " + format_double(est.tilt_deg) + " deg, spread " +
+             format_double(est.spread) + " m; epsilon " +
+             format_double(used.epsilon) + " m");
+  } else {
+    floor["mode"] = "given";
+    floor["floor_z"] = used.floor_z;
+    floor["epsilon"] = used.epsilon;
+  }
+  std::vector<double> top;
+  FloorMap map = project_onto(*file.tree, used,
+                              projection_grid(*file.tree, used, input), &top);
+  const double low = low_fraction_of(map, top, used);
+  floor["low_occupied_fraction"] = low;
+  if (!options.floor_auto && low > options.low_warning_fraction)
+    log_warning(input + ": " + format_double(std::round(low * 1000) / 10) +
+                " % of the occupied cells hold nothing higher than " +
+                format_double(used.low_height) +
+                " m above the floor (z = " + format_double(used.floor_z) +
+                " m): the floor height or epsilon is probably wrong; try "
+                "--floor auto");
   map.meta.provenance = provenance;
   write_floor_map(output, map);
-  return floor_map_info(map, output);
+  nlohmann::ordered_json summary =
+      nlohmann::ordered_json::parse(floor_map_info(map, output));
+  summary["floor"] = floor;
+  return summary.dump(2);
 }
 
 }  // namespace ts

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "io/floor_map.h"
+#include "map/floor_estimate.h"
 
 namespace octomap {
 class OcTree;
@@ -40,6 +41,19 @@ struct ProjectionOptions {
   // the resolution so that maps of successive time steps share one lattice.
   std::optional<Eigen::Vector4d> bounds;
   double margin = 0.0;  // metres added around the default bounds
+
+  // --floor auto (project_floor_file only): floor_z is replaced by the
+  // estimated floor's (floor_estimate.h), and, unless epsilon_given,
+  // epsilon by max(epsilon, the floor's spread + one voxel).
+  bool floor_auto = false;
+  bool epsilon_given = false;
+  FloorEstimateOptions floor_estimate;
+  // A given floor (not auto) is suspicious when more than
+  // low_warning_fraction of the occupied cells hold obstacles no higher than
+  // low_height above it: the floor itself, or a floor set too low, then
+  // shows as obstacles everywhere.
+  double low_height = 0.15;           // metres above floor_z
+  double low_warning_fraction = 0.3;  // of the occupied cells
 
   // Throws ts::Error("", ...) unless resolution > 0, epsilon >= 0, margin >=
   // 0, robot_height > epsilon, every value is finite and the
@@ -62,10 +76,23 @@ GridGeometry projection_grid(const octomap::OcTree& tree,
 FloorMap project_floor(const octomap::OcTree& tree,
                        const ProjectionOptions& options);
 
+// Share of the occupied cells of `map` (projected from `tree` with
+// `options`) whose highest occupied voxel in the band ends no higher than
+// options.low_height above options.floor_z; 0 when no cell is occupied.
+double low_occupied_fraction(const octomap::OcTree& tree,
+                             const ProjectionOptions& options,
+                             const FloorMap& map);
+
 // The map-project tool in one call: reads the octree at `input` (.ot/.bt),
 // projects it, writes `output` (a .yaml; the .pgm is written beside it, both
 // atomically) with `provenance` as its provenance comment, and returns the
-// JSON summary of the written map (floor_map_info of io/artifact_info.h).
+// JSON summary of the written map (floor_map_info of io/artifact_info.h)
+// with a "floor" object added: how the floor was chosen ("given" or
+// "auto"), floor_z and epsilon used, low_occupied_fraction, and for auto
+// the estimate (tilt_deg, normal, plane_z, spread, residual_rms, inliers,
+// points, planes). With a given floor, a low_occupied_fraction above
+// options.low_warning_fraction is logged as a warning. Throws ts::Error
+// also when --floor auto finds no floor.
 // Throws ts::Error on unreadable input, an output that would overwrite the
 // input, or an output name not ending in .yaml/.yml.
 std::string project_floor_file(const std::string& input,
