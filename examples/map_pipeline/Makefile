@@ -3,18 +3,24 @@
 # parameter can be changed for one stage (e.g. make ROBOT_HEIGHT=1.2).
 #
 #   make -C examples/map_pipeline            # on the repo's ICL-NUIM frames
-#   make -C examples/map_pipeline SCANS=/path/to/tum_rgbd_folder UP_AXIS=+z
+#   make -C examples/map_pipeline SCANS=/path/to/rgbd_dataset_freiburg2_pioneer_slam2 \
+#        CAMERA=tum-fr2 UP_AXIS=+z
+#
+# CAMERA is a built-in camera profile (kinect-v1, tum-fr1, tum-fr2, tum-fr3,
+# icl-nuim) or a .json file. FLOOR=auto estimates the floor (map-project
+# --floor auto: height, tilt and spread in $(OUT)/map_project.json);
+# FLOOR=<z> uses a known floor height instead.
 #
 # Tools are taken from build/bin (scripts/build makes them).
 
 ROOT       ?= $(abspath ../..)
 BIN        ?= $(ROOT)/build/bin
 SCANS      ?= $(ROOT)/tests/data/real/icl_nuim_5
-INTRINSICS ?= $(ROOT)/data/cameras/icl-nuim.json
+CAMERA     ?= icl-nuim
 UP_AXIS    ?= +y
 RESOLUTION ?= 0.05
 STRIDE     ?= 2
-FLOOR_Z    ?= -1.4
+FLOOR      ?= auto
 ROBOT_HEIGHT ?= 1.2
 OUT        ?= out
 
@@ -24,11 +30,12 @@ $(OUT):
 	mkdir -p $@
 
 $(OUT)/map.ot: | $(OUT)
-	$(BIN)/map-build $(SCANS) --intrinsics $(INTRINSICS) --up-axis $(UP_AXIS) \
+	$(BIN)/map-build $(SCANS) --camera $(CAMERA) --up-axis $(UP_AXIS) \
 	  --resolution $(RESOLUTION) --stride $(STRIDE) -o $@ > $(OUT)/map_build.json
 
 $(OUT)/floor.yaml: $(OUT)/map.ot
-	$(BIN)/map-project $< --floor-z $(FLOOR_Z) --robot-height $(ROBOT_HEIGHT) \
+	$(BIN)/map-project $< $(if $(filter auto,$(FLOOR)),--floor auto,--floor-z $(FLOOR)) \
+	  --robot-height $(ROBOT_HEIGHT) \
 	  --resolution $(RESOLUTION) -o $@ > $(OUT)/map_project.json
 
 $(OUT)/floor.png: $(OUT)/floor.yaml

@@ -3,6 +3,7 @@ ts_test(tools info_test.cpp ts_io ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_j
         opencv_core opencv_imgcodecs)
 ts_test(tools render_test.cpp ts_map nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 ts_shell_test(tools map_project_cli_test.sh)
+ts_shell_test(tools map_pipeline_test.sh)
 ts_shell_test(tools info_cli_test.sh)
 ts_shell_test(tools render_cli_test.sh)
 ts_test(tools map_build_test.cpp ts_io ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)

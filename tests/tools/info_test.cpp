@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "io/camera_intrinsics.h"
+#include "io/depth_image.h"
 #include "io/point_cloud.h"
 #include "io/tfield.h"
 #include "io/tum_trajectory.h"
@@ -200,6 +201,19 @@ TEST(InfoTool, IntrinsicsPointCloudAndDepth) {
   EXPECT_EQ(j["valid_pixels"], cv::countNonZero(valid));
   EXPECT_DOUBLE_EQ(j["raw"]["min"].get<double>(), lo);
   EXPECT_DOUBLE_EQ(j["raw"]["max"].get<double>(), hi);
+
+  // A float TIFF in metres: 0 and NaN hold no measurement.
+  DepthImage m;
+  m.width = 3;
+  m.height = 1;
+  m.metres = {1.5f, 0.0f, 4.25f};
+  write_depth_image(dir.file("d.tiff"), m);
+  j = info(quote(dir.file("d.tiff")));
+  EXPECT_EQ(j["format"], "depth_image");
+  EXPECT_EQ(j["valid_pixels"], 2);
+  EXPECT_EQ(j["metres"]["min"], 1.5);
+  EXPECT_EQ(j["metres"]["max"], 4.25);
+  EXPECT_FALSE(j.contains("raw"));
 }
 
 TEST(InfoTool, ScanFolder) {
@@ -225,6 +239,20 @@ TEST(InfoTool, ScanFolder) {
   EXPECT_DOUBLE_EQ(j["time"]["min"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(j["time"]["max"].get<double>(), 5.0);
   EXPECT_DOUBLE_EQ(j["intrinsics"]["fy"].get<double>(), -480.0);
+
+  // Frames named by timestamp with a groundtruth trajectory, no depth.txt.
+  testing::TempDir stamped;
+  testing::run("mkdir " + quote(stamped.file("depth")));
+  for (const char* t : {"100.5", "101.25"})
+    testing::write_file(stamped.file(std::string("depth/") + t + ".png"),
+                        testing::read_file(icl + "/depth/1.png"));
+  testing::write_file(stamped.file("groundtruth.txt"), "100.5 0 0 0 0 0 0 1\n");
+  write_intrinsics(stamped.file("intrinsics.json"), c);
+  const json s = info(quote(stamped.path()));
+  EXPECT_EQ(s["layout"], "stamped-files");
+  EXPECT_EQ(s["frames"], 2);
+  EXPECT_EQ(s["frames_with_pose"], 1);
+  EXPECT_DOUBLE_EQ(s["time"]["max"].get<double>(), 101.25);
 }
 
 }  // namespace
