@@ -95,6 +95,14 @@ int main(int argc, char** argv) {
       "Explicit world -> floor transform tx,ty,tz,qx,qy,qz,qw (m, "
       "quaternion w last) instead of --up-axis");
   up->excludes(w2f);
+  cli.add_flag("--level", b.level,
+               "Level the map: fit the floor plane to the scans' points "
+               "(RANSAC, the lowest large near-horizontal surface), turn it "
+               "to horizontal and shift it to z = 0; the summary's \"level\" "
+               "gives the tilt found and the world-to-floor transform used "
+               "(pass it as --world-to-floor to continue the map)");
+  cli.add_option("--level-stride", b.level_stride,
+                 "--level: use every n-th depth pixel in u and v for the fit");
   return tool.main(
       argc, argv, [&] { o.validate(); },
       [&] {

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "io/camera_intrinsics.h"
 #include "io/camera_profile.h"
 #include "io/octomap_io.h"
+#include "map/floor_estimate.h"
 
 namespace ts {
 
@@ -71,6 +73,7 @@ void MapBuildOptions::validate() const {
           "the upper clamping threshold must lie in (0.5, 1)");
   require(std::isfinite(p.max_range), "--max-range", "must be finite");
   require(stride >= 1, "--stride", "the pixel stride must be >= 1");
+  require(level_stride >= 1, "--level-stride", "the pixel stride must be >= 1");
   require(std::isfinite(association_tolerance) && association_tolerance > 0.0,
           "--association-tolerance", "must be > 0 seconds");
   require(!std::isnan(from) && !std::isnan(until) && from < until, "--from",
@@ -195,6 +198,51 @@ MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
   return summary;
 }
 
+Eigen::Isometry3d level_world_to_floor(const ScanLog& log,
+                                       const MapBuildOptions& options,
+                                       MapBuildSummary& summary) {
+  const Eigen::Isometry3d w2f = world_to_floor_transform(options);
+  const double max_range = octomap_max_range(
+      options.octree, log.has_intrinsics() ? log.intrinsics().max_range : 0.0);
+  const int stride = std::max(options.stride, options.level_stride);
+  std::vector<Eigen::Vector3d> points;
+  const auto& entries = log.entries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const ScanEntry& e = entries[i];
+    if (!(e.time >= options.from && e.time < options.until) || !e.has_pose)
+      continue;
+    const Eigen::Isometry3d c2f = w2f * e.camera_to_world.isometry();
+    for (const Eigen::Vector3f& q : log.load_points(i, stride)) {
+      // Beyond the range OctoMap uses the depth is too noisy to be a
+      // surface (those rays only clear space).
+      if (max_range > 0.0 && q.norm() > max_range) continue;
+      points.push_back(c2f * q.cast<double>());
+    }
+  }
+  if (points.empty())
+    throw Error(options.scans,
+                "--level: no measured point to find the "
+                "floor in");
+  const FloorEstimate est =
+      estimate_floor(points, options.octree.resolution, {}, options.scans);
+  Eigen::Isometry3d level = Eigen::Isometry3d::Identity();
+  level.linear() =
+      Eigen::Quaterniond::FromTwoVectors(est.normal, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+  level.translation() = Eigen::Vector3d(0, 0, -(level * est.centroid).z());
+  const Eigen::Isometry3d result = level * w2f;
+  summary.levelled = true;
+  summary.level_tilt_deg = est.tilt_deg;
+  summary.level_normal = est.normal;
+  summary.level_floor_z = est.plane_z;
+  summary.level_spread = est.spread;
+  summary.world_to_floor = Pose3D::from_isometry(result);
+  log_info(options.scans + ": levelled a floor tilted by " +
+           format_double(est.tilt_deg) +
+           " deg at z = " + format_double(est.plane_z) + " m");
+  return result;
+}
+
 MapBuildSummary build_map(const MapBuildOptions& options) {
   options.validate();
   check_not_input(options.output, {options.map_in, options.intrinsics});
@@ -222,7 +270,23 @@ MapBuildSummary build_map(const MapBuildOptions& options) {
     tree = std::make_unique<octomap::OcTree>(options.octree.resolution);
   }
 
-  MapBuildSummary summary = insert_scans(log, options, *tree);
+  MapBuildSummary level;
+  MapBuildOptions used = options;
+  if (options.level) {
+    used.world_to_floor =
+        Pose3D::from_isometry(level_world_to_floor(log, options, level));
+    used.has_world_to_floor = true;
+    used.up_axis = "+z";
+  }
+  MapBuildSummary summary = insert_scans(log, used, *tree);
+  if (level.levelled) {
+    summary.levelled = true;
+    summary.level_tilt_deg = level.level_tilt_deg;
+    summary.level_normal = level.level_normal;
+    summary.level_floor_z = level.level_floor_z;
+    summary.level_spread = level.level_spread;
+    summary.world_to_floor = level.world_to_floor;
+  }
   summary.output = options.output;
   if (summary.frames_used == 0) {
     // A map without a single frame in it is never what was asked for (a
@@ -267,6 +331,22 @@ std::string MapBuildSummary::to_json() const {
   j["leaves"] = leaves;
   j["occupied_leaves"] = occupied_leaves;
   j["resolution"] = resolution;
+  if (levelled) {
+    const Pose3D& p = world_to_floor;
+    char w2f[256];
+    std::snprintf(w2f, sizeof w2f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
+                  p.translation.x(), p.translation.y(), p.translation.z(),
+                  p.rotation.x(), p.rotation.y(), p.rotation.z(),
+                  p.rotation.w());
+    j["level"] = {
+        {"tilt_deg", level_tilt_deg},
+        {"normal", {level_normal.x(), level_normal.y(), level_normal.z()}},
+        {"floor_z", level_floor_z},
+        {"spread", level_spread},
+        {"world_to_floor", w2f}};
+  } else {
+    j["level"] = nullptr;
+  }
   if (occupied_leaves > 0) {
     j["bbox"] = {{"frame", "floor"},
                  {"min", {bbox_min.x(), bbox_min.y(), bbox_min.z()}},

@@ -57,7 +57,14 @@ struct MapBuildOptions {
   // the rotation taking it to +z) or an explicit transform.
   std::string up_axis = "+z";
   bool has_world_to_floor = false;
-  Pose3D world_to_floor;   // used when has_world_to_floor
+  Pose3D world_to_floor;  // used when has_world_to_floor
+  // --level: estimate the floor plane from the scans' points (every
+  // level_stride-th pixel of every used frame, moved into the floor frame
+  // above) and level the map: the floor frame is turned by the smallest
+  // rotation taking the floor's normal to +z and shifted so that the floor
+  // lies at z = 0 (build_map only; see MapBuildSummary::level).
+  bool level = false;
+  int level_stride = 8;
   std::string provenance;  // written into the output header
 
   // Throws ts::Error(<option>, ...) unless: resolution > 0; 0 < prob_miss <
@@ -88,6 +95,16 @@ struct MapBuildSummary {
   Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d bbox_max = Eigen::Vector3d::Zero();
   double seconds = 0.0;  // wall-clock time of the insertion
+
+  // With --level: the floor found in the unlevelled floor frame and the
+  // world -> floor transform actually used (pass it as --world-to-floor to
+  // continue the map in the same frame).
+  bool levelled = false;
+  double level_tilt_deg = 0.0;
+  Eigen::Vector3d level_normal = Eigen::Vector3d::UnitZ();
+  double level_floor_z = 0.0;  // plane height at its centroid, before
+  double level_spread = 0.0;   // of the floor points, metres
+  Pose3D world_to_floor;       // the levelled transform
 
   // One JSON object. The wall-clock time is left out so that the summary of
   // a re-run is identical; build_map logs it on stderr instead.
@@ -132,9 +149,20 @@ void insert_frame(octomap::OcTree& tree,
 MapBuildSummary insert_scans(const ScanLog& log, const MapBuildOptions& options,
                              octomap::OcTree& tree);
 
-// The whole tool: validate, open the scans, load --map-in or start empty,
-// insert, write the output atomically (.ot or .bt by extension, with the
-// provenance in its header). Returns the summary.
+// The levelled world -> floor transform of the frames of `log` that
+// insert_scans would use (pose, time window), with `summary`'s level fields
+// filled: the floor plane (map/floor_estimate.h on the frames' points, every
+// options.level_stride-th pixel, voxel size options.octree.resolution) is
+// turned to z = 0 by the smallest rotation taking its normal to +z, then
+// shifted down by its height. Throws ts::Error(scans, ...) when no floor is
+// found.
+Eigen::Isometry3d level_world_to_floor(const ScanLog& log,
+                                       const MapBuildOptions& options,
+                                       MapBuildSummary& summary);
+
+// The whole tool: validate, open the scans, level (--level), load --map-in
+// or start empty, insert, write the output atomically (.ot or .bt by
+// extension, with the provenance in its header). Returns the summary.
 MapBuildSummary build_map(const MapBuildOptions& options);
 
 }  // namespace ts

@@ -253,5 +253,52 @@ TEST(FloorEstimate, IclNuimTiltsAreRecovered) {
   }
 }
 
+// map-build --level on the ICL-NUIM frames: the floor plane is fitted to the
+// scans' points (not voxels), so a tilt applied to the poses is recovered
+// at the default 5 cm resolution, and the levelled frame is the same for
+// every applied tilt.
+TEST(FloorEstimate, LevelledIclNuimMapsAgree) {
+  ScanLogOptions lo;
+  lo.intrinsics = load_camera_intrinsics("icl-nuim");
+  const ScanLog log = ScanLog::open(testing::data_path("real/icl_nuim_5"), lo);
+  auto level = [&](const Eigen::Matrix3d& tilt, MapBuildSummary& s) {
+    MapBuildOptions o;
+    o.has_world_to_floor = true;
+    Eigen::Isometry3d w2f = Eigen::Isometry3d::Identity();
+    w2f.linear() = tilt * up_axis_rotation("+y");
+    o.world_to_floor = Pose3D::from_isometry(w2f);
+    return level_world_to_floor(log, o, s);
+  };
+  MapBuildSummary s0;
+  const Eigen::Isometry3d l0 = level(Eigen::Matrix3d::Identity(), s0);
+  EXPECT_TRUE(s0.levelled);
+  EXPECT_LT(s0.level_tilt_deg, 1.5);
+  EXPECT_LT(s0.level_floor_z, -0.8);  // the floor lies below the cameras
+  // The world's floor normal, as the levelled frame sees it: +z.
+  const Eigen::Vector3d n0 = s0.level_normal;
+  for (const auto& [axis, degrees] :
+       std::vector<std::pair<Eigen::Vector3d, double>>{
+           {Eigen::Vector3d::UnitX(), 3.0},
+           {Eigen::Vector3d::UnitY(), -4.0},
+           {Eigen::Vector3d(1, 1, 0).normalized(), 2.0}}) {
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(rad(degrees), axis).toRotationMatrix();
+    MapBuildSummary s;
+    const Eigen::Isometry3d l = level(r, s);
+    EXPECT_LT(angle_deg(s.level_normal, r * n0), 0.5) << degrees << " deg";
+    EXPECT_NEAR(s.level_tilt_deg, angle_deg(r * n0, Eigen::Vector3d::UnitZ()),
+                0.5)
+        << degrees << " deg";
+    // Both levelled frames put the world's vertical on +z.
+    const Eigen::Vector3d up_world =
+        l0.linear().transpose() * Eigen::Vector3d::UnitZ();
+    EXPECT_LT(angle_deg(l.linear() * up_world, Eigen::Vector3d::UnitZ()), 0.5)
+        << degrees << " deg";
+    // ... and the floor at the same height, z = 0.
+    EXPECT_NEAR((l * (l0.inverse() * Eigen::Vector3d(0.1, 0.2, 0))).z(), 0.0,
+                0.03);
+  }
+}
+
 }  // namespace
 }  // namespace ts

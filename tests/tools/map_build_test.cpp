@@ -288,6 +288,46 @@ TEST(MapBuildTool, PgmAndFloatTiffLogsGiveThePngMap) {
   EXPECT_TRUE(*read_octree(dir.file("file.bt")).tree == *a.tree);
 }
 
+TEST(MapBuildTool, LevelPutsTheFloorAtZeroAndReportsTheTilt) {
+  TempDir dir;
+  // The ICL frames with +y up turned a further 3 degrees about x: the world
+  // -> floor rotation is R_x(93 deg), quaternion (sin 46.5, 0, 0, cos 46.5).
+  const std::string tilted = quote(kIcl) +
+                             " --camera icl-nuim --world-to-floor "
+                             "0,0,0,0.725374371,0,0,0.688354576 -q";
+  auto r = run_tool("map-build",
+                    tilted + " --level -o " + quote(dir.file("level.bt")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["level"].is_object()) << r.out;
+  // 3 degrees applied, the floor itself within a degree of level.
+  EXPECT_NEAR(j["level"]["tilt_deg"].get<double>(), 3.0, 1.0);
+  EXPECT_LT(j["level"]["floor_z"].get<double>(), -0.8);
+  // Levelled: the floor voxels are the lowest, at z = 0.
+  EXPECT_NEAR(j["bbox"]["min"][2].get<double>(), 0.0, 0.1);
+  // map-project with its default floor (z = 0) needs no --floor-z now, and
+  // finds the floor where --level put it.
+  const auto p = run_tool("map-project", quote(dir.file("level.bt")) +
+                                             " --floor auto -q -o " +
+                                             quote(dir.file("f.yaml")));
+  ASSERT_EQ(p.status, 0) << p.err;
+  const auto f = nlohmann::json::parse(p.out)["floor"];
+  EXPECT_NEAR(f["floor_z"].get<double>(), 0.0, 0.06);
+  EXPECT_LT(f["tilt_deg"].get<double>(), 1.0);
+  // The reported transform continues the map in the same frame.
+  r = run_tool("map-build",
+               quote(kIcl) +
+                   " --camera icl-nuim -q "
+                   "--world-to-floor " +
+                   j["level"]["world_to_floor"].get<std::string>() + " -o " +
+                   quote(dir.file("again.bt")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["occupied_leaves"].get<double>(),
+              j["occupied_leaves"].get<double>(),
+              0.005 * j["occupied_leaves"].get<double>());
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["level"].is_null());
+}
+
 TEST(MapBuildTool, NoUsableFrameIsAnError) {
   TempDir dir;
   const std::string out = dir.file("m.ot");
