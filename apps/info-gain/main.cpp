@@ -1,5 +1,5 @@
 // info-gain: the information gain of the topology graph's edges (§4.2,
-// DESIGN.md §5): the entropy of the OctoMap's voxels (unknown = 1 bit,
+// docs/design.md §5): the entropy of the OctoMap's voxels (unknown = 1 bit,
 // known = 0, voxels above the robot's height known), the quality of the
 // views a robot has at points along each edge (rays marched through a
 // dense voxel copy, weighted by scanning distance and slope, normalised by
@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
                  "Robot profile: a built-in name (fetch, turtlebot) or a "
                  "profile .json; its camera profile gives intrinsics and "
                  "range");
+  cli.add_option("--camera", o.gain.camera,
+                 "Camera profile (kinect-v1, tum-fr1, tum-fr2, tum-fr3, "
+                 "icl-nuim or a .json file) instead of the robot's");
   cli.add_option("--robot-height", o.gain.robot_height,
                  "Voxels above this height (m over the floor) are known "
                  "(paper: parts above the robot); 0: the profile's height");

@@ -21,7 +21,7 @@ namespace ts {
 // Noise of the measured depth along the optical axis. "none": exact depths;
 // "axial_quadratic": zero-mean Gaussian noise with standard deviation
 // sigma(z) = a + b (z - z0)^2 metres at z-depth z metres (the Kinect v1
-// model of Nguyen et al. 2012, DESIGN.md §4).
+// model of Nguyen et al. 2012, docs/design.md §4).
 struct DepthNoise {
   enum class Type { kNone, kAxialQuadratic };
   Type type = Type::kNone;
@@ -65,5 +65,11 @@ std::string profile_path(const std::string& kind,
 
 // read_camera_profile(profile_path("cameras", name_or_path)).
 CameraProfile load_camera_profile(const std::string& name_or_path);
+
+// The intrinsics of a built-in camera profile (kinect-v1, tum-fr1, tum-fr2,
+// tum-fr3, icl-nuim, ...) or of a file, which may be a full profile or a
+// plain intrinsics file: read_intrinsics(profile_path("cameras", ...)).
+// For the tools that only back-project depth (map-build, recon-fuse).
+CameraIntrinsics load_camera_intrinsics(const std::string& name_or_path);
 
 }  // namespace ts

@@ -1,5 +1,5 @@
 #pragma once
-// TSDF fusion of depth scans and mesh extraction (DESIGN.md §2 lib/recon; the
+// TSDF fusion of depth scans and mesh extraction (design.md §2 lib/recon; the
 // paper fused its scans with VoxelHashing on the GPU, §6). A truncated signed
 // distance function is accumulated in a voxel-hashed volume (Open3D's
 // ScalableTSDFVolume: blocks of 16^3 voxels allocated where depth is seen)
@@ -86,6 +86,9 @@ class TsdfFusion {
 struct ReconFuseOptions {
   std::string scans;   // scan folder (lib/io/scan_log.h layouts with depth)
   std::string output;  // mesh: .ply (binary) or .obj
+  // Optional camera overriding <scans>/intrinsics.json: a built-in profile
+  // name or a profile / intrinsics file (load_camera_intrinsics).
+  std::string camera;
   TsdfOptions tsdf;
   int frame_stride = 1;    // fuse every n-th frame that has a pose
   std::string provenance;  // written as the mesh header comment
