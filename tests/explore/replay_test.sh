@@ -10,7 +10,9 @@ source "$TS_LIB_SH"
 LOG="$WORK/log"
 # A light scan and camera load keeps the test short (the stages are the same).
 LIGHT="--scan-rate 2 --map-stride 8 --fuse-every 4 --traj-samples 5 --traj-candidates 5"
-"$TS_BIN/explore" --preset small --max-steps 2 $LIGHT --log-steps "$LOG" \
+# Seven steps: the default small scene routes along the skeleton from step 5
+# on (SKELETON_* in steps.mk), after routed and field sub-steps.
+"$TS_BIN/explore" --preset small --max-steps 7 $LIGHT --log-steps "$LOG" \
   -o "$WORK/run" >"$WORK/summary.json" 2>"$WORK/explore.err" ||
   fail "explore: $(cat "$WORK/explore.err")"
 for f in steps.mk scans/depth.txt initial/path.tum step_000/map.ot \
@@ -19,7 +21,11 @@ for f in steps.mk scans/depth.txt initial/path.tum step_000/map.ot \
          step_000/path.tum step_000/camera.tum step_001/scans.tum; do
   [ -s "$LOG/$f" ] || fail "the step log lacks $f"
 done
-grep -q '^STEPS := step_000 step_001$' "$LOG/steps.mk" || fail "steps.mk: $(grep STEPS "$LOG/steps.mk")"
+grep -q '^STEPS := step_000 step_001 step_002 step_003 step_004 step_005 step_006$' "$LOG/steps.mk" ||
+  fail "steps.mk: $(grep STEPS "$LOG/steps.mk")"
+# The new routing is in the log, so the replay below covers it.
+grep -q '^SKELETON_step_00[0-9]_[0-9] := 1$' "$LOG/steps.mk" || fail "no skeleton routing in the logged run"
+grep -q '^MODE_step_00[0-9]_[0-9] := routed$' "$LOG/steps.mk" || fail "no routed sub-step in the logged run"
 make -s -f "$TS_SOURCE/examples/replay/Makefile" LOG="$LOG" OUT="$WORK/replay" \
   BIN="$TS_BIN" -j2 >"$WORK/make.out" 2>&1 || fail "make: $(tail -5 "$WORK/make.out")"
 n=$(cd "$WORK/replay" && find . -type f | wc -l)
