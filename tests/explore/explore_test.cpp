@@ -33,11 +33,16 @@ const std::string kOptions =
     "--preset small --scene-seed 5 --scan-rate 2 --map-stride 8 "
     "--fuse-every 4 --traj-samples 5 --traj-candidates 5";
 
-// Measured with kOptions (explore 0.1.0): terminated after 70 time steps
-// with coverage 1.0 (every ground-truth surface voxel observed), 39.5 m of
-// travel in 147 s of robot time. The issue asks for >= 0.9; the assert
-// keeps a margin below the measured value.
-constexpr double kMinCoverage = 0.95;
+// Measured with kOptions (explore 0.1.0, geodesic transit on): terminated
+// after 149 time steps, 82.0 m of travel in 305 s of robot time, strict
+// coverage 0.933 (a ground-truth voxel counts only when it is itself
+// occupied in the map; eval/coverage.h), 0.998 with the normal tolerance:
+// for 6.5 % of the voxels the map's hits lie one voxel in front of or
+// behind the surface. (The former bound, 0.95, was for the 3D-dilated rule
+// that coverage no longer uses.) The asserts keep a margin below the
+// measured values.
+constexpr double kMinCoverage = 0.92;
+constexpr double kMinCoverageNormal = 0.99;
 
 class ExploreSmall : public ::testing::Test {
  protected:
@@ -70,6 +75,8 @@ TEST_F(ExploreSmall, TerminatesByTheStopRuleWithHighCoverage) {
       nlohmann::json::parse(read_file(run("metrics.json")));
   const double coverage = metrics["coverage"]["rate"].get<double>();
   EXPECT_GE(coverage, kMinCoverage) << metrics.dump();
+  EXPECT_GE(metrics["coverage_normal_tolerance"]["rate"].get<double>(),
+            kMinCoverageNormal);
   // The summary, the timeline and eval's metrics agree on the final state.
   EXPECT_DOUBLE_EQ(summary["coverage"].get<double>(), coverage);
   const Timeline timeline = read_timeline(run("timeline.csv"));
