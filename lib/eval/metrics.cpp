@@ -215,10 +215,14 @@ std::string evaluate_run(const EvalOptions& o) {
   t["steps"] = rows.size();
   Json times = Json::array(), coverage = Json::array(), entropy = Json::array(),
        degenerate = Json::array(), wedges = Json::array(),
-       trisectors = Json::array();
+       trisectors = Json::array(), normal = Json::array();
   for (const TimelineRow& row : rows) {
     times.push_back(row.time_s);
     coverage.push_back(row.coverage);
+    // -1: the step's normal-tolerance coverage was not measured (older
+    // timelines): null.
+    normal.push_back(row.coverage_normal >= 0.0 ? Json(row.coverage_normal)
+                                                : Json(nullptr));
     entropy.push_back(row.entropy_bits);
     degenerate.push_back(row.degenerate_points);
     wedges.push_back(row.wedges);
@@ -226,6 +230,7 @@ std::string evaluate_run(const EvalOptions& o) {
   }
   t["time_s"] = times;
   t["coverage"] = coverage;
+  t["coverage_normal_tolerance"] = normal;
   t["entropy_bits"] = entropy;
   t["degenerate_points"] = degenerate;
   t["wedges"] = wedges;

@@ -13,7 +13,9 @@
 // Time and travel to 90 % and 99 % coverage: the robot time (timeline
 // time_s, s, the run's clock from 0 at the start pose) and the path length
 // so far (travel_m) at the end of the first time step whose timeline
-// `coverage` (strict) is >= 0.9 (0.99); null when no step reaches it.
+// `coverage` (strict) is >= 0.9 (0.99); null when no step reaches it. The
+// timeline's `coverage_normal` column gives the normal-tolerance series
+// (null for the steps that did not measure it).
 
 #include <string>
 

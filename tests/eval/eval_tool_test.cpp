@@ -168,6 +168,9 @@ TEST(EvalTool, MetricsOfTheRun) {
        {"time_to_90_s", "travel_to_90_m", "time_to_99_s", "travel_to_99_m"})
     EXPECT_TRUE(m["coverage"][key].is_null()) << key;
   EXPECT_EQ(m["timeline"]["coverage"], nlohmann::json({0.1, 0.2}));
+  // Its rows leave coverage_normal unmeasured (-1): nulls.
+  EXPECT_EQ(m["timeline"]["coverage_normal_tolerance"],
+            nlohmann::json::parse("[null, null]"));
   // The sinusoid's analytic angular acceleration and its length.
   const double expected = 2.0 * kA * kK * kK * kK * kV * kV / M_PI;
   EXPECT_NEAR(m["path"]["mean_abs_angular_acceleration_rad_s2"].get<double>(),
@@ -247,6 +250,7 @@ TEST(EvalTool, TimeAndTravelToNinetyAndNinetyNinePercent) {
     rows[i].time_s = 10.0 + 4.0 * i;
     rows[i].travel_m = 1.5 * i;
     rows[i].coverage = coverage[i];
+    rows[i].coverage_normal = i == 0 ? -1.0 : 0.5 * (1.0 + coverage[i]);
   }
   write_timeline(run + "/timeline.csv", rows, "test");
   const std::string out = f.dir.file("t90.json");
@@ -254,11 +258,18 @@ TEST(EvalTool, TimeAndTravelToNinetyAndNinetyNinePercent) {
       "eval", "--scene " + quote(f.scene) + " --run " + quote(run) +
                   " --no-icp --sample-spacing 0.04 -q -o " + quote(out));
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json c = nlohmann::json::parse(read_file(out))["coverage"];
+  const nlohmann::json m = nlohmann::json::parse(read_file(out));
+  const nlohmann::json& c = m["coverage"];
   EXPECT_EQ(c["time_to_90_s"], 18.0);  // >= 0.9 at step 2
   EXPECT_EQ(c["travel_to_90_m"], 3.0);
   EXPECT_EQ(c["time_to_99_s"], 26.0);  // 0.991 at step 4
   EXPECT_EQ(c["travel_to_99_m"], 6.0);
+  // The normal-tolerance series: null where the row did not measure it.
+  const nlohmann::json& normal = m["timeline"]["coverage_normal_tolerance"];
+  ASSERT_EQ(normal.size(), 6u);
+  EXPECT_TRUE(normal[0].is_null());
+  for (int i = 1; i < 6; ++i)
+    EXPECT_EQ(normal[i].get<double>(), 0.5 * (1.0 + coverage[i])) << i;
 }
 
 TEST(EvalTool, BadInput) {
