@@ -33,7 +33,8 @@ const std::string kOptions =
     "--preset small --scene-seed 5 --scan-rate 2 --map-stride 8 "
     "--fuse-every 4 --traj-samples 5 --traj-candidates 5";
 
-// Measured with kOptions (explore 0.1.0, geodesic transit on): terminated
+// Measured with kOptions at 75dfbb5 (explore 0.1.0 before the issue-13
+// routing rewrite, geodesic transit on): terminated
 // after 149 time steps, 82.0 m of travel in 305 s of robot time, strict
 // coverage 0.933 (a ground-truth voxel counts only when it is itself
 // occupied in the map; eval/coverage.h), 0.998 with the normal tolerance:
