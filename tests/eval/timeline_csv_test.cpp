@@ -92,8 +92,9 @@ TEST(TimelineCsv, RoundTripIsExact) {
                          MotionMode::kSkeleton, MotionMode::kGeodesic,
                          MotionMode::kFrontier, MotionMode::kWait}) {
       EXPECT_EQ(a.motion[m].sub_steps, b.motion[m].sub_steps);
-      if (m != MotionMode::kWait)
+      if (m != MotionMode::kWait) {
         EXPECT_EQ(a.motion[m].metres, b.motion[m].metres);
+      }
     }
     EXPECT_EQ(a.motion.turn_s, b.motion.turn_s);
     EXPECT_EQ(a.motion.wait_s, b.motion.wait_s);
