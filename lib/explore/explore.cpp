@@ -177,11 +177,6 @@ CameraIntrinsics intrinsics_round_trip(const CameraIntrinsics& cam) {
   return read_intrinsics(s, "intrinsics");
 }
 
-double yaw_of(const Pose3D& pose) {
-  const Eigen::Vector3d x = pose.rotation * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
-
 // path-advect's RK4 step: the largest length <= 0.05 m that divides the
 // robot's run of one sub-step, so that a pathline pose falls on every
 // sub-step's end (the robot runs whole sub-steps, Algorithm 1).
@@ -290,7 +285,7 @@ class Explorer {
   Eigen::Vector2d travel_target_ = Eigen::Vector2d::Zero();
   int travel_started_step_ = 0;
   int travel_ended_step_ = -1000000;
-  std::vector<Eigen::Vector2d> visited_;  // where geodesic transits ended
+  std::vector<Eigen::Vector2d> visited_;  // targets of ended travels
   bool frontier_left_ = false;            // the stop rule fired with frontier
   // Frontier targets given up: the robot stood within arrive_distance of
   // one for kFrontierPatience sub-steps and it still bordered unknown space
@@ -320,9 +315,14 @@ class Explorer {
   void plan_field(int t, int s, const PathAdvector& advector,
                   const TensorField& seq, bool too_near, SubStepFiles* sub,
                   SubPlan* plan);
+  // `base` receives the executed poses as TUM readers see them (for the
+  // camera stage), `written` the same poses as planned, whose TUM lines
+  // they are (path.tum: the replay copies those lines).
   void execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
-               std::vector<StampedPose>* base, std::vector<MotionMode>* modes,
-               PathEvents* events, MotionTally* tally);
+               std::vector<StampedPose>* base,
+               std::vector<StampedPose>* written,
+               std::vector<MotionMode>* modes, PathEvents* events,
+               MotionTally* tally);
   // Wall-clock totals of the parts of "other" (logged with -v).
   double render_ms_ = 0, insert_ms_ = 0, tsdf_ms_ = 0, write_ms_ = 0,
          volume_ms_ = 0, coverage_ms_ = 0;
@@ -469,7 +469,7 @@ void Explorer::end_travel(int t) {
   if (!travelling_) return;
   travelling_ = false;
   travel_ended_step_ = t;
-  if (travel_mode_ == MotionMode::kGeodesic) visited_.push_back(travel_target_);
+  if (travel_mode_ != MotionMode::kFrontier) visited_.push_back(travel_target_);
 }
 
 // The travel path of sub-step s from the robot's pose: skeleton routing
@@ -592,6 +592,7 @@ void Explorer::plan_field(int t, int s, const PathAdvector& advector,
 // when the path reaches it later); the motion counted by mode.
 void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
                        std::vector<StampedPose>* base,
+                       std::vector<StampedPose>* written,
                        std::vector<MotionMode>* modes, PathEvents* events,
                        MotionTally* tally) {
   sub->end_time = t_end;
@@ -608,6 +609,7 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
     metres += (xy - last).norm();
     last = xy;
     base->push_back(q);
+    written->push_back(p);
     modes->push_back(plan.mode);
   }
   // How the pathline ended (a wedge stop, a dock or a block, also beyond
@@ -822,6 +824,7 @@ bool Explorer::time_step(int t) {
   graph = json_round_trip(graph);
   PathAdvector advector(seq, floor_, advect_);
   std::vector<StampedPose> base;  // the executed path of the step
+  std::vector<StampedPose> base_written;  // as planned (path.tum's lines)
   std::vector<MotionMode> base_modes;
   PathEvents events;  // the events of the executed parts
   bool terminate = false;
@@ -895,10 +898,18 @@ bool Explorer::time_step(int t) {
         bool found = false;
         int edge = sub.route.target_edge;
         if (o_.transit == "skeleton") {
+          // The route's target, unless the robot is near it already or a
+          // travel ended near it before (it was there and the gain stayed:
+          // what is left cannot be seen from there); then the target
+          // point of the best accessible edge elsewhere (transit_goal).
           travel_mode_ = MotionMode::kSkeleton;
           travel_target_ = sub.route.target;
-          found = (travel_target_ - pose_.position()).norm() >
-                  o_.arrive_distance;
+          bool seen = (travel_target_ - pose_.position()).norm() <=
+                      o_.transit_radius;
+          for (const Eigen::Vector2d& v : visited_)
+            if ((v - travel_target_).norm() <= o_.transit_visited_radius)
+              seen = true;
+          found = !seen || transit_goal(graph, &edge, &travel_target_);
         } else {
           travel_mode_ = MotionMode::kGeodesic;
           found = transit_goal(graph, &edge, &travel_target_);
@@ -933,11 +944,13 @@ bool Explorer::time_step(int t) {
       turning_ = false;
       last_routed_ = false;
     }
-    execute(plan, t_end, &sub, &base, &base_modes, &events, &row.motion);
+    execute(plan, t_end, &sub, &base, &base_written, &base_modes, &events,
+            &row.motion);
     subs.push_back(std::move(sub));
   }
   if (!terminate && base.back().time < tau_next - 1e-6) {
     base.push_back({tau_next, base.back().pose});  // waits to the step's end
+    base_written.push_back({tau_next, base_written.back().pose});
     base_modes.push_back(base_modes.back());
   }
   if (!base.empty()) {
@@ -965,9 +978,9 @@ bool Explorer::time_step(int t) {
     row.trajectory_ms = ms_since(start);
     start = Clock::now();
     scan_segment(camera, tau_, tau_next, &frames);
-    for (std::size_t k = 0; k < base.size(); ++k)
-      if (path_.empty() || base[k].time >= path_.back().time + 1e-6) {
-        path_.push_back(base[k]);
+    for (std::size_t k = 0; k < base_written.size(); ++k)
+      if (path_.empty() || base_written[k].time >= path_.back().time + 1e-6) {
+        path_.push_back(base_written[k]);
         path_modes_.push_back(base_modes[k]);
       }
     append_after(camera_path_, camera);
@@ -997,7 +1010,7 @@ bool Explorer::time_step(int t) {
     files.graph_raw = &graph_raw;
     files.graph = &graph;
     files.subs = &subs;
-    files.path = &base;
+    files.path = &base_written;
     files.events = &events;
     files.camera = &camera;
     files.frames = &frames;

@@ -44,16 +44,19 @@
 //     the last travel ended): it turns back and forth between stops.
 //     transit = "skeleton" (default): SKELETON ROUTING to the route's own
 //     target (the least-cost exploration of the minimum-cost spanning tree
-//     at the root, route_plan.h rule 5, c(e) = 1 / gain): the robot drives
+//     at the root, route_plan.h rule 5, c(e) = 1 / gain; when it lies
+//     within transit_radius of the robot or within transit_visited_radius
+//     of the target of a travel that ended before, the geodesic rule's
+//     target below instead): the robot drives
 //     along the tree path from the root to the target's edge
 //     (route_skeleton of route_plan.h, plan_skeleton_path of transit.h),
 //     re-planned from its pose at every sub-step along the current
 //     route's tree to the fixed target. transit = "geodesic" (not in the
 //     paper; the older rule): a straight collision-free geodesic to the
 //     sample of largest gain of the accessible edge of largest mean gain
-//     whose sample lies farther than transit_visited_radius from every
-//     point where a travel ended and farther than arrive_distance from the
-//     robot. A travel ends at the start of the first sub-step where the
+//     whose sample lies farther than transit_visited_radius from the
+//     target of every travel that ended before and farther than
+//     arrive_distance from the robot. A travel ends at the start of the first sub-step where the
 //     robot is within arrive_distance of the target, transit_max_steps
 //     time steps after it began, or when its path has no length; that
 //     sub-step already advects. Trigger (c) without a target farther than
