@@ -79,6 +79,7 @@ TEST(PathAdvect, StraightCorridorIsParallelToTheWalls) {
   const FloorMap map = testing::straight_corridor();
   const TensorField seq = constant_sequence(key_frame_of(map));
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   for (double y0 : {0.0, 0.2, -0.25}) {
     for (double yaw : {0.3, -0.3, M_PI - 0.4}) {
       const Pose2D start{-1.0, y0, yaw};
@@ -106,6 +107,7 @@ TEST(PathAdvect, WallRetreatMovesAlongTheNormalFirst) {
   const FloorMap map = testing::straight_corridor();
   const TensorField seq = constant_sequence(key_frame_of(map));
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   o.robot_radius = 0.18;  // a turtlebot: 0.42 m from the wall's cells is free
   const Pose2D start{1.0, 0.6 - 0.2, 0.0};  // 0.2 m from the upper wall
   const AdvectedPath p = advect_path(seq, map, start, nullptr, o);
@@ -153,6 +155,9 @@ TEST(PathAdvect, LCorridorTurnsSmoothly) {
     AdvectedPath p[2];
     for (int fine = 0; fine < 2; ++fine) {
       PathAdvectOptions o;
+      o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
+    o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
       o.sub_steps = 40;  // 4.8 m: through the corner, into the second leg
       o.step = fine ? 0.0125 : 0.05;
       p[fine] = advect_path(seq, map, start, nullptr, o);
@@ -195,6 +200,7 @@ TEST(PathAdvect, DeadEndStopsAtItsWedge) {
     if (w.position.x() > -1.0) end_wedge = &w;
   ASSERT_NE(end_wedge, nullptr);
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   o.sub_steps = 30;  // long enough to get there from 2 m away
   for (double y0 : {0.0, 0.15, -0.3}) {
     const Pose2D start{-2.0, y0, 0.0};
@@ -246,6 +252,7 @@ TEST(PathAdvect, TJunctionDocksAtItsTrisector) {
   ASSERT_EQ(trisectors.size(), 1u);
   const Eigen::Vector2d tri = trisectors.front().position;
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   o.sub_steps = 30;
   int docked = 0;
   for (double y0 : {-0.1, -0.2, -0.3}) {
@@ -293,6 +300,7 @@ TEST(PathAdvect, RouteLeavesTheTrisectorAlongItsBranch) {
   ASSERT_EQ(trisectors.size(), 1u);
   const Eigen::Vector2d tri = trisectors.front().position;
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   o.sub_steps = 10;  // 1.2 m
   struct Case {
     double angle;
@@ -332,6 +340,7 @@ TEST(PathAdvect, BlockedPathsAreCutBeforeTheRadius) {
   const FloorMap map = testing::t_junction();
   const TensorField seq = constant_sequence(key_frame_of(map));
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   o.sub_steps = 30;
   const Pose2D start{-3.0, 0.2, 0.0};
   const AdvectedPath p = advect_path(seq, map, start, nullptr, o);
@@ -359,6 +368,7 @@ TEST(PathAdvect, UnknownSpaceAheadIsFlagged) {
         map.cells.at(i, j) = kCellUnknown;
   const TensorField seq = constant_sequence(key_frame_of(map));
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   const AdvectedPath p = advect_path(seq, map, {0.0, 0.0, 0.0}, nullptr, o);
   SCOPED_TRACE(describe(p));
   ASSERT_EQ(count(p, PathEventType::kEntersUnknown), 1);
@@ -426,6 +436,8 @@ TEST(PathAdvect, TimeVaryingSequenceGivesASmoothPath) {
           before.cells.at(i, j) = kCellUnknown;
     const TensorField prev = key_frame_of(before), key = key_frame_of(sc.now);
     PathAdvectOptions o;
+    o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
     o.step = 0.02;
     o.sub_steps = 10;  // the whole sequence, frames 0..10
     double acc[2];
@@ -489,6 +501,8 @@ TEST(PathAdvect, SafeFromRandomStartsInGeneratedScenes) {
     const FloorMap& map = scene.floor_map;
     const TensorField seq = constant_sequence(key_frame_of(map));
     PathAdvectOptions o;
+    o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
     o.sub_steps = 10;  // 1.2 m paths: more chances to go wrong
     const PathAdvector advector(seq, map, o);
     // Free cells whose centre clears every occupied cell square by the
@@ -541,6 +555,7 @@ TEST(PathAdvect, BadInputIsAClearError) {
   const TensorField key = key_frame_of(map);
   const TensorField seq = constant_sequence(key);
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   auto message = [&](const TensorField& s, const Pose2D& start,
                      const PathAdvectOptions& opt) {
     try {
@@ -585,6 +600,7 @@ TEST(PathAdvect, DeterministicAndTheSameThroughTheAdvector) {
   const FloorMap map = testing::t_junction();
   const TensorField seq = constant_sequence(key_frame_of(map));
   PathAdvectOptions o;
+  o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
   o.sub_steps = 20;
   const PathAdvector advector(seq, map, o);
   for (double y0 : {-0.3, 0.0, 0.25}) {
@@ -608,6 +624,33 @@ TEST(PathAdvect, DeterministicAndTheSameThroughTheAdvector) {
   const AdvectedPath q = advector.advect({-2.0, 0.0, 0.0}, nullptr, 8);
   EXPECT_EQ(q.start_frame, 8);
   EXPECT_DOUBLE_EQ(q.poses.front().time, 8 * 0.4);
+}
+
+// Rule 12: with the turn-rate limit, a robot facing 90 degrees off the
+// corridor first turns on the spot for (pi/2) / omega, then drives the
+// same pathline as without the limit (the geometry is the planner's, only
+// the clock changes); the executed sub-step (0.4 s) is all turning.
+TEST(PathAdvect, TurnRateLimitTurnsOnTheSpotFirst) {
+  const FloorMap map = testing::straight_corridor();
+  const TensorField seq = constant_sequence(key_frame_of(map));
+  PathAdvectOptions free_turn;
+  free_turn.angular_speed = 0.0;
+  PathAdvectOptions limited;  // 40 deg/s, the default
+  const Pose2D start{-1.0, 0.0, M_PI / 2};
+  const double reference = 0.0;  // the field oriented along +x
+  const AdvectedPath a =
+      PathAdvector(seq, map, free_turn).advect(start, nullptr, -1, reference);
+  const AdvectedPath b =
+      PathAdvector(seq, map, limited).advect(start, nullptr, -1, reference);
+  const double turn = (M_PI / 2) / limited.angular_speed;
+  EXPECT_NEAR(turn, 2.25, 1e-12);
+  EXPECT_NEAR(a.length, 0.36, 1e-6);
+  EXPECT_NEAR(b.duration, a.duration + turn, 1e-6);
+  EXPECT_NEAR(xy(b.poses.back()).x(), xy(a.poses.back()).x(), 1e-12);
+  EXPECT_LT((xy(b.poses[b.sub_step_end]) - start.position()).norm(), 1e-12);
+  EXPECT_NEAR(yaw_of(b.poses[b.sub_step_end]),
+              M_PI / 2 - 0.4 * limited.angular_speed, 1e-9);
+  EXPECT_NEAR(yaw_of(b.poses.front()), M_PI / 2, 1e-12);
 }
 
 }  // namespace
