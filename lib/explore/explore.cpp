@@ -275,8 +275,11 @@ class Explorer {
   // keeps the same reference direction and routing, so that the turn goes
   // on instead of swinging back (explore.h, 2., motion a base can execute).
   bool turning_ = false;
-  double turning_reference_ = 0.0;
   bool turning_routed_ = false;
+  // The direction of travel (radians): the direction of the last path's
+  // first moving segment at or after its executed end (its last moving
+  // segment when it moves no further); NaN before the first path.
+  double heading_ = std::numeric_limits<double>::quiet_NaN();
   // Travel (explore.h, 2.): skeleton routing, geodesic transit or the
   // frontier net, with its target and the step it began; the last step
   // that ended one.
@@ -528,12 +531,14 @@ void Explorer::plan_field(int t, int s, const PathAdvector& advector,
   // led nowhere (the robot stood still although it was routed: the branch
   // runs straight into a wedge stop), the next sub-step turns round
   // without it, out of the deadlock. An unfinished in-place turn goes on
-  // with the reference and routing it began with.
-  double reference = std::numeric_limits<double>::quiet_NaN();
+  // with the routing it began with. The field is oriented by the direction
+  // of travel (heading_, the way the last path moved), not by the base's
+  // yaw, which lags behind it during an in-place turn: turning round
+  // reverses the direction of travel.
+  double reference = heading_;
   bool routed = false;
   if (turning_) {
     routed = turning_routed_ && sub->route.branch >= 0;
-    if (!turning_routed_) reference = turning_reference_;
   } else {
     const bool stopped = !moved_ && last_end_ != PathEventType::kEnd;
     const bool deadlock = stopped && last_routed_;
@@ -541,7 +546,8 @@ void Explorer::plan_field(int t, int s, const PathAdvector& advector,
              (sub->route.trisector >= 0 || stopped);
     if (!routed && stopped &&
         (deadlock || last_end_ != PathEventType::kTrisectorDock))
-      reference = std::remainder(pose_.yaw + kPi, 2.0 * kPi);
+      reference = std::remainder(
+          (std::isnan(heading_) ? pose_.yaw : heading_) + kPi, 2.0 * kPi);
   }
   sub->routed = routed;
   sub->reference_yaw = reference;
@@ -581,7 +587,6 @@ void Explorer::plan_field(int t, int s, const PathAdvector& advector,
         (p.back().pose.translation - p[0].pose.translation).norm() > 1e-6) {
       turning_ = true;
       turning_routed_ = routed;
-      turning_reference_ = std::isnan(reference) ? pose_.yaw : reference;
     }
   }
 }
@@ -629,6 +634,23 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
       plan.mode == MotionMode::kGeodesic || plan.mode == MotionMode::kFrontier)
     last_end_ = PathEventType::kEnd;
   pose_ = base->back().pose.to_2d();
+  {
+    const std::vector<StampedPose>& q = plan.path.poses;
+    std::size_t k = 0;  // the executed end
+    while (k + 1 < q.size() && q[k + 1].time <= t_end + 1e-9) ++k;
+    auto direction = [&](std::size_t a) {
+      const Eigen::Vector3d d = q[a + 1].pose.translation - q[a].pose.translation;
+      return std::atan2(d.y(), d.x());
+    };
+    auto moves = [&](std::size_t a) {
+      return (q[a + 1].pose.translation - q[a].pose.translation).norm() > 1e-6;
+    };
+    bool found = false;
+    for (std::size_t a = k; a + 1 < q.size() && !found; ++a)
+      if (moves(a)) heading_ = direction(a), found = true;
+    for (std::size_t a = std::min(k, q.size() - 1); a-- > 0 && !found;)
+      if (moves(a)) heading_ = direction(a), found = true;
+  }
   MotionShare& share = (*tally)[plan.mode];
   ++share.sub_steps;
   share.metres += metres;
