@@ -34,9 +34,6 @@ const char* depth_name(int depth) {
       return "64-bit";
   }
 }
-}  // namespace
-
-namespace {
 
 // The three containers, recognised by their first bytes.
 enum class Container { kPng, kPgm, kTiff, kOther };

@@ -88,40 +88,48 @@ std::vector<long> associate(const std::vector<double>& frames,
   return match;
 }
 
-// Entries of an index file associated with groundtruth.txt.
-std::vector<ScanEntry> associated_entries(const std::string& folder,
-                                          const std::string& index_name,
-                                          double tolerance) {
-  const std::vector<IndexLine> index = read_index(folder + "/" + index_name);
+// A frame before pairing: its time (seconds) and file.
+struct NamedFrame {
+  double time = 0.0;
+  std::string file;
+};
+
+// `frames` associated with the TUM trajectory <folder>/groundtruth.txt.
+std::vector<ScanEntry> with_groundtruth(const std::string& folder,
+                                        const std::vector<NamedFrame>& frames,
+                                        double tolerance) {
   const std::vector<StampedPose> truth = read_tum(folder + "/groundtruth.txt");
   std::vector<double> frame_times, pose_times;
-  for (const IndexLine& l : index) frame_times.push_back(l.time);
+  for (const NamedFrame& f : frames) frame_times.push_back(f.time);
   for (const StampedPose& p : truth) pose_times.push_back(p.time);
   const std::vector<long> match = associate(frame_times, pose_times, tolerance);
   std::vector<ScanEntry> entries;
-  for (std::size_t k = 0; k < index.size(); ++k) {
+  for (std::size_t k = 0; k < frames.size(); ++k) {
     ScanEntry e;
-    e.time = index[k].time;
-    e.file = resolve_beside(folder + "/" + index_name, index[k].file);
+    e.time = frames[k].time;
+    e.file = frames[k].file;
     if (match[k] >= 0) {
       e.has_pose = true;
       e.camera_to_world = truth[static_cast<std::size_t>(match[k])].pose;
     } else {
-      std::ostringstream why;
-      why << "no pose in groundtruth.txt within " << format_double(tolerance)
-          << " s";
-      e.skip_reason = why.str();
+      e.skip_reason = "no pose in groundtruth.txt within " +
+                      format_double(tolerance) + " s";
     }
     entries.push_back(e);
   }
   return entries;
 }
 
-// A depth frame of depth/ named by its number or timestamp.
-struct NamedFrame {
-  double time = 0.0;  // the number in the name
-  std::string file;
-};
+// Entries of an index file associated with groundtruth.txt.
+std::vector<ScanEntry> associated_entries(const std::string& folder,
+                                          const std::string& index_name,
+                                          double tolerance) {
+  std::vector<NamedFrame> frames;
+  for (const IndexLine& l : read_index(folder + "/" + index_name))
+    frames.push_back(
+        {l.time, resolve_beside(folder + "/" + index_name, l.file)});
+  return with_groundtruth(folder, frames, tolerance);
+}
 
 // The depth images of `folder`/depth named <number>.<ext> (ext one of
 // .png, .pgm, .tif, .tiff), sorted by number. `numbered` tells whether
@@ -243,26 +251,7 @@ std::vector<ScanEntry> stamped_entries(const std::string& folder,
     throw Error(folder + "/depth",
                 "holds no depth frame named <timestamp>.png, .pgm, .tif or "
                 ".tiff (and there is no depth.txt)");
-  const std::vector<StampedPose> truth = read_tum(folder + "/groundtruth.txt");
-  std::vector<double> frame_times, pose_times;
-  for (const NamedFrame& f : frames) frame_times.push_back(f.time);
-  for (const StampedPose& p : truth) pose_times.push_back(p.time);
-  const std::vector<long> match = associate(frame_times, pose_times, tolerance);
-  std::vector<ScanEntry> entries;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    ScanEntry e;
-    e.time = frames[k].time;
-    e.file = frames[k].file;
-    if (match[k] >= 0) {
-      e.has_pose = true;
-      e.camera_to_world = truth[static_cast<std::size_t>(match[k])].pose;
-    } else {
-      e.skip_reason = "no pose in groundtruth.txt within " +
-                      format_double(tolerance) + " s";
-    }
-    entries.push_back(e);
-  }
-  return entries;
+  return with_groundtruth(folder, frames, tolerance);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -223,8 +225,29 @@ Eigen::Isometry3d level_world_to_floor(const ScanLog& log,
     throw Error(options.scans,
                 "--level: no measured point to find the "
                 "floor in");
-  const FloorEstimate est =
-      estimate_floor(points, options.octree.resolution, {}, options.scans);
+  // One point per voxel, the mean of the points in it: the density of depth
+  // pixels (dense nearby, sparse far away and at grazing angles) would
+  // otherwise decide which plane is large, while the means keep the
+  // sub-voxel precision that voxel centres lose.
+  const double res = options.octree.resolution;
+  std::vector<std::pair<std::array<long, 3>, std::size_t>> keyed;
+  keyed.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k)
+    keyed.push_back({{static_cast<long>(std::floor(points[k].x() / res)),
+                      static_cast<long>(std::floor(points[k].y() / res)),
+                      static_cast<long>(std::floor(points[k].z() / res))},
+                     k});
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<Eigen::Vector3d> means;
+  for (std::size_t a = 0; a < keyed.size();) {
+    std::size_t b = a;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (; b < keyed.size() && keyed[b].first == keyed[a].first; ++b)
+      sum += points[keyed[b].second];
+    means.push_back(sum / static_cast<double>(b - a));
+    a = b;
+  }
+  const FloorEstimate est = estimate_floor(means, res, {}, options.scans);
   Eigen::Isometry3d level = Eigen::Isometry3d::Identity();
   level.linear() =
       Eigen::Quaterniond::FromTwoVectors(est.normal, Eigen::Vector3d::UnitZ())

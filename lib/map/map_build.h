@@ -60,11 +60,11 @@ struct MapBuildOptions {
   Pose3D world_to_floor;  // used when has_world_to_floor
   // --level: estimate the floor plane from the scans' points (every
   // level_stride-th pixel of every used frame, moved into the floor frame
-  // above) and level the map: the floor frame is turned by the smallest
-  // rotation taking the floor's normal to +z and shifted so that the floor
-  // lies at z = 0 (build_map only; see MapBuildSummary::level).
+  // above, averaged per voxel) and level the map: the floor frame is turned by
+  // the smallest rotation taking the floor's normal to +z and shifted so that
+  // the floor lies at z = 0 (build_map only; see MapBuildSummary::level).
   bool level = false;
-  int level_stride = 8;
+  int level_stride = 2;
   std::string provenance;  // written into the output header
 
   // Throws ts::Error(<option>, ...) unless: resolution > 0; 0 < prob_miss <

@@ -208,6 +208,13 @@ TEST(FloorEstimate, SimulatedNoisyScans) {
   EXPECT_LT(angle_deg(t.normal, up), 0.5);
 }
 
+// The tilts applied to the ICL-NUIM poses: about x, about y, diagonally.
+std::vector<std::pair<Eigen::Vector3d, double>> icl_tilts() {
+  return {{Eigen::Vector3d::UnitX(), 3.0},
+          {Eigen::Vector3d::UnitY(), -4.0},
+          {Eigen::Vector3d(1, 1, 0).normalized(), 2.0}};
+}
+
 // The ICL-NUIM living room (+y up) with the floor frame tilted by `tilt`
 // after levelling: camera poses are moved by tilt * R(+y -> +z).
 // Measured: the level map's floor normal is itself 0.6 deg off +z (the same
@@ -237,11 +244,7 @@ TEST(FloorEstimate, IclNuimTiltsAreRecovered) {
       estimate_floor(icl_map(Eigen::Matrix3d::Identity()));
   // The room's own floor, levelled by "+y up", is close to horizontal.
   EXPECT_LT(level.tilt_deg, 1.5);
-  for (const auto& [axis, degrees] :
-       std::vector<std::pair<Eigen::Vector3d, double>>{
-           {Eigen::Vector3d::UnitX(), 3.0},
-           {Eigen::Vector3d::UnitY(), -4.0},
-           {Eigen::Vector3d(1, 1, 0).normalized(), 2.0}}) {
+  for (const auto& [axis, degrees] : icl_tilts()) {
     const Eigen::Matrix3d r =
         Eigen::AngleAxisd(rad(degrees), axis).toRotationMatrix();
     const FloorEstimate e = estimate_floor(icl_map(r));
@@ -276,11 +279,7 @@ TEST(FloorEstimate, LevelledIclNuimMapsAgree) {
   EXPECT_LT(s0.level_floor_z, -0.8);  // the floor lies below the cameras
   // The world's floor normal, as the levelled frame sees it: +z.
   const Eigen::Vector3d n0 = s0.level_normal;
-  for (const auto& [axis, degrees] :
-       std::vector<std::pair<Eigen::Vector3d, double>>{
-           {Eigen::Vector3d::UnitX(), 3.0},
-           {Eigen::Vector3d::UnitY(), -4.0},
-           {Eigen::Vector3d(1, 1, 0).normalized(), 2.0}}) {
+  for (const auto& [axis, degrees] : icl_tilts()) {
     const Eigen::Matrix3d r =
         Eigen::AngleAxisd(rad(degrees), axis).toRotationMatrix();
     MapBuildSummary s;
