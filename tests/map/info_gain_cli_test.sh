@@ -51,6 +51,10 @@ OMP_NUM_THREADS=1 "$TS_BIN/$T" -q "$MAP" "$TOPO" -o "$WORK/ok.json" >/dev/null |
 cmp -s "$WORK/ok.json" "$WORK/first.json" || fail "one thread and all threads differ"
 "$TS_BIN/$T" -q "$MAP" "$TOPO" --robot turtlebot -o "$WORK/t.json" >"$WORK/t.out" || fail "turtlebot run failed"
 grep -q '"views_per_point": 8,' "$WORK/t.out" || fail "turtlebot: expected 8 views per point"
+# A camera profile by name instead of the robot's (kinect-v1).
+grep -q '"camera": "kinect-v1"' "$WORK/ok.out" || fail "fetch: expected its kinect-v1"
+"$TS_BIN/$T" -q "$MAP" "$TOPO" --camera tum-fr2 -o "$WORK/fr2.json" >"$WORK/fr2.out" || fail "--camera tum-fr2 failed"
+grep -q '"camera": "tum-fr2"' "$WORK/fr2.out" || fail "--camera tum-fr2 not used: $(cat "$WORK/fr2.out")"
 # The output of info-gain is a valid input again (gains replaced).
 "$TS_BIN/$T" -q "$MAP" "$WORK/ok.json" -o "$WORK/again.json" >/dev/null || fail "info-gain does not read its own output"
 
@@ -78,6 +82,7 @@ expect_error $T 1 "$WORK/a.json" -- "$MAP" "$WORK/other.json" -o "$WORK/a.json"
 sed 's/"open": true/"open": false/' "$TOPO" >"$WORK/badopen.json"
 expect_error $T 1 "$WORK/a.json" -- "$MAP" "$WORK/badopen.json" -o "$WORK/a.json"
 expect_error $T 1 "$WORK/a.json" -- "$MAP" "$TOPO" -o "$WORK/a.json" --robot no-such-robot
+expect_error $T 1 "$WORK/a.json" -- "$MAP" "$TOPO" -o "$WORK/a.json" --camera tum-fr9
 echo '{"name": "x"}' >"$WORK/robot.json"
 expect_error $T 1 "$WORK/a.json" -- "$MAP" "$TOPO" -o "$WORK/a.json" --robot "$WORK/robot.json"
 # A robot height below one voxel layer of the map.
