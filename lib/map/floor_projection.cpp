@@ -253,7 +253,6 @@ std::string project_floor_file(const std::string& input,
     floor["residual_rms"] = est.residual_rms;
     floor["inliers"] = est.inliers;
     floor["area_m2"] = est.area_m2;
-    floor["area_m2"] = est.area_m2;
     floor["points"] = est.points;
     floor["planes"] = est.planes;
     log_info(input + ": floor at z = " + format_double(used.floor_z) +
@@ -277,7 +276,12 @@ std::string project_floor_file(const std::string& input,
                 " m above the floor (z = " + format_double(used.floor_z) +
                 " m): the floor height or epsilon is probably wrong; try "
                 "--floor auto");
-  map.meta.provenance = provenance;
+  // The estimated floor is a parameter of the map too.
+  map.meta.provenance =
+      options.floor_auto
+          ? provenance + " floor_z_used=" + format_double(used.floor_z) +
+                " epsilon_used=" + format_double(used.epsilon)
+          : provenance;
   write_floor_map(output, map);
   nlohmann::ordered_json summary =
       nlohmann::ordered_json::parse(floor_map_info(map, output));

@@ -197,6 +197,10 @@ TEST(MapProjectTool, FloorAutoOnAScatteredFloor) {
   EXPECT_LT(f["low_occupied_fraction"].get<double>(), 0.1);
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   EXPECT_EQ(occupied_inside(dir.file("auto.yaml")), 0);
+  // The map records the floor it was projected with.
+  EXPECT_NE(read_floor_map(dir.file("auto.yaml"))
+                .meta.provenance.find("floor_z_used=0 epsilon_used=0.15"),
+            std::string::npos);
   EXPECT_GT(j["cells"]["free"].get<long>(), 8000);
 
   // A given epsilon wins over the estimated one.
