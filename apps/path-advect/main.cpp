@@ -177,6 +177,9 @@ int main(int argc, char** argv) {
   cli.add_option("--look-ahead-unknown", a.look_ahead_unknown,
                  "Flag unknown space the pathline reaches within this arc "
                  "length (m; paper's look-at radius: 2)");
+  cli.add_option("--retreat-deadband", a.retreat_deadband,
+                 "No wall retreat when the clearance is within this of "
+                 "--wall-clearance (m)");
   cli.add_option("--branch-leave-distance", a.branch_leave_distance,
                  "Straight move along the routed branch out of a trisector "
                  "(m)");

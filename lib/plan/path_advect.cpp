@@ -199,6 +199,7 @@ void PathAdvectOptions::validate() const {
   non_negative(wedge_distance, "--wedge-distance");
   non_negative(slow_down_distance, "--slow-down-distance");
   non_negative(branch_leave_distance, "--branch-leave-distance");
+  non_negative(retreat_deadband, "--retreat-deadband");
   if (!std::isfinite(angular_speed))
     throw Error("--angular-speed", "must be finite (<= 0: no turn-rate limit)");
   detection.validate();
@@ -360,7 +361,8 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
   std::vector<Node> line{{p0, 0.0}};
 
   // ----- rule 3: wall retreat -----
-  if (c0 < o.wall_clearance && c0 > 0.0 && std::isfinite(c0)) {
+  if (c0 < o.wall_clearance - o.retreat_deadband && c0 > 0.0 &&
+      std::isfinite(c0)) {
     const Eigen::Vector2d n = (p0 - wall_point) / c0;
     const double want = o.wall_clearance - c0;
     const double inc = std::min(h_max, 0.5 * res);

@@ -30,7 +30,9 @@
 //     (no direction) a stage takes its reference direction. Step: RK4 with
 //     `step` metres of s (the last step shortened to end at S).
 //  3. Wall retreat (§6). When the start's clearance c0 (distance to the
-//     nearest occupied cell square) is < wall_clearance, the robot first
+//     nearest occupied cell square) is < wall_clearance - retreat_deadband
+//     (a retreat of millimetres would cost an in-place turn to the normal
+//     and back, rule 12, for nothing), the robot first
 //     moves straight along the wall normal (away from the nearest occupied
 //     point) by up to wall_clearance - c0, in increments of min(step,
 //     resolution / 2), as long as every increment ends in a known free cell
@@ -126,6 +128,8 @@ struct PathAdvectOptions {
   double wedge_distance = 0.5;          // m, a wedge passed this close stops
   double slow_down_distance = 0.5;      // m, deceleration before a wedge stop
   double branch_leave_distance = 0.15;  // m, straight out of a trisector
+  double retreat_deadband = 0.03;       // m, rule 3: no retreat this near
+                                        // wall_clearance
   // rad/s, the base's turn-rate limit (robot profile; lib/plan/turn_rate.h):
   // the path starts with an in-place turn from the robot's yaw and slows
   // down in curves. <= 0: off (timestamps of the nominal clock, rule 1).
