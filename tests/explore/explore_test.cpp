@@ -32,9 +32,9 @@ using testing::TempDir;
 // defaults. The robot is Fetch with a turn-rate limit of 720 deg/s
 // (tests/data/robots/fetch_fast_turn.json), i.e. the near-instant turns the
 // loop had before issue 13: with the real 40 deg/s the local loop turns
-// back and forth between stops and this run ends `stuck` at 0.869 strict
-// coverage (the issue-13 loop tests, label loop, hold that case; they do
-// not pass yet).
+// back and forth between stops and this run ends `stuck` at 0.918 strict
+// coverage after 70 steps (the issue-13 loop tests, label loop, hold that
+// case; they do not pass yet).
 std::string options() {
   return "--preset small --scene-seed 5 --scan-rate 2 --map-stride 8 "
          "--fuse-every 4 --traj-samples 5 --traj-candidates 5 --robot " +
@@ -42,8 +42,8 @@ std::string options() {
 }
 
 // Measured with options() after the issue-13 routing rewrite: terminated
-// after 61 time steps, 32.1 m of travel in 129 s of robot time, strict
-// coverage 0.905 (a ground-truth voxel counts only when it is itself
+// after 63 time steps, 32.5 m of travel in 133 s of robot time, strict
+// coverage 0.926 (a ground-truth voxel counts only when it is itself
 // occupied in the map; eval/coverage.h), 0.991 with the normal tolerance.
 // The asserts keep a margin below the measured values.
 constexpr double kMinCoverage = 0.88;
