@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -984,6 +985,11 @@ bool Explorer::time_step(int t) {
     row.motion.turn_s = st.turning_s;
     row.motion.wait_s = st.waiting_s;
   }
+  // In time order (an enters_unknown event of a sub-step's pathline may lie
+  // beyond the next sub-steps' events); stable, as the replay's jq sort_by.
+  std::stable_sort(
+      events.events.begin(), events.events.end(),
+      [](const PathEvent& a, const PathEvent& b) { return a.time < b.time; });
   row.path_ms = ms_since(start);
 
   // Camera trajectory under the path, scans along it into the map and the
