@@ -299,6 +299,14 @@ class Explorer {
   std::vector<Eigen::Vector2d> frontier_given_up_;
   std::vector<std::pair<Eigen::Vector2d, int>> frontier_waits_;
   bool frontier_unobservable_ = false;
+  // One contact test per step (the floor map of the step) and the robot's
+  // reachable space, rebuilt only when the robot stands in a cell outside
+  // the cached one (from a cell inside it, the flood fill gives the same
+  // component: the cache is exact).
+  std::unique_ptr<ContactTest> contact_;
+  mutable std::unique_ptr<ReachableSpace> reach_;
+  mutable bool reach_whole_ = false;
+  const ReachableSpace& reachable() const;
   bool locally_exhausted(const TopologyGraph& graph) const;
   bool entropy_stalled(int t) const;
   bool no_progress_at(int t) const;
@@ -336,11 +344,21 @@ class Explorer {
                   mesh_max_ = Eigen::Vector2d::Zero();
 };
 
+const ReachableSpace& Explorer::reachable() const {
+  // Reused only when it was built from a cell of its own (a clear start:
+  // the set is that cell's component, the same from any of its cells).
+  if (!reach_ || !reach_whole_ || !reach_->reachable(pose_.position())) {
+    reach_ = std::make_unique<ReachableSpace>(floor_, *contact_,
+                                              pose_.position());
+    reach_whole_ = reach_->reachable(pose_.position());
+  }
+  return *reach_;
+}
+
 // Local exhaustion (explore.h, 2.): no accessible edge with mean gain >=
 // stop_gain has a sample within transit_radius of the robot.
 bool Explorer::locally_exhausted(const TopologyGraph& graph) const {
-  const ContactTest contact(floor_, robot_.base_radius);
-  const ReachableSpace reach(floor_, contact, pose_.position());
+  const ReachableSpace& reach = reachable();
   const Eigen::Vector2d p = pose_.position();
   for (const TopoEdge& e : graph.edges) {
     if (e.mean_gain < stages_.stop_gain) continue;
@@ -394,8 +412,7 @@ bool Explorer::no_progress_at(int t) const {
 // transit ended before. False when there is none.
 bool Explorer::transit_goal(const TopologyGraph& graph, int* edge,
                             Eigen::Vector2d* target) const {
-  const ContactTest contact(floor_, robot_.base_radius);
-  const ReachableSpace reach(floor_, contact, pose_.position());
+  const ReachableSpace& reach = reachable();
   double best = -1.0;
   for (const TopoEdge& e : graph.edges) {
     if (e.mean_gain < stages_.stop_gain || !(e.mean_gain > best)) continue;
@@ -440,8 +457,7 @@ constexpr int kFrontierPatience = 5;          // sub-steps
 constexpr double kFrontierGiveUpRadius = 0.5;  // m
 
 FrontierReport Explorer::frontier(bool skip_given_up) const {
-  const ContactTest contact(floor_, robot_.base_radius);
-  const ReachableSpace reach(floor_, contact, pose_.position());
+  const ReachableSpace& reach = reachable();
   return find_frontier(
       floor_, reach, pose_.position(),
       [&](const Eigen::Vector2d& p) {
@@ -811,6 +827,8 @@ bool Explorer::time_step(int t) {
   // topology (DESIGN.md §1, map-project .. topo-extract).
   auto start = Clock::now();
   floor_ = project_floor(*tree_, projection_);
+  contact_ = std::make_unique<ContactTest>(floor_, robot_.base_radius);
+  reach_.reset();
   KeyFrameOptions key_options = o_.key;
   key_options.time = tau_next - m * dt;
   files.key_time = key_options.time;
@@ -900,7 +918,7 @@ bool Explorer::time_step(int t) {
     // admits no pathline (path_advect.h): routing takes it out.
     const bool too_near =
         routing &&
-        ContactTest(floor_, robot_.base_radius).touches(pose_.position());
+        contact_->touches(pose_.position());
     if (!travelling_ && routing && sub.route.target_edge >= 0 &&
         (too_near || t - travel_ended_step_ > o_.transit_cooldown)) {
       // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
