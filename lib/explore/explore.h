@@ -80,7 +80,11 @@
 //     in-place turn from the robot's heading and slows down in curves, so
 //     that the heading never turns faster than the robot profile's
 //     max_angular_speed (lib/plan/turn_rate.h); turning round after a stop
-//     is such a turn, not a jump of the heading.
+//     is such a turn, not a jump of the heading. The field is oriented by
+//     the direction of travel (the way the last path moved at or after its
+//     executed end), which the base's yaw follows with a lag during a turn;
+//     turning round reverses the direction of travel (path-advect
+//     --reference-yaw), and a turn the sub-step ends in goes on in the next.
 //     Every executed sub-step is counted by its motion mode (field,
 //     routed, skeleton, geodesic, frontier, wait) with its metres, plus the
 //     seconds of in-place turns and standing: timeline.csv per step,
