@@ -7,6 +7,7 @@
 #include <istream>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/mesh.h"
 
@@ -20,8 +21,18 @@ TriangleMesh read_mesh(const std::string& path);
 TriangleMesh read_mesh(std::istream& in, const std::string& hint,
                        const std::string& source);
 
+// Unit per-vertex normals: the sum of the normals of the triangles around
+// each vertex, weighted by their areas (the cross product of two edges, so
+// a large triangle counts more than a sliver), then normalised. Orientation
+// follows the winding (CCW seen from outside). A vertex whose triangles all
+// have zero area (or that no triangle uses) gets +z (0, 0, 1): every
+// normal the PLY writer stores is unit length, as readers expect.
+std::vector<Eigen::Vector3f> vertex_normals(const TriangleMesh& mesh);
+
 void write_obj(std::ostream& out, const TriangleMesh& mesh,
                const std::string& comment = "");
+// Binary PLY with per-vertex normals (nx ny nz, from vertex_normals) after
+// x y z, so viewers shade it smoothly and point-to-plane tools can use it.
 void write_mesh_ply(std::ostream& out, const TriangleMesh& mesh,
                     const std::string& comment = "");
 // .obj or .ply by extension; atomic.

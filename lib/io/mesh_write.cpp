@@ -2,6 +2,7 @@
 // PLY as binary little-endian. Both are deterministic byte for byte: the
 // same mesh and comment always give the same file on every host.
 
+#include <Eigen/Geometry>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -66,6 +67,32 @@ void put_le32(std::ostream& out, std::uint32_t v) {
 
 }  // namespace
 
+std::vector<Eigen::Vector3f> vertex_normals(const TriangleMesh& mesh) {
+  // Accumulated in double so the sum does not depend on float rounding of
+  // many small terms more than it must; the order is the triangle order, so
+  // the result is deterministic.
+  std::vector<Eigen::Vector3d> sum(mesh.vertices.size(),
+                                   Eigen::Vector3d::Zero());
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>();
+    const Eigen::Vector3d b = mesh.vertices[t[1]].cast<double>();
+    const Eigen::Vector3d c = mesh.vertices[t[2]].cast<double>();
+    const Eigen::Vector3d n = (b - a).cross(c - a);  // |n| = 2 * area
+    for (int k = 0; k < 3; ++k) sum[t[k]] += n;
+  }
+  std::vector<Eigen::Vector3f> normals(sum.size());
+  for (std::size_t k = 0; k < sum.size(); ++k) {
+    const double len = sum[k].norm();
+    // 1e-30 m^2: below any real triangle, above the rounding of a
+    // degenerate one.
+    if (len > 1e-30)
+      normals[k] = (sum[k] / len).cast<float>();
+    else
+      normals[k] = Eigen::Vector3f::UnitZ();
+  }
+  return normals;
+}
+
 void write_obj(std::ostream& out, const TriangleMesh& mesh,
                const std::string& comment) {
   check_mesh(mesh);
@@ -89,15 +116,19 @@ void write_mesh_ply(std::ostream& out, const TriangleMesh& mesh,
     out << "comment " << line << '\n';
   out << "element vertex " << mesh.vertices.size()
       << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "property float nx\nproperty float ny\nproperty float nz\n"
       << "element face " << mesh.triangles.size()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Eigen::Vector3f& v : mesh.vertices)
-    for (int c = 0; c < 3; ++c) {
-      std::uint32_t bits;
-      const float f = v[c];
-      std::memcpy(&bits, &f, 4);
-      put_le32(out, bits);
-    }
+  const std::vector<Eigen::Vector3f> normals = vertex_normals(mesh);
+  const auto put_float = [&](float f) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, 4);
+    put_le32(out, bits);
+  };
+  for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+    for (int c = 0; c < 3; ++c) put_float(mesh.vertices[k][c]);
+    for (int c = 0; c < 3; ++c) put_float(normals[k][c]);
+  }
   for (const Eigen::Vector3i& t : mesh.triangles) {
     out.put(3);
     for (int c = 0; c < 3; ++c) put_le32(out, static_cast<std::uint32_t>(t[c]));

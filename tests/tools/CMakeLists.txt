@@ -6,6 +6,8 @@ ts_shell_test(tools map_project_cli_test.sh)
 ts_shell_test(tools map_pipeline_test.sh)
 ts_shell_test(tools info_cli_test.sh)
 ts_shell_test(tools render_cli_test.sh)
+# Trajectories and meshes as evo and PLY readers see them (Debian python3).
+ts_shell_test(tools evo_formats_test.sh)
 ts_test(tools map_build_test.cpp ts_io ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
 add_dependencies(test_tools_map_build map-build map-project)
 add_dependencies(test_tools_map_project map-project)
