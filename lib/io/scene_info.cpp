@@ -276,8 +276,9 @@ SceneInfo read_scene_info(std::istream& in, const std::string& source) {
   SceneInfo s;
   s.provenance = r.text(doc, "provenance", "", false);
   s.source = r.text(doc, "source", "", false);
-  if (s.source != "preset" && s.source != "house_expo")
-    r.fail("source", "must be \"preset\" or \"house_expo\"");
+  if (s.source != "preset" && s.source != "house_expo" &&
+      s.source != "floor_map")
+    r.fail("source", "must be \"preset\", \"house_expo\" or \"floor_map\"");
   s.preset = r.text(doc, "preset", "", true);
   s.plan = r.text(doc, "plan", "", true);
   s.plan_id = r.text(doc, "plan_id", "", true);

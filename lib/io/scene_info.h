@@ -54,9 +54,9 @@ struct SceneFurniture {
 
 struct SceneInfo {
   std::string provenance;  // tool, version, options
-  std::string source;      // "preset" or "house_expo"
+  std::string source;      // "preset", "house_expo" or "floor_map"
   std::string preset;      // small / medium / large / office, or ""
-  std::string plan;        // HouseExpo plan path as given, or ""
+  std::string plan;  // HouseExpo plan or floor map YAML path as given, or ""
   std::string plan_id;     // HouseExpo "id", or ""
   std::uint64_t seed = 0;
   bool furnished = false;

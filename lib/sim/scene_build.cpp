@@ -45,51 +45,6 @@ Polygon2 rect_polygon(const IRect& r) {
 
 // ---- grids ----
 
-// 4-connected components of the cells where mask != 0; -1 elsewhere.
-std::vector<int> label_components(const Grid2D<std::int8_t>& mask) {
-  const int w = mask.width(), h = mask.height();
-  std::vector<int> label(mask.size(), -1);
-  int next = 0;
-  std::deque<int> queue;
-  for (int start = 0; start < static_cast<int>(mask.size()); ++start) {
-    if (!mask[start] || label[start] >= 0) continue;
-    label[start] = next;
-    queue.push_back(start);
-    while (!queue.empty()) {
-      const int c = queue.front();
-      queue.pop_front();
-      const int i = c % w, j = c / w;
-      const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
-      for (const auto& n : nb) {
-        if (n[0] < 0 || n[1] < 0 || n[0] >= w || n[1] >= h) continue;
-        const int k = n[1] * w + n[0];
-        if (mask[k] && label[k] < 0) {
-          label[k] = next;
-          queue.push_back(k);
-        }
-      }
-    }
-    ++next;
-  }
-  return label;
-}
-
-// Distance (in cells, centre to centre) from every cell with mask != 0 to
-// the nearest cell with mask == 0: OpenCV's exact Euclidean transform.
-std::vector<float> distance_cells(const Grid2D<std::int8_t>& mask) {
-  cv::Mat src(mask.height(), mask.width(), CV_8U);
-  for (int j = 0; j < mask.height(); ++j)
-    for (int i = 0; i < mask.width(); ++i)
-      src.at<std::uint8_t>(j, i) = mask.at(i, j) ? 255 : 0;
-  cv::Mat dist;
-  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  std::vector<float> out(mask.size());
-  for (int j = 0; j < mask.height(); ++j)
-    for (int i = 0; i < mask.width(); ++i)
-      out[mask.geometry().index(i, j)] = dist.at<float>(j, i);
-  return out;
-}
-
 // True when the cells that were together in one component of `before`
 // (and are still labelled in `after`) are still together.
 bool keeps_components(const std::vector<int>& before,
@@ -357,6 +312,71 @@ class Placer {
 
 }  // namespace
 
+// 4-connected components of the cells where mask != 0; -1 elsewhere.
+std::vector<int> label_components(const Grid2D<std::int8_t>& mask) {
+  const int w = mask.width(), h = mask.height();
+  std::vector<int> label(mask.size(), -1);
+  int next = 0;
+  std::deque<int> queue;
+  for (int start = 0; start < static_cast<int>(mask.size()); ++start) {
+    if (!mask[start] || label[start] >= 0) continue;
+    label[start] = next;
+    queue.push_back(start);
+    while (!queue.empty()) {
+      const int c = queue.front();
+      queue.pop_front();
+      const int i = c % w, j = c / w;
+      const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+      for (const auto& n : nb) {
+        if (n[0] < 0 || n[1] < 0 || n[0] >= w || n[1] >= h) continue;
+        const int k = n[1] * w + n[0];
+        if (mask[k] && label[k] < 0) {
+          label[k] = next;
+          queue.push_back(k);
+        }
+      }
+    }
+    ++next;
+  }
+  return label;
+}
+
+// Distance (in cells, centre to centre) from every cell with mask != 0 to
+// the nearest cell with mask == 0: OpenCV's exact Euclidean transform.
+std::vector<float> distance_cells(const Grid2D<std::int8_t>& mask) {
+  cv::Mat src(mask.height(), mask.width(), CV_8U);
+  for (int j = 0; j < mask.height(); ++j)
+    for (int i = 0; i < mask.width(); ++i)
+      src.at<std::uint8_t>(j, i) = mask.at(i, j) ? 255 : 0;
+  cv::Mat dist;
+  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  std::vector<float> out(mask.size());
+  for (int j = 0; j < mask.height(); ++j)
+    for (int i = 0; i < mask.width(); ++i)
+      out[mask.geometry().index(i, j)] = dist.at<float>(j, i);
+  return out;
+}
+
+int longest_free_axis(const Grid2D<std::int8_t>& free_mask, int i0, int j0) {
+  static const int dirs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  int best_dir = 0, best_run = -1;
+  for (int k = 0; k < 4; ++k) {
+    int run = 0, i = i0, j = j0;
+    while (free_mask.geometry().inside(i + dirs[k][0], j + dirs[k][1]) &&
+           free_mask.at(i + dirs[k][0], j + dirs[k][1])) {
+      i += dirs[k][0];
+      j += dirs[k][1];
+      ++run;
+    }
+    if (run > best_run) {
+      best_run = run;
+      best_dir = k;
+    }
+  }
+  return best_dir;
+}
+
+
 void furnish(SceneDraft& draft, const std::vector<FurnishRegion>& regions,
              Rng& rng) {
   Placer placer(draft);
@@ -481,22 +501,7 @@ Scene finish_scene(SceneDraft d, const SceneOptions& o, SceneInfo info,
   if (clearance < 0.5)
     throw Error(source_name,
                 "the scene has no free start pose with 0.5 m clearance");
-  // Face the axis direction with the longest run of free cells.
-  static const int dirs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-  int best_dir = 0, best_run = -1;
-  for (int k = 0; k < 4; ++k) {
-    int run = 0, i = si, j = sj;
-    while (grid.inside(i + dirs[k][0], j + dirs[k][1]) &&
-           free_mask.at(i + dirs[k][0], j + dirs[k][1])) {
-      i += dirs[k][0];
-      j += dirs[k][1];
-      ++run;
-    }
-    if (run > best_run) {
-      best_run = run;
-      best_dir = k;
-    }
-  }
+  const int best_dir = longest_free_axis(free_mask, si, sj);
 
   info.ceiling = o.ceiling;
   info.robot_height = o.robot_height;

@@ -79,4 +79,18 @@ std::string furniture_set_for_category(const std::string& category);
 Scene finish_scene(SceneDraft draft, const SceneOptions& options,
                    SceneInfo info, const std::string& source_name);
 
+// 4-connected components of the cells where mask != 0, labelled 0, 1, ...
+// in the row-major order of their first cell; -1 elsewhere.
+std::vector<int> label_components(const Grid2D<std::int8_t>& mask);
+
+// Distance (in cells, centre to centre) from every cell with mask != 0 to
+// the nearest cell with mask == 0: OpenCV's exact Euclidean transform.
+// Cells beyond the grid do not count (pad the mask to make them count).
+std::vector<float> distance_cells(const Grid2D<std::int8_t>& mask);
+
+// The axis direction (0 = +x, 1 = +y, 2 = -x, 3 = -y) with the longest run
+// of cells with free_mask != 0 from cell (i0, j0); the first on ties. The
+// start yaw of a scene is this times pi/2.
+int longest_free_axis(const Grid2D<std::int8_t>& free_mask, int i0, int j0);
+
 }  // namespace ts

@@ -18,6 +18,7 @@
 #include "core/log.h"
 #include "core/parse.h"
 #include "io/mesh.h"
+#include "sim/floor_map_scene.h"
 #include "sim/house_expo.h"
 #include "sim/scene_build.h"
 
@@ -841,17 +842,27 @@ std::string scene_summary(const Scene& scene, const std::string& dir) {
 }
 
 std::string run_scene_gen(const SceneGenRequest& r) {
-  if (r.preset.empty() == r.house_expo.empty())
-    throw Error("", "give exactly one of --preset and --house-expo");
+  if (r.preset.empty() + r.house_expo.empty() + r.floor_map.empty() != 2)
+    throw Error("",
+                "give exactly one of --preset, --house-expo and --floor-map");
   r.options.validate();
-  const std::vector<std::string> inputs =
-      r.house_expo.empty() ? std::vector<std::string>{}
-                           : std::vector<std::string>{r.house_expo};
+  std::vector<std::string> inputs;
+  if (!r.house_expo.empty()) inputs.push_back(r.house_expo);
+  FloorMap floor_map;
+  if (!r.floor_map.empty()) {
+    // Read before the folder check so that the image is an input too.
+    floor_map = read_floor_map(r.floor_map);
+    inputs.push_back(r.floor_map);
+    inputs.push_back(resolve_beside(r.floor_map, floor_map.meta.image));
+  }
   // Fail before the work when the folder cannot take the scene.
   check_output_folder(strip_slashes(r.output), r.force, r.mesh_format, inputs);
   Scene scene;
   if (!r.preset.empty()) {
     scene = generate_scene(parse_preset(r.preset), r.options);
+  } else if (!r.floor_map.empty()) {
+    scene = extrude_floor_map(floor_map, r.options, r.robot_radius,
+                              r.floor_map);
   } else {
     scene = extrude_house_expo(read_house_expo(r.house_expo), r.options,
                                r.house_expo);

@@ -85,8 +85,10 @@ Scene generate_scene(ScenePreset preset, const SceneOptions& options);
 
 // The scene-gen tool in one call.
 struct SceneGenRequest {
-  std::string preset;               // one of preset / house_expo is set
-  std::string house_expo;           // plan .json path
+  std::string preset;      // one of preset / house_expo / floor_map is set
+  std::string house_expo;  // plan .json path
+  std::string floor_map;   // map_server .yaml path (sim/floor_map_scene.h)
+  double robot_radius = 0.28;  // floor_map: the start's clearance, metres
   std::string output;               // the scene folder
   bool force = false;               // replace the files of an existing folder
   std::string mesh_format = "obj";  // "obj" or "ply"

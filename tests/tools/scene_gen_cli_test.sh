@@ -62,4 +62,35 @@ cmp -s "$PLAN" "$WORK/plan/scene.json" || fail "the input plan was changed"
 [ "$(jq -r .content "$WORK/info.json")" = scene ] || fail "info: $(cat "$WORK/info.json")"
 [ "$(jq .rooms "$WORK/info.json")" = "$(jq .rooms "$WORK/ok.json")" ] || fail "info rooms: $(cat "$WORK/info.json")"
 [ "$(jq .start.x "$WORK/info.json")" = "$(jq .start.x "$WORK/ok.json")" ] || fail "info start"
+# --floor-map: a map_server map extruded (the ROS map_server test maps).
+MS="$TS_DATA/real/map_server_test"
+"$TS_BIN/$T" -q --floor-map "$MS/testmap2.yaml" --robot-radius 0.1 --wall-height 2.4 --mesh-format ply -o "$WORK/map2" >"$WORK/map2.json" ||
+  fail "--floor-map run failed"
+jq -e '.source == "floor_map" and .start.x == -1.45 and .start.y == -2.35 and .start.clearance == 0.35 and .free_area_m2 == 0.88 and .wall_height == 2.4' "$WORK/map2.json" >/dev/null ||
+  fail "--floor-map summary: $(cat "$WORK/map2.json")"
+[ "$(ls -A "$WORK/map2" | tr '\n' ' ')" = "floor.pgm floor.yaml scene.json scene.ply " ] || fail "--floor-map outputs: $(ls -A "$WORK/map2")"
+# The ground truth is the map: info counts the same cells in both.
+[ "$("$TS_BIN/info" "$WORK/map2/floor.yaml" | jq -c .cells)" = "$("$TS_BIN/info" "$MS/testmap2.yaml" 2>/dev/null | jq -c .cells)" ] ||
+  fail "the ground-truth map differs from the input map's cells"
+"$TS_BIN/info" "$WORK/map2/scene.json" | jq -e '.content == "scene"' >/dev/null || fail "info cannot read a floor_map scene.json"
+# The same bytes again (same options, so the same provenance: --force is
+# one of them, so both runs use it).
+"$TS_BIN/$T" -q --floor-map "$MS/testmap2.yaml" --robot-radius 0.1 --wall-height 2.4 --mesh-format ply --force -o "$WORK/map2" >/dev/null || fail "second run"
+cp -r "$WORK/map2" "$WORK/map2_first"
+"$TS_BIN/$T" -q --floor-map "$MS/testmap2.yaml" --robot-radius 0.1 --wall-height 2.4 --mesh-format ply --force -o "$WORK/map2" >/dev/null || fail "third run"
+for f in scene.ply scene.json floor.pgm floor.yaml; do
+  cmp -s "$WORK/map2/$f" "$WORK/map2_first/$f" || fail "$f differs between runs"
+done
+# testmap has at most 0.25 m of clearance: too little for Fetch.
+expect_error $T 1 "$WORK/map1" -- -q --floor-map "$MS/testmap.yaml" -o "$WORK/map1"
+grep -q "no start pose.*0.25 m of clearance" "$WORK/stderr.txt" || fail "clearance message: $(cat "$WORK/stderr.txt")"
+expect_error $T 1 "$WORK/map1" -- --floor-map "$WORK/missing.yaml" -o "$WORK/map1"
+expect_error $T 2 "$WORK/map1" -- --floor-map "$MS/testmap2.yaml" --preset small -o "$WORK/map1"
+expect_error $T 2 "$WORK/map1" -- --floor-map "$MS/testmap2.yaml" --resolution 0.05 -o "$WORK/map1"
+expect_error $T 2 "$WORK/map1" -- --floor-map "$MS/testmap2.yaml" --furnish -o "$WORK/map1"
+expect_error $T 2 "$WORK/map1" -- --floor-map "$MS/testmap2.yaml" --robot-radius 0 -o "$WORK/map1"
+# Never over the input map.
+mkdir "$WORK/mapdir" && cp "$MS/testmap2.yaml" "$MS/testmap2.png" "$WORK/mapdir/" && mv "$WORK/mapdir/testmap2.yaml" "$WORK/mapdir/floor.yaml"
+expect_error $T 1 "" -- -q --floor-map "$WORK/mapdir/floor.yaml" --robot-radius 0.1 --force -o "$WORK/mapdir"
+cmp -s "$MS/testmap2.yaml" "$WORK/mapdir/floor.yaml" || fail "the input map was changed"
 finish
