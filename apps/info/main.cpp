@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   tool.cli()
       .add_option("inputs", o.inputs,
                   "Artifacts: .yaml .ot .bt .tfield .tum .txt .json .pcd "
-                  ".ply .png or a scan folder")
+                  ".ply .png .tif .csv, meshes (.obj .stl .off .dae .gltf "
+                  ".glb .3ds .fbx, a .ply with faces) or a scan folder")
       ->required();
   return tool.main(
       argc, argv, [&] { o.validate(); },

@@ -3,17 +3,22 @@
 #include <octomap/OcTree.h>
 #include <sys/stat.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "io/camera_intrinsics.h"
 #include "io/constraints_csv.h"
 #include "io/format_table.h"
+#include "io/mesh.h"
 #include "io/octomap_io.h"
 #include "io/path_events_json.h"
 #include "io/route_json.h"
@@ -265,6 +270,93 @@ Json scene_json(const SceneInfo& s, const std::string& path) {
   return j;
 }
 
+Json mesh_json(const TriangleMesh& mesh, const std::string& path) {
+  Json j = head(path, FileFormat::kMesh);
+  j["vertices"] = mesh.vertices.size();
+  j["triangles"] = mesh.triangles.size();
+  j["bbox"] = bbox_json(mesh.vertices);
+  // Edges keyed by their end points' coordinates (sorted), so that a file
+  // whose triangles do not share vertex indices is judged by geometry.
+  using Key = std::array<float, 6>;
+  std::map<Key, int> edges;
+  double area = 0.0;
+  std::map<long, std::pair<double, double>> up;  // cm bin -> (area, area*z)
+  const double cos10 = std::cos(10.0 * M_PI / 180.0);
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3f& a = mesh.vertices[t[k]];
+      const Eigen::Vector3f& b = mesh.vertices[t[(k + 1) % 3]];
+      Key key{a.x(), a.y(), a.z(), b.x(), b.y(), b.z()};
+      if (std::lexicographical_compare(key.begin() + 3, key.end(), key.begin(),
+                                       key.begin() + 3))
+        key = {b.x(), b.y(), b.z(), a.x(), a.y(), a.z()};
+      ++edges[key];
+    }
+    const Eigen::Vector3d p0 = mesh.vertices[t[0]].cast<double>();
+    const Eigen::Vector3d n = (mesh.vertices[t[1]].cast<double>() - p0)
+                                  .cross(mesh.vertices[t[2]].cast<double>() - p0);
+    const double a2 = n.norm();  // twice the area
+    area += 0.5 * a2;
+    if (a2 > 0 && n.z() / a2 >= cos10) {
+      const double z = (p0.z() + mesh.vertices[t[1]].z() +
+                        mesh.vertices[t[2]].z()) / 3.0;
+      auto& bin = up[std::lround(z * 100.0)];
+      bin.first += 0.5 * a2;
+      bin.second += 0.5 * a2 * z;
+    }
+  }
+  std::size_t boundary = 0, non_manifold = 0;
+  for (const auto& e : edges) {
+    boundary += e.second == 1;
+    non_manifold += e.second > 2;
+  }
+  j["surface_area_m2"] = area;
+  j["closed"] = !mesh.triangles.empty() && boundary == 0 && non_manifold == 0;
+  j["boundary_edges"] = boundary;
+  j["non_manifold_edges"] = non_manifold;
+  double extent = 0.0;
+  if (!mesh.vertices.empty()) {
+    Eigen::Vector3f lo = mesh.vertices[0], hi = lo;
+    for (const Eigen::Vector3f& v : mesh.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    extent = static_cast<double>((hi - lo).maxCoeff());
+  }
+  j["units_guess"] = extent <= 300.0    ? "metres"
+                     : extent <= 3000.0 ? "centimetres"
+                                        : "millimetres";
+  double fullest = 0.0;
+  for (const auto& b : up) fullest = std::max(fullest, b.second.first);
+  j["floor_z"] = nullptr;
+  j["floor_area_m2"] = nullptr;
+  for (const auto& b : up)  // ascending height
+    if (b.second.first >= 0.5 * fullest) {
+      // To the micrometre: the weighted mean carries float noise.
+      j["floor_z"] = std::round(b.second.second / b.second.first * 1e6) / 1e6;
+      j["floor_area_m2"] = b.second.first;
+      break;
+    }
+  return j;
+}
+
+// True when a PLY file's header declares at least one face: a mesh, not a
+// point cloud.
+bool ply_has_faces(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 0; n < 200 && std::getline(in, line); ++n) {
+    if (line.rfind("end_header", 0) == 0) break;
+    std::istringstream words(line);
+    std::string element, name;
+    long count = 0;
+    if (words >> element >> name >> count && element == "element" &&
+        name == "face")
+      return count > 0;
+  }
+  return false;
+}
+
 Json point_cloud_json(const PointList& points, const std::string& path) {
   Json j = head(path, FileFormat::kPointCloud);
   j["points"] = points.size();
@@ -445,7 +537,11 @@ Json artifact_json(const std::string& path) {
       }
       return intrinsics_json(read_intrinsics(path), path);
     case FileFormat::kPointCloud:
+      if (file_extension(path) == ".ply" && ply_has_faces(path))
+        return mesh_json(read_mesh(path), path);
       return point_cloud_json(read_point_cloud(path), path);
+    case FileFormat::kMesh:
+      return mesh_json(read_mesh(path), path);
     case FileFormat::kDepthImage:
       return depth_image_json(read_depth_image(path), path);
     case FileFormat::kScanFolder:
@@ -463,6 +559,9 @@ Json artifact_json(const std::string& path) {
 
 std::string floor_map_info(const FloorMap& map, const std::string& path) {
   return floor_map_json(map, path).dump(kIndent);
+}
+std::string mesh_info(const TriangleMesh& mesh, const std::string& path) {
+  return mesh_json(mesh, path).dump(kIndent);
 }
 std::string octree_info(const octomap::OcTree& tree,
                         const std::string& provenance, bool binary,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/camera.h"
+#include "core/mesh.h"
 #include "core/pose.h"
 #include "core/tensor_field.h"
 #include "io/depth_image.h"
@@ -56,6 +57,23 @@ std::string depth_image_info(const DepthImage& image, const std::string& path);
 
 // Scan folder: layout, frames, frames with a pose, time range, intrinsics.
 std::string scan_log_info(const ScanLog& log, const std::string& path);
+
+// Triangle mesh (floor frame: +z up assumed): vertices, triangles, bounding
+// box, surface area, and three guesses:
+//  - closed: every edge (its two end points, compared by position, so that
+//    files with unshared corners such as STL count) is used by exactly two
+//    triangles; boundary_edges (used once) and non_manifold_edges (3 or
+//    more) are counted;
+//  - units: by the largest bounding-box extent E of an indoor scene of 3 to
+//    300 m: "metres" for E <= 300, "centimetres" for E <= 3000, else
+//    "millimetres";
+//  - floor_z: the triangles facing up (unit normal z >= cos 10 deg) are
+//    binned by their centroid height in 1 cm bins; the floor is the lowest
+//    bin holding at least half the area of the fullest bin (so a table top
+//    above a larger floor is passed over); floor_z is the bin's mean
+//    height (area-weighted), floor_area_m2 its area; null when nothing
+//    faces up.
+std::string mesh_info(const TriangleMesh& mesh, const std::string& path);
 
 // Reads `path` with the reader its format_for_path selects and returns its
 // summary. Throws ts::Error(path, ...) on a file it cannot read or whose

@@ -17,12 +17,22 @@ const std::vector<FormatEntry>& format_table() {
       {".txt", FileFormat::kTrajectory, "TUM trajectory"},
       {".json", FileFormat::kJson, "JSON (camera intrinsics, topology, ...)"},
       {".pcd", FileFormat::kPointCloud, "point cloud (PCD)"},
-      {".ply", FileFormat::kPointCloud, "point cloud (PLY)"},
+      {".ply", FileFormat::kPointCloud,
+       "point cloud (PLY; a PLY with faces is a mesh)"},
       {".png", FileFormat::kDepthImage, "16-bit depth image (PNG)"},
       {".tif", FileFormat::kDepthImage, "32-bit float depth image (TIFF)"},
       {".tiff", FileFormat::kDepthImage, "32-bit float depth image (TIFF)"},
       {".csv", FileFormat::kCsv,
        "CSV table (explore timeline, key-frame constraints)"},
+      // Meshes: the formats assimp reads that scenes come in.
+      {".obj", FileFormat::kMesh, "triangle mesh (Wavefront OBJ)"},
+      {".stl", FileFormat::kMesh, "triangle mesh (STL)"},
+      {".off", FileFormat::kMesh, "triangle mesh (OFF)"},
+      {".dae", FileFormat::kMesh, "triangle mesh (COLLADA)"},
+      {".gltf", FileFormat::kMesh, "triangle mesh (glTF)"},
+      {".glb", FileFormat::kMesh, "triangle mesh (binary glTF)"},
+      {".3ds", FileFormat::kMesh, "triangle mesh (3DS)"},
+      {".fbx", FileFormat::kMesh, "triangle mesh (FBX)"},
   };
   return table;
 }
@@ -59,6 +69,8 @@ const char* format_name(FileFormat format) {
       return "scan_folder";
     case FileFormat::kCsv:
       return "csv";
+    case FileFormat::kMesh:
+      return "mesh";
     case FileFormat::kUnknown:
       break;
   }

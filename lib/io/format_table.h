@@ -18,6 +18,8 @@ enum class FileFormat {
   kDepthImage,   // .png (16-bit depth), .tif/.tiff (float metres)
   kScanFolder,   // a folder of logged scans
   kCsv,          // .csv (explore timelines, key-frame constraints)
+  kMesh,         // .obj .stl .off .dae .gltf .glb .3ds .fbx (assimp); a .ply
+                 // with faces is told from a point cloud by its header
 };
 
 struct FormatEntry {
@@ -34,7 +36,7 @@ FileFormat format_for_path(const std::string& path);
 
 // A stable snake_case name ("tensor_field", "floor_map", "octree",
 // "trajectory", "json", "point_cloud", "depth_image", "scan_folder",
-// "unknown"): the "format" key of the JSON summaries.
+// "csv", "mesh", "unknown"): the "format" key of the JSON summaries.
 const char* format_name(FileFormat format);
 
 }  // namespace ts

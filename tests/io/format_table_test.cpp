@@ -26,6 +26,9 @@ TEST(FormatTable, EveryExtensionMapsToItsFormat) {
       {"depth/1305031102.175304.tiff", FileFormat::kDepthImage},
       {"depth/0001.TIF", FileFormat::kDepthImage},
       {"run/timeline.csv", FileFormat::kCsv},
+      {"scene.obj", FileFormat::kMesh},
+      {"part.STL", FileFormat::kMesh},
+      {"house.glb", FileFormat::kMesh},
       {"dir.v2/FLOOR.YAML", FileFormat::kFloorMap},  // case-insensitive
       {"floor.pgm", FileFormat::kUnknown},
       {"notes.md", FileFormat::kUnknown},
@@ -45,7 +48,9 @@ TEST(FormatTable, EveryExtensionMapsToItsFormat) {
   EXPECT_EQ(extensions,
             (std::set<std::string>{".tfield", ".yaml", ".yml", ".ot", ".bt",
                                    ".tum", ".txt", ".json", ".pcd", ".ply",
-                                   ".png", ".tif", ".tiff", ".csv"}));
+                                   ".png", ".tif", ".tiff", ".csv", ".obj",
+                                   ".stl", ".off", ".dae", ".gltf", ".glb",
+                                   ".3ds", ".fbx"}));
 }
 
 TEST(FormatTable, FoldersAreScanLogs) {
@@ -65,10 +70,12 @@ TEST(FormatTable, NamesAreDistinct) {
                             FileFormat::kFloorMap,   FileFormat::kOctree,
                             FileFormat::kTrajectory, FileFormat::kJson,
                             FileFormat::kPointCloud, FileFormat::kDepthImage,
-                            FileFormat::kScanFolder, FileFormat::kCsv};
+                            FileFormat::kScanFolder, FileFormat::kCsv,
+                            FileFormat::kMesh};
   std::set<std::string> names;
   for (FileFormat f : all) names.insert(format_name(f));
-  EXPECT_EQ(names.size(), 10u);
+  EXPECT_EQ(names.size(), 11u);
+  EXPECT_EQ(std::string(format_name(FileFormat::kMesh)), "mesh");
   EXPECT_EQ(std::string(format_name(FileFormat::kUnknown)), "unknown");
   EXPECT_EQ(std::string(format_name(FileFormat::kFloorMap)), "floor_map");
   EXPECT_EQ(std::string(format_name(FileFormat::kTensorField)), "tensor_field");

@@ -63,4 +63,13 @@ echo '{"format": "tensorscan-metrics", "coverage": {"rate": 0.5}}' >"$WORK/metri
 "$TS_BIN/$T" "$WORK/metrics.json" | jq -e '.content == "run metrics" and .metrics.coverage.rate == 0.5' >/dev/null || fail "info on metrics.json"
 head -3 "$WORK/timeline.csv" >"$WORK/short.csv"; echo "1,13,0.5" >>"$WORK/short.csv"
 expect_error $T 1 "" -- "$WORK/short.csv"
+# Meshes (issue 14 item 5): a scene's OBJ and PLY, its floor at z = 0 and
+# the same triangle count as scene-gen reports; a mesh assimp cannot read is
+# one error line.
+"$TS_BIN/scene-gen" -q --preset small --seed 4 -o "$WORK/sc" >"$WORK/sc.json" || fail "scene-gen failed"
+"$TS_BIN/$T" "$WORK/sc/scene.obj" >"$WORK/mesh.json" || fail "info on scene.obj"
+jq -e --argjson n "$(jq .triangles "$WORK/sc.json")" '.format == "mesh" and .triangles == $n and .floor_z == 0 and .units_guess == "metres" and .closed == false' "$WORK/mesh.json" >/dev/null ||
+  fail "info on scene.obj: $(cat "$WORK/mesh.json")"
+echo "solid broken" >"$WORK/broken.stl"
+expect_error $T 1 "" -- "$WORK/broken.stl"
 finish

@@ -13,6 +13,7 @@
 
 #include "io/camera_intrinsics.h"
 #include "io/depth_image.h"
+#include "io/mesh.h"
 #include "io/point_cloud.h"
 #include "io/tfield.h"
 #include "io/tum_trajectory.h"
@@ -253,6 +254,105 @@ TEST(InfoTool, ScanFolder) {
   EXPECT_EQ(s["frames"], 2);
   EXPECT_EQ(s["frames_with_pose"], 1);
   EXPECT_DOUBLE_EQ(s["time"]["max"].get<double>(), 101.25);
+}
+
+// A closed box x [0, 2] y [0, 3] z [0, 1] as 12 outward triangles.
+TriangleMesh box_mesh(float scale) {
+  TriangleMesh m;
+  for (int k = 0; k < 8; ++k)
+    m.vertices.emplace_back(scale * 2.0f * (k & 1), scale * 3.0f * ((k >> 1) & 1),
+                            scale * 1.0f * ((k >> 2) & 1));
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},   // bottom, top
+                 {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},   // y = 0, y = 3
+                 {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};  // x = 0, x = 2
+  return m;
+}
+
+TEST(InfoTool, MeshesOfEveryReaderFormat) {
+  testing::TempDir dir;
+  // A closed box: its top (z = 1, 6 m^2) is the only face up.
+  write_mesh(dir.file("box.obj"), box_mesh(1.0f));
+  json j = info(quote(dir.file("box.obj")));
+  EXPECT_EQ(j["format"], "mesh");
+  EXPECT_EQ(j["vertices"], 8);
+  EXPECT_EQ(j["triangles"], 12);
+  EXPECT_EQ(j["bbox"]["min"], json({0.0, 0.0, 0.0}));
+  EXPECT_EQ(j["bbox"]["max"], json({2.0, 3.0, 1.0}));
+  EXPECT_NEAR(j["surface_area_m2"].get<double>(), 2 * (6 + 2 + 3), 1e-9);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_EQ(j["boundary_edges"], 0);
+  EXPECT_EQ(j["non_manifold_edges"], 0);
+  EXPECT_EQ(j["units_guess"], "metres");
+  EXPECT_DOUBLE_EQ(j["floor_z"].get<double>(), 1.0);
+  EXPECT_NEAR(j["floor_area_m2"].get<double>(), 6.0, 1e-9);
+
+  // A 20 x 30 x 10 m box in millimetres (extent 30000 > 3000), as binary
+  // PLY (a PLY with faces is a mesh, not a point cloud); then the first
+  // box without its top: open, nothing faces up.
+  write_mesh(dir.file("box_mm.ply"), box_mesh(10000.0f));
+  j = info(quote(dir.file("box_mm.ply")));
+  EXPECT_EQ(j["format"], "mesh");
+  EXPECT_EQ(j["units_guess"], "millimetres");
+  EXPECT_EQ(j["closed"], true);
+  TriangleMesh open = box_mesh(1.0f);
+  open.triangles.erase(open.triangles.begin() + 2, open.triangles.begin() + 4);
+  write_mesh(dir.file("open.obj"), open);
+  j = info(quote(dir.file("open.obj")));
+  EXPECT_EQ(j["closed"], false);
+  EXPECT_EQ(j["boundary_edges"], 4);  // the rim of the missing top
+  EXPECT_TRUE(j["floor_z"].is_null());
+  EXPECT_TRUE(j["floor_area_m2"].is_null());
+
+  // ASCII STL: every facet has its own corners; judged by position it is
+  // still a closed tetrahedron. Its base (z = 0) faces down.
+  testing::write_file(dir.file("tet.stl"),
+                      "solid t\n"
+                      "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\n"
+                      "vertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                      "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\n"
+                      "vertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                      "facet normal -1 0 0\nouter loop\nvertex 0 0 0\n"
+                      "vertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+                      "facet normal 1 1 1\nouter loop\nvertex 1 0 0\n"
+                      "vertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                      "endsolid t\n");
+  j = info(quote(dir.file("tet.stl")));
+  EXPECT_EQ(j["format"], "mesh");
+  EXPECT_EQ(j["triangles"], 4);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_TRUE(j["floor_z"].is_null());  // the slanted face is 54.7 deg off
+
+  // A floor (10 m^2 at z = 0) under a table top (1 m^2 at 0.75 m): the
+  // floor is the lowest bin with at least half the fullest bin's area.
+  TriangleMesh room;
+  room.vertices = {{0, 0, 0}, {5, 0, 0}, {5, 2, 0}, {0, 2, 0},
+                   {1, 1, 0.75f}, {2, 1, 0.75f}, {2, 2, 0.75f}, {1, 2, 0.75f}};
+  room.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
+  write_mesh(dir.file("room.obj"), room);
+  j = info(quote(dir.file("room.obj")));
+  EXPECT_DOUBLE_EQ(j["floor_z"].get<double>(), 0.0);
+  EXPECT_NEAR(j["floor_area_m2"].get<double>(), 10.0, 1e-9);
+  EXPECT_NEAR(j["surface_area_m2"].get<double>(), 11.0, 1e-9);
+  EXPECT_EQ(j["closed"], false);
+}
+
+TEST(InfoTool, RealTsdfMesh) {
+  // recon-fuse's mesh of the real ICL-NUIM frames (world +y up): a large
+  // open surface; info does not mistake the binary PLY for a point cloud.
+  testing::TempDir dir;
+  const auto r = run_tool("recon-fuse",
+                          quote(data_path("real/icl_nuim_5")) +
+                              " --camera icl-nuim --voxel-size 0.05 "
+                              "--truncation 0.15 -q -o " +
+                              quote(dir.file("mesh.ply")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriangleMesh m = read_mesh(dir.file("mesh.ply"));
+  const json j = info(quote(dir.file("mesh.ply")));
+  EXPECT_EQ(j["format"], "mesh");
+  EXPECT_EQ(j["triangles"], m.triangles.size());
+  EXPECT_EQ(j["closed"], false);
+  EXPECT_GT(j["boundary_edges"].get<int>(), 0);
+  EXPECT_EQ(j["units_guess"], "metres");
 }
 
 }  // namespace
