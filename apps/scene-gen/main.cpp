@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
       "--ceiling", s.ceiling,
       "Add a ceiling at the wall top (the paper's scenes have none)"));
   cli.add_option("--wall-height", s.wall_height,
-                 "Wall height (m); 0 = drawn from the seed in [2.5, 3.0]");
+                 "Wall height (m); 0 = drawn from the seed in [2.5, 3.0] "
+                 "(--floor-map: 2.5)");
   o.not_for_maps.push_back(
       cli.add_option("--wall-thickness", s.wall_thickness,
                      "Outer wall thickness (m); 0 = drawn in [0.14, 0.2]"));

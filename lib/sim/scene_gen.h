@@ -1,6 +1,7 @@
 #pragma once
 // scene-gen: procedural indoor scenes and extruded HouseExpo plans for the
-// simulator, with exact ground truth (docs/formats.md "Scenes").
+// simulator, with exact ground truth (docs/formats.md "Scenes"). Extruded
+// map_server maps follow their own rule (sim/floor_map_scene.h).
 //
 // A scene is geometry in the floor frame (+z up, floor at z = 0, metres):
 // the floor polygon (a mesh, so depth sensors see it), walls of 0.1-0.2 m
