@@ -1,6 +1,7 @@
 #pragma once
 // scene-gen: procedural indoor scenes and extruded HouseExpo plans for the
-// simulator, with exact ground truth (docs/formats.md "Scenes").
+// simulator, with exact ground truth (docs/formats.md "Scenes"). Extruded
+// map_server maps follow their own rule (sim/floor_map_scene.h).
 //
 // A scene is geometry in the floor frame (+z up, floor at z = 0, metres):
 // the floor polygon (a mesh, so depth sensors see it), walls of 0.1-0.2 m
@@ -85,8 +86,10 @@ Scene generate_scene(ScenePreset preset, const SceneOptions& options);
 
 // The scene-gen tool in one call.
 struct SceneGenRequest {
-  std::string preset;               // one of preset / house_expo is set
-  std::string house_expo;           // plan .json path
+  std::string preset;      // one of preset / house_expo / floor_map is set
+  std::string house_expo;  // plan .json path
+  std::string floor_map;   // map_server .yaml path (sim/floor_map_scene.h)
+  double robot_radius = 0.28;  // floor_map: the start's clearance, metres
   std::string output;               // the scene folder
   bool force = false;               // replace the files of an existing folder
   std::string mesh_format = "obj";  // "obj" or "ply"
