@@ -503,10 +503,9 @@ bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
   AdvectedPath a;
   try {
     if (travel_mode_ == MotionMode::kSkeleton) {
-      SkeletonCorridor corridor;
-      corridor.polylines = route_skeleton(graph, sub->route, travel_target_);
-      corridor.weight = o_.skeleton_weight;
-      corridor.band = o_.skeleton_band;
+      const SkeletonCorridor corridor =
+          skeleton_corridor(graph, sub->route, travel_target_,
+                            o_.skeleton_weight, o_.skeleton_band);
       if (corridor.polylines.empty())
         throw Error("skeleton", "the topology graph has no edges");
       a = plan_skeleton_path(floor_, pose_, travel_target_, corridor, t0, dt, s,

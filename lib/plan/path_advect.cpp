@@ -829,10 +829,9 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
       const double t0 = seq.times[static_cast<std::size_t>(m)];
       const double dt = (seq.times.back() - seq.times.front()) / (frames - 1);
       if (files.skeleton) {
-        SkeletonCorridor corridor;
-        corridor.polylines = route_skeleton(graph, route, files.target);
-        corridor.weight = files.skeleton_weight;
-        corridor.band = files.skeleton_band;
+        const SkeletonCorridor corridor =
+            skeleton_corridor(graph, route, files.target,
+                              files.skeleton_weight, files.skeleton_band);
         if (corridor.polylines.empty())
           throw Error(files.topology, "the topology graph has no edges");
         path = plan_skeleton_path(map, start, files.target, corridor, t0, dt, m,

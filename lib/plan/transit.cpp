@@ -11,6 +11,7 @@
 #include "core/parse.h"
 #include "plan/obstacle_clearance.h"
 #include "plan/route_plan.h"
+#include "plan/route_plan.h"
 #include "plan/turn_rate.h"
 #include "topo/free_space.h"
 
@@ -427,6 +428,17 @@ AdvectedPath plan_skeleton_path(const FloorMap& map, const Pose2D& start,
                 "the skeleton weight and band must be finite and >= 0");
   return plan_drivable_path(map, start, target, &skeleton, start_time,
                             sub_step, start_frame, options);
+}
+
+SkeletonCorridor skeleton_corridor(const TopologyGraph& graph,
+                                   const RoutePlan& route,
+                                   const Eigen::Vector2d& target,
+                                   double weight, double band) {
+  SkeletonCorridor c;
+  c.polylines = route_skeleton(graph, route, target);
+  c.weight = weight;
+  c.band = band;
+  return c;
 }
 
 }  // namespace ts

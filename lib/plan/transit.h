@@ -42,7 +42,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/plan_types.h"
 #include "core/pose.h"
+#include "core/topology.h"
 #include "io/floor_map.h"
 #include "plan/path_advect.h"
 
@@ -94,6 +96,13 @@ struct SkeletonCorridor {
   double weight = 10.0;  // 1/m, the cost of distance from the skeleton
   double band = 0.3;     // m, shortcuts stay this near the skeleton
 };
+// The corridor skeleton routing to `target` follows on `graph` for `route`
+// (route_skeleton of route_plan.h) with the given weight (1/m) and band (m);
+// empty polylines when the graph has no edges.
+SkeletonCorridor skeleton_corridor(const TopologyGraph& graph,
+                                   const RoutePlan& route,
+                                   const Eigen::Vector2d& target,
+                                   double weight, double band);
 AdvectedPath plan_skeleton_path(const FloorMap& map, const Pose2D& start,
                                 const Eigen::Vector2d& target,
                                 const SkeletonCorridor& skeleton,
