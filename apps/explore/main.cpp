@@ -118,6 +118,11 @@ int main(int argc, char** argv) {
                  "skeleton (1/m)");
   cli.add_option("--skeleton-band", r.skeleton_band,
                  "Skeleton routing: shortcuts stay this near the skeleton (m)");
+  cli.add_flag("!--drive-into-unknown", r.unknown_blocks,
+               "Let the robot disc reach into space still unknown at the "
+               "step's start (the paper's rule: the camera looks there "
+               "first). Default: every path keeps the disc in known space, "
+               "so that the robot never meets an obstacle it has not seen");
   cli.add_flag("!--no-frontier-net", r.frontier_net,
                "When the stop rule fires with reachable floor bordering "
                "unknown space, stop (\"stop rule with frontier left\") "

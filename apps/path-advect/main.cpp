@@ -177,6 +177,11 @@ int main(int argc, char** argv) {
   cli.add_option("--look-ahead-unknown", a.look_ahead_unknown,
                  "Flag unknown space the pathline reaches within this arc "
                  "length (m; paper's look-at radius: 2)");
+  cli.add_flag("!--drive-into-unknown", a.unknown_blocks,
+               "Let the robot disc reach into unknown space (the paper's "
+               "rule: only the camera looks there first). Default: the disc "
+               "stays in known space, the path is cut before unknown cells "
+               "(rule 13; also for --transit and --skeleton)");
   cli.add_option("--retreat-deadband", a.retreat_deadband,
                  "No wall retreat when the clearance is within this of "
                  "--wall-clearance (m)");

@@ -46,6 +46,9 @@ endif
 ifeq ($(SMOOTHING),0)
   TRAJ_FLAGS += --no-smoothing
 endif
+ifeq ($(UNKNOWN_BLOCKS),0)
+  PATH_FLAGS += --drive-into-unknown
+endif
 
 # $(call sub_rules,STEP,S): route plan and pathline of sub-step S.
 define sub_rules
@@ -66,7 +69,8 @@ $(OUT)/$(1)/path_$(2).tum: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml \
 	    --skeleton-weight $(SKELETON_WEIGHT) --skeleton-band $(SKELETON_BAND) \
 	    --arrive-distance $(ARRIVE_DISTANCE)) \
 	  $(if $(REFYAW_$(1)_$(2)),--reference-yaw $(REFYAW_$(1)_$(2))) \
-	  --events $(OUT)/$(1)/events_$(2).json $(ADVECT_FLAGS) -o $$@ $(Q)
+	  --events $(OUT)/$(1)/events_$(2).json $(PATH_FLAGS) $(ADVECT_FLAGS) \
+	  -o $$@ $(Q)
 $(OUT)/$(1)/events_$(2).json: $(OUT)/$(1)/path_$(2).tum
 endef
 

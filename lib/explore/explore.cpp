@@ -646,6 +646,10 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
         e.type == PathEventType::kBlocked)
       last_end_ = e.type;
   }
+  // Cut before unknown space (path_advect.h rule 13): no wall, so no stop
+  // to turn round or route at; the robot goes on the same way once the
+  // map has grown.
+  if (plan.path.unknown_stop) last_end_ = PathEventType::kEnd;
   if (plan.mode == MotionMode::kSkeleton ||
       plan.mode == MotionMode::kGeodesic || plan.mode == MotionMode::kFrontier)
     last_end_ = PathEventType::kEnd;
@@ -716,12 +720,14 @@ void Explorer::prepare() {
   advect_.robot_radius = robot_.base_radius;
   advect_.step = advect_step_length(o_);
   advect_.angular_speed = robot_.max_angular_speed;
+  advect_.unknown_blocks = o_.unknown_blocks;
   advect_.validate();
   transit_.speed = advect_.speed;
   transit_.robot_radius = advect_.robot_radius;
   transit_.arrive_distance = o_.arrive_distance;
   transit_.step = advect_.step;
   transit_.angular_speed = robot_.max_angular_speed;
+  transit_.unknown_blocks = o_.unknown_blocks;
   transit_.validate();
   stages_.robot = robot_;
   stages_.camera = camera_;
@@ -1192,6 +1198,7 @@ void Explorer::write_outputs() {
     p.stop_gain = o_.stop_gain;
     p.skeleton_weight = o_.skeleton_weight;
     p.skeleton_band = o_.skeleton_band;
+    p.unknown_blocks = o_.unknown_blocks;
     p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;

@@ -176,6 +176,10 @@ struct ExploreOptions {
   std::string transit = "skeleton";
   double skeleton_weight = 10.0;  // 1/m, SkeletonCorridor::weight
   double skeleton_band = 0.3;     // m, SkeletonCorridor::band
+  // The robot disc stays in space known free at the step's start
+  // (path_advect.h rule 13, transit.h rule 0; not in the paper, whose
+  // robot re-plans while it scans).
+  bool unknown_blocks = true;
   // Honest termination's safety net (see 2. above; not in the paper).
   bool frontier_net = true;
   int frontier_min_cells = 1;  // frontier clusters smaller are ignored

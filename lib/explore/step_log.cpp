@@ -121,6 +121,7 @@ void StepLog::commit(const StepLogParams& p) {
      << "SKELETON_WEIGHT := " << format_double(p.skeleton_weight) << "\n"
      << "SKELETON_BAND := " << format_double(p.skeleton_band) << "\n"
      << "ARRIVE_DISTANCE := " << format_double(p.arrive_distance) << "\n"
+     << "UNKNOWN_BLOCKS := " << (p.unknown_blocks ? 1 : 0) << "\n"
      << "TRAJ_SAMPLES := " << p.traj_samples << "\n"
      << "TRAJ_CANDIDATES := " << p.traj_candidates << "\n"
      << "TAU0 := " << format_double(tau0_) << "\n";

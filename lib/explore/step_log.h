@@ -109,6 +109,7 @@ struct StepLogParams {
   double skeleton_weight = 10.0;  // path-advect --skeleton-weight
   double skeleton_band = 0.3;     // path-advect --skeleton-band
   double arrive_distance = 0.5;   // path-advect --arrive-distance
+  bool unknown_blocks = true;     // false: path-advect --drive-into-unknown
   int traj_samples = 10;
   int traj_candidates = 10;
 };

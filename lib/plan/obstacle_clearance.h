@@ -66,17 +66,29 @@ inline double segment_box_distance(const Eigen::Vector2d& a,
   return d;
 }
 
-// The occupied cells of the floor map as squares, queried in local windows
-// (no whole-map transform: a call costs the cells within reach only). Keeps
-// a reference to the classes of `space`, which must outlive it.
+// The cells of one class of the floor map (occupied by default; unknown
+// for the known-space rule of path_advect.h) as squares, queried in local
+// windows (no whole-map transform: a call costs the cells within reach
+// only). Keeps a reference to the classes of `space`, which must outlive
+// it.
 class Obstacles {
  public:
-  explicit Obstacles(const FreeSpace& space) : classes_(space.classes()) {}
+  explicit Obstacles(const FreeSpace& space,
+                     SpaceClass which = SpaceClass::kOccupied)
+      : classes_(space.classes()), which_(static_cast<std::uint8_t>(which)) {}
+
+  // Cells whose square comes nearer than `radius` metres to `center` are
+  // not obstacles (the robot's own footprint: it stands there, so that
+  // space is free whatever the map says). radius <= 0: none excluded.
+  void exclude_disc(const Eigen::Vector2d& center, double radius) {
+    exclude_center_ = center;
+    exclude_radius_ = radius;
+  }
 
   // Distance (metres) from the segment [a, b] (a point when a == b) to the
-  // nearest occupied cell square within `reach` metres of it; +infinity
-  // when there is none that near. `nearest`: for a point, the closest
-  // occupied point.
+  // nearest cell square of the class (not excluded) within `reach` metres
+  // of it; +infinity when there is none that near. `nearest`: for a point,
+  // the closest such point.
   double clearance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    double reach, Eigen::Vector2d* nearest = nullptr) const {
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -88,15 +100,17 @@ class Obstacles {
     const int i1 = std::min(g.width - 1, c1.x());
     const int j1 = std::min(g.height - 1, c1.y());
     const bool point = a == b;
-    const auto occupied = static_cast<std::uint8_t>(SpaceClass::kOccupied);
     double best = kInf;
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
-        if (classes_.at(i, j) != occupied) continue;
+        if (classes_.at(i, j) != which_) continue;
         const Eigen::Vector2d blo =
             g.origin + Eigen::Vector2d(i, j) * g.resolution;
         const Eigen::Vector2d bhi =
             blo + Eigen::Vector2d::Constant(g.resolution);
+        if (exclude_radius_ > 0.0 &&
+            point_box_distance(exclude_center_, blo, bhi) < exclude_radius_)
+          continue;
         Eigen::Vector2d q;
         const double d = point ? point_box_distance(a, blo, bhi, &q)
                                : segment_box_distance(a, b, blo, bhi);
@@ -110,6 +124,9 @@ class Obstacles {
 
  private:
   const Grid2D<std::uint8_t>& classes_;
+  std::uint8_t which_;
+  Eigen::Vector2d exclude_center_ = Eigen::Vector2d::Zero();
+  double exclude_radius_ = 0.0;
 };
 
 }  // namespace ts

@@ -589,6 +589,43 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
     end_type = PathEventType::kTrisectorDock;
   }
 
+  // ----- rule 13: the disc stays in known space -----
+  Obstacles unknown(space, SpaceClass::kUnknown);
+  unknown.exclude_disc(p0, o.robot_radius);
+  auto known_clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return !o.unknown_blocks ||
+           !(unknown.clearance(a, b, o.robot_radius) < o.robot_radius);
+  };
+  bool unknown_cut = false;
+  Eigen::Vector2d unknown_point = p0;
+  for (std::size_t n = 1; o.unknown_blocks && n < line.size(); ++n) {
+    const Node& a = line[n - 1];
+    if (a.s >= s_end - 1e-12) break;
+    const Node& b = line[n];
+    const double s_b = std::min(b.s, s_end);
+    const Eigen::Vector2d q =
+        b.s > a.s ? Eigen::Vector2d(a.p + (s_b - a.s) / (b.s - a.s) * (b.p - a.p))
+                  : b.p;
+    if (known_clear(a.p, q)) continue;
+    double lo = 0.0, hi = 1.0;
+    const double len = (q - a.p).norm();
+    while ((hi - lo) * len > kCutTolerance) {
+      const double mid = 0.5 * (lo + hi);
+      (known_clear(a.p, a.p + mid * (q - a.p)) ? lo : hi) = mid;
+    }
+    s_end = a.s + lo * (s_b - a.s);
+    end_type = PathEventType::kBlocked;
+    unknown_cut = true;
+    const Eigen::Vector2d cut = a.p + lo * (q - a.p);
+    unknown.clearance(cut, cut, o.robot_radius + h_max, &unknown_point);
+    blocked_wall = unknown_point;
+    blocked_detail = "cut at " + fmt_point(cut) +
+                     ": going on would bring the robot nearer than " +
+                     fmt(o.robot_radius) +
+                     " m to unknown space (the known-space rule)";
+    break;
+  }
+
   // ----- the path polyline -----
   std::vector<Eigen::Vector2d> path;
   std::vector<double> sigma;  // polyline arc length
@@ -618,7 +655,8 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
     const Eigen::Vector2d a = path.back();
     if (in_map(dock.point) &&
         !(obstacles.clearance(a, dock.point, o.robot_radius) <
-          o.robot_radius)) {
+          o.robot_radius) &&
+        known_clear(a, dock.point)) {
       push(dock.point);
       docked_at_point = true;
     }
@@ -700,6 +738,16 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
     e.time = out.poses[best].time;
     ev.push_back(e);
   }
+  if (unknown_cut && unknown_node < 0) {
+    // The disc, not the centre, meets unknown space: look there (§6).
+    PathEvent e = make_event(PathEventType::kEntersUnknown, path.back(),
+                             unknown_point,
+                             "the robot disc reaches unknown space at " +
+                                 fmt_point(unknown_point));
+    e.time = out.poses.back().time;
+    ev.push_back(e);
+  }
+  out.unknown_stop = unknown_cut;
   PathEvent last;
   switch (end_type) {
     case PathEventType::kWedgeStop:
@@ -826,6 +874,7 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
       t.arrive_distance = files.arrive_distance;
       t.step = options.step;
       t.angular_speed = options.angular_speed;
+      t.unknown_blocks = options.unknown_blocks;
       const double t0 = seq.times[static_cast<std::size_t>(m)];
       const double dt = (seq.times.back() - seq.times.front()) / (frames - 1);
       if (files.skeleton) {

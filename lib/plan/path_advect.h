@@ -96,6 +96,19 @@
 //     by limit_turn_rate (turn_rate.h) from the robot's yaw `start.yaw`:
 //     an in-place turn first when the path leaves in another direction,
 //     slower curves, sub_step_end re-inserted at t_m + dt.
+// 13. Known space (unknown_blocks, on by default; a departure from the
+//     paper, whose robot re-plans while it scans, where ours plans a time
+//     step ahead on the map of the step's start): the robot disc keeps
+//     clear of unknown cells too, so that it never drives into an obstacle
+//     it has not seen. Every straight segment of the path keeps a clearance
+//     >= robot_radius from every unknown cell square, except the cells the
+//     start disc overlaps (the robot stands there); the path is cut at the
+//     last safe point (bisection, as rule 8) and ends with a blocked event
+//     (target = the nearest unknown point; AdvectedPath::unknown_stop).
+//     The probe (rule 5) is not cut, so rule 10 still sees where the
+//     pathline enters unknown space; when it does not (the disc, not the
+//     centre, meets the unknown cells), an enters_unknown event targets the
+//     nearest unknown point, so that the camera looks there (§6).
 // Timestamps: t_m plus the travel time along the polyline at the speed
 // (rule 7's profile, also applied before a dock's end). Yaw: the direction
 // of the segment leaving a pose (the last pose: the segment reaching it).
@@ -130,6 +143,8 @@ struct PathAdvectOptions {
   double branch_leave_distance = 0.15;  // m, straight out of a trisector
   double retreat_deadband = 0.03;       // m, rule 3: no retreat this near
                                         // wall_clearance
+  bool unknown_blocks = true;           // rule 13: the disc stays in known
+                                        // space (false: the paper's rule)
   // rad/s, the base's turn-rate limit (robot profile; lib/plan/turn_rate.h):
   // the path starts with an in-place turn from the robot's yaw and slows
   // down in curves. <= 0: off (timestamps of the nominal clock, rule 1).
@@ -159,6 +174,9 @@ struct AdvectedPath {
   // the robot executes, §4.2): inserted on the polyline where the time
   // profile reaches it; the last pose when the path ends sooner.
   std::size_t sub_step_end = 0;
+  // The path ends blocked by unknown space (rule 13): the robot waits
+  // there for the map to grow, it did not meet a wall.
+  bool unknown_stop = false;
 };
 
 // Everything advect() needs that depends only on the sequence and the map

@@ -197,14 +197,40 @@ std::vector<Eigen::Vector2d> skeleton_cell_path(const FloorMap& drivable,
   return path;
 }
 
+// Rule 0 (unknown_blocks): `map` with its unknown cells occupied, except
+// those whose square the disc of `radius` at `robot` overlaps (free: the
+// robot stands there).
+FloorMap known_space_map(const FloorMap& map, const Eigen::Vector2d& robot,
+                         double radius) {
+  FloorMap out = map;
+  const FreeSpace space(map);
+  const GridGeometry& g = map.cells.geometry();
+  const auto unknown = static_cast<std::uint8_t>(SpaceClass::kUnknown);
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      if (space.classes().at(i, j) != unknown) continue;
+      const Eigen::Vector2d lo =
+          g.origin + Eigen::Vector2d(i, j) * g.resolution;
+      const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(g.resolution);
+      out.cells.at(i, j) = point_box_distance(robot, lo, hi) < radius
+                               ? kCellFree
+                               : kCellOccupied;
+    }
+  return out;
+}
+
 // plan_transit (skeleton == nullptr) and plan_skeleton_path.
-AdvectedPath plan_drivable_path(const FloorMap& map, const Pose2D& start,
+AdvectedPath plan_drivable_path(const FloorMap& input, const Pose2D& start,
                                 const Eigen::Vector2d& target,
                                 const SkeletonCorridor* skeleton,
                                 double start_time, double sub_step,
                                 int start_frame, const TransitOptions& o) {
   o.validate();
   const Eigen::Vector2d p0 = start.position();
+  const FloorMap known = o.unknown_blocks
+                             ? known_space_map(input, p0, o.robot_radius)
+                             : FloorMap();
+  const FloorMap& map = o.unknown_blocks ? known : input;
   const FreeSpace space(map);
   if (space.classify(p0) != SpaceClass::kFree)
     throw Error("--pose", "the start " + fmt_point(p0) +

@@ -7,6 +7,10 @@
 // in radians; times in seconds of the field clock.
 //
 // The rule, exactly:
+//  0. Known space (TransitOptions::unknown_blocks, the default): the map's
+//     unknown cells are taken as occupied, except those whose square the
+//     start disc overlaps, which are taken as free (the robot stands
+//     there); rules 1-7 then run on that map.
 //  1. Drivable cells: the cells of ReachableSpace (route_plan.h) from the
 //     start, i.e. known-free cells whose centre disc of robot_radius touches
 //     no occupied cell, 8-connected to the robot. When the start cell is
@@ -58,6 +62,11 @@ struct TransitOptions {
   // rad/s, the base's turn-rate limit: after rule 6 the poses are re-timed
   // by limit_turn_rate (turn_rate.h) from the start yaw; <= 0: off.
   double angular_speed = 40.0 * 3.14159265358979323846 / 180.0;
+  // Rule 0: the robot disc stays in known space (path_advect.h rule 13):
+  // the map's unknown cells count as occupied, except those the start
+  // disc overlaps. false: unknown cells are only not drivable for the
+  // centre (rule 1) and the shortcuts (rule 4).
+  bool unknown_blocks = true;
   // Throws ts::Error("--<option>", ...) unless speed > 0, robot_radius >=
   // 0, arrive_distance >= 0, 0 < step <= 1, all finite.
   void validate() const;

@@ -96,12 +96,13 @@ inline TensorField constant_sequence(const TensorField& key, int K = 10,
 }
 
 // The smallest distance from the polyline of `poses`, sampled every 1 mm
-// along each segment, to an occupied cell square of `map` (brute force
-// over the occupied cells within 1 m of the path's bounding box; +infinity
-// when there is none). Sampling can only overestimate the exact distance,
-// by at most 0.5 mm.
+// along each segment, to a cell square of `map` holding `cell` (occupied
+// by default; brute force over those cells within 1 m of the path's
+// bounding box; +infinity when there is none). Sampling can only
+// overestimate the exact distance, by at most 0.5 mm.
 inline double brute_clearance(const std::vector<StampedPose>& poses,
-                              const FloorMap& map) {
+                              const FloorMap& map,
+                              std::int8_t cell = kCellOccupied) {
   const GridGeometry& g = map.cells.geometry();
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector2d box_lo = poses.front().pose.translation.head<2>();
@@ -112,7 +113,7 @@ inline double brute_clearance(const std::vector<StampedPose>& poses,
   }
   for (int j = 0; j < g.height; ++j)
     for (int i = 0; i < g.width; ++i) {
-      if (map.cells.at(i, j) != kCellOccupied) continue;
+      if (map.cells.at(i, j) != cell) continue;
       const Eigen::Vector2d lo =
           g.origin + Eigen::Vector2d(i, j) * g.resolution;
       const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(g.resolution);

@@ -389,6 +389,88 @@ TEST(PathAdvect, UnknownSpaceAheadIsFlagged) {
   EXPECT_EQ(count(r, PathEventType::kEntersUnknown), 1) << describe(r);
 }
 
+// Rule 13: the disc stays in known space. The corridor is known up to x =
+// 1 only: a path that would carry the disc over the unknown cells is cut
+// where the disc would touch them, and ends with a blocked event whose
+// target is unknown; without the rule (the paper's) it runs on.
+TEST(PathAdvect, TheDiscStaysInKnownSpace) {
+  FloorMap map = testing::straight_corridor();
+  const GridGeometry& g = map.cells.geometry();
+  for (int j = 0; j < map.cells.height(); ++j)
+    for (int i = 0; i < map.cells.width(); ++i)
+      if (map.cells.cell_center(i, j).x() > 1.0)
+        map.cells.at(i, j) = kCellUnknown;
+  const TensorField seq = constant_sequence(key_frame_of(map));
+  PathAdvectOptions o;
+  o.angular_speed = 0.0;
+  const Pose2D start{0.5, 0.0, 0.0};
+  const AdvectedPath p = advect_path(seq, map, start, nullptr, o);
+  SCOPED_TRACE(describe(p));
+  expect_valid(p, start, map, o);
+  ASSERT_EQ(last_event(p).type, PathEventType::kBlocked);
+  EXPECT_TRUE(p.unknown_stop);
+  // The first unknown cell square begins at the cell edge above x = 1;
+  // the disc stops within the bisection tolerance of touching it.
+  const double edge = g.origin.x() +
+                      std::ceil((1.0 - g.origin.x()) / g.resolution - 0.5) *
+                          g.resolution;
+  EXPECT_NEAR(xy(p.poses.back()).x(), edge - o.robot_radius, 2e-4);
+  EXPECT_EQ(map.cells.at(map.cells.world_to_cell(last_event(p).target +
+                                                 Eigen::Vector2d(1e-6, 0))
+                             .x(),
+                         0),
+            kCellUnknown);
+  EXPECT_EQ(count(p, PathEventType::kEntersUnknown), 1);
+  // The paper's rule: the disc may reach into unknown space.
+  PathAdvectOptions paper = o;
+  paper.unknown_blocks = false;
+  const AdvectedPath q = advect_path(seq, map, start, nullptr, paper);
+  EXPECT_EQ(last_event(q).type, PathEventType::kEnd) << describe(q);
+  EXPECT_FALSE(q.unknown_stop);
+  EXPECT_NEAR(q.length, 3 * 0.4 * 0.3, 1e-6);
+
+  // Unknown beside the path (y > 0.35 from x = 0.7 on): the centre never
+  // enters it, the disc of a robot at y = 0.1 would; the camera is sent
+  // there (an enters_unknown event at an unknown point).
+  FloorMap side = testing::straight_corridor();
+  for (int j = 0; j < side.cells.height(); ++j)
+    for (int i = 0; i < side.cells.width(); ++i) {
+      const Eigen::Vector2d c = side.cells.cell_center(i, j);
+      if (c.x() > 0.7 && c.y() > 0.35 && side.cells.at(i, j) == kCellFree)
+        side.cells.at(i, j) = kCellUnknown;
+    }
+  const TensorField side_seq = constant_sequence(key_frame_of(side));
+  const Pose2D low{0.3, 0.1, 0.0};
+  const AdvectedPath r = advect_path(side_seq, side, low, nullptr, o);
+  SCOPED_TRACE(describe(r));
+  ASSERT_EQ(last_event(r).type, PathEventType::kBlocked);
+  EXPECT_TRUE(r.unknown_stop);
+  EXPECT_LT(xy(r.poses.back()).x(), 0.7);
+  ASSERT_EQ(count(r, PathEventType::kEntersUnknown), 1);
+  for (const PathEvent& e : r.events.events)
+    if (e.type == PathEventType::kEntersUnknown) {
+      EXPECT_GE(e.target.y(), 0.35 - 0.025 - 1e-9);
+      EXPECT_GE(e.target.x(), 0.7 - 0.025 - 1e-9);
+    }
+  // A robot on the middle line keeps its disc clear of it: no cut.
+  const AdvectedPath mid = advect_path(side_seq, side, {0.3, -0.05, 0.0},
+                                       nullptr, o);
+  EXPECT_EQ(last_event(mid).type, PathEventType::kEnd) << describe(mid);
+
+  // The cells under the robot's own disc do not count (it stands there).
+  FloorMap under = testing::straight_corridor();
+  for (int j = 0; j < under.cells.height(); ++j)
+    for (int i = 0; i < under.cells.width(); ++i)
+      if ((under.cells.cell_center(i, j) - Eigen::Vector2d(0.0, 0.0))
+              .norm() < 0.2)
+        under.cells.at(i, j) = kCellUnknown;
+  const TensorField under_seq = constant_sequence(key_frame_of(under));
+  const AdvectedPath u =
+      advect_path(under_seq, under, {0.0, 0.0, 0.0}, nullptr, o);
+  EXPECT_EQ(last_event(u).type, PathEventType::kEnd) << describe(u);
+  EXPECT_NEAR(u.length, 3 * 0.4 * 0.3, 1e-6);
+}
+
 // The robot's executed path over one time step, as explore runs it: for
 // sub-steps s = m..K-1, advect from the current pose starting at frame s
 // and execute the poses of the first sub-step (up to t_s + dt).

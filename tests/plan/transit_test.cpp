@@ -111,6 +111,49 @@ TEST(Transit, LCorridorFollowsTheGeodesicRoundTheCorner) {
   EXPECT_LE(turns, 8);
 }
 
+// Rule 0: the disc keeps clear of unknown cells (a strip along the upper
+// wall the camera has not seen yet), except those under the start disc;
+// without the rule only the centre avoids them.
+TEST(Transit, TheDiscStaysInKnownSpace) {
+  FloorMap map = testing::straight_corridor();
+  for (int j = 0; j < map.cells.height(); ++j)
+    for (int i = 0; i < map.cells.width(); ++i) {
+      const Eigen::Vector2d c = map.cells.cell_center(i, j);
+      if (c.x() > -1.0 && c.x() < 1.0 && c.y() > 0.2 &&
+          map.cells.at(i, j) == kCellFree)
+        map.cells.at(i, j) = kCellUnknown;
+    }
+  const FloorMap strip = map;
+  // Under the start disc too (the robot stands on floor it has not seen).
+  for (int j = 0; j < map.cells.height(); ++j)
+    for (int i = 0; i < map.cells.width(); ++i)
+      if ((map.cells.cell_center(i, j) - Eigen::Vector2d(-3.0, 0.25)).norm() <
+          0.2)
+        map.cells.at(i, j) = kCellUnknown;
+  const Pose2D start{-3.0, 0.25, 0.0};
+  const Eigen::Vector2d target(3.0, 0.25);
+  TransitOptions o;
+  o.arrive_distance = 0.0;
+  o.angular_speed = 0.0;
+  const AdvectedPath p = plan_transit(map, start, target, 0.0, 0.4, 5, o);
+  EXPECT_GE(testing::brute_clearance(p.poses, map), 0.28 - 1e-9);
+  std::vector<StampedPose> after_start;
+  for (const StampedPose& q : p.poses)
+    if (q.pose.translation.x() > -2.0) after_start.push_back(q);
+  ASSERT_GT(after_start.size(), 10u);
+  EXPECT_GE(testing::brute_clearance(after_start, map, kCellUnknown),
+            0.28 - 1e-9);
+  EXPECT_NEAR(p.poses.back().pose.translation.x(), 3.0, 0.05);
+  // The paper's rule: the path cuts past the strip's edge (centre in known
+  // cells, disc over the unknown ones); its start must be known.
+  o.unknown_blocks = false;
+  const AdvectedPath q = plan_transit(strip, start, target, 0.0, 0.4, 5, o);
+  std::vector<StampedPose> q_after;
+  for (const StampedPose& r : q.poses)
+    if (r.pose.translation.x() > -2.0) q_after.push_back(r);
+  EXPECT_LT(testing::brute_clearance(q_after, map, kCellUnknown), 0.2);
+}
+
 TEST(Transit, StopsArriveDistanceBeforeTheTarget) {
   const FloorMap map = testing::l_corridor();
   TransitOptions o;
