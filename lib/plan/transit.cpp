@@ -49,14 +49,26 @@ FloorMap drivable_map(const FloorMap& map, const ContactTest& contact,
     }
   const Eigen::Vector2i s = g.world_to_cell(start);
   if (!contact.touches(g.cell_center(s.x(), s.y()))) return out;
+  // The window: no nearer to a wall than the robot stands (so that the
+  // path leaves the wall instead of running along it).
+  const Obstacles obstacles(space);
+  const double window_reach = 2.0 * contact.radius() + 2.0 * g.resolution;
+  const double c0 =
+      std::min(obstacles.clearance(start, start, window_reach), contact.radius());
+  // Just wide enough to get clear: the missing clearance plus two cells.
   const int w =
-      static_cast<int>(std::ceil(2.0 * contact.radius() / g.resolution)) + 1;
+      static_cast<int>(std::ceil((contact.radius() - c0) / g.resolution)) + 2;
   const auto free = static_cast<std::uint8_t>(SpaceClass::kFree);
   for (int j = std::max(0, s.y() - w); j <= std::min(g.height - 1, s.y() + w);
        ++j)
     for (int i = std::max(0, s.x() - w); i <= std::min(g.width - 1, s.x() + w);
-         ++i)
-      if (space.classes().at(i, j) == free) out.cells.at(i, j) = kCellFree;
+         ++i) {
+      if (space.classes().at(i, j) != free) continue;
+      const Eigen::Vector2d c = g.cell_center(i, j);
+      if (obstacles.clearance(c, c, window_reach) >= c0 - 1e-9 ||
+          (i == s.x() && j == s.y()))
+        out.cells.at(i, j) = kCellFree;
+    }
   return out;
 }
 

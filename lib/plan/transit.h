@@ -15,8 +15,11 @@
 //     start, i.e. known-free cells whose centre disc of robot_radius touches
 //     no occupied cell, 8-connected to the robot. When the start cell is
 //     not clear itself (the robot stands nearer than its radius to a wall),
-//     the known-free cells within 2 radius + 1 cell of it are drivable too,
-//     so that the path can leave the wall.
+//     the known-free cells within (radius - c0) + 2 cells of it (c0 the
+//     robot's clearance; a square window) whose centre is no nearer to an
+//     occupied cell than the robot is (exact clearance) are drivable too,
+//     and the start cell itself, so that the path leaves the wall at once
+//     instead of running along it.
 //  2. Goal: the drivable cell centre nearest (Euclidean) to the target
 //     (ties: the lower row-major cell index).
 //  3. Path: the geodesic shortest path from the robot to the goal through

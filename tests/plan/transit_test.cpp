@@ -154,6 +154,26 @@ TEST(Transit, TheDiscStaysInKnownSpace) {
   EXPECT_LT(testing::brute_clearance(q_after, map, kCellUnknown), 0.2);
 }
 
+// Rule 1's window: a robot standing nearer than its radius to a wall (0.25
+// m) gets clear at once and never gets nearer on the way, though the
+// target lies along the wall.
+TEST(Transit, LeavesANearWallWithoutRunningAlongIt) {
+  const FloorMap map = testing::straight_corridor();
+  const Pose2D start{-3.0, 0.35, 0.0};
+  TransitOptions o;
+  o.arrive_distance = 0.0;
+  o.angular_speed = 0.0;
+  const AdvectedPath p =
+      plan_transit(map, start, Eigen::Vector2d(3.0, 0.35), 0.0, 0.4, 5, o);
+  EXPECT_GE(testing::brute_clearance(p.poses, map), 0.25 - 1e-9);
+  std::vector<StampedPose> later;
+  for (const StampedPose& q : p.poses)
+    if ((q.pose.translation.head<2>() - start.position()).norm() > 0.15)
+      later.push_back(q);
+  ASSERT_GT(later.size(), 10u);
+  EXPECT_GE(testing::brute_clearance(later, map), 0.28 - 1e-9);
+}
+
 TEST(Transit, StopsArriveDistanceBeforeTheTarget) {
   const FloorMap map = testing::l_corridor();
   TransitOptions o;
