@@ -376,8 +376,9 @@ bool Explorer::locally_exhausted(const TopologyGraph& graph) const {
 }
 
 // The map's entropy fell by less than transit_stall_fraction of its value
-// over the last transit_stall_steps time steps (and did not grow: a growing
-// map is seeing new space), counted after the last travel ended.
+// over the last transit_stall_steps time steps (or grew: new space only
+// lowers it, noise on known surfaces raises it), counted after the last
+// travel ended.
 bool Explorer::entropy_stalled(int t) const {
   const int n = o_.transit_stall_steps;
   if (n <= 0 || static_cast<int>(rows_.size()) < n ||
@@ -386,7 +387,7 @@ bool Explorer::entropy_stalled(int t) const {
   const double before =
       rows_[rows_.size() - static_cast<std::size_t>(n)].entropy_bits;
   const double now = rows_.back().entropy_bits;
-  return now <= before && before - now < o_.transit_stall_fraction * before;
+  return before - now < o_.transit_stall_fraction * before;
 }
 
 // No progress (trigger (e)): over the last kProgressSteps time steps, all

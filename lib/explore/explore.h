@@ -31,7 +31,8 @@
 //     EXHAUSTION: (a) at the first sub-step of a time step: the map's
 //     entropy fell by less than transit_stall_fraction of its value over
 //     the last transit_stall_steps time steps (all after the last travel
-//     ended) and did not grow; or (b) no accessible edge (a sample
+//     ended; a map whose entropy grew stalled too: scanning new space only
+//     lowers it, the sensor noise on known surfaces raises it); or (b) no accessible edge (a sample
 //     reachable by the robot disc, route_plan.h rule 1) of mean gain >=
 //     stop_gain has a sample (its polyline points without samples) within
 //     transit_radius; or (c) the robot disc touches an occupied cell (a
