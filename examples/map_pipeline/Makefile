@@ -23,6 +23,7 @@ STRIDE     ?= 2
 FLOOR      ?= auto
 ROBOT_HEIGHT ?= 1.2
 OUT        ?= out
+MAP_BUILD_FLAGS ?=
 
 all: $(OUT)/floor.png $(OUT)/info.json
 
@@ -31,7 +32,8 @@ $(OUT):
 
 $(OUT)/map.ot: | $(OUT)
 	$(BIN)/map-build $(SCANS) --camera $(CAMERA) --up-axis $(UP_AXIS) \
-	  --resolution $(RESOLUTION) --stride $(STRIDE) -o $@ > $(OUT)/map_build.json
+	  --resolution $(RESOLUTION) --stride $(STRIDE) $(MAP_BUILD_FLAGS) \
+	  -o $@ > $(OUT)/map_build.json
 
 $(OUT)/floor.yaml: $(OUT)/map.ot
 	$(BIN)/map-project $< $(if $(filter auto,$(FLOOR)),--floor auto,--floor-z $(FLOOR)) \

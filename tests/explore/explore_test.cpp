@@ -14,6 +14,7 @@
 #include "io/floor_map.h"
 #include "io/timeline_csv.h"
 #include "io/tum_trajectory.h"
+#include "support/ground_truth_clearance.h"
 #include "support/test_support.h"
 
 namespace ts {
@@ -41,12 +42,15 @@ std::string options() {
          quote(testing::data_path("robots/fetch_fast_turn.json"));
 }
 
-// Measured with options() after the issue-13 routing rewrite: terminated
-// after 63 time steps, 32.5 m of travel in 133 s of robot time, strict
-// coverage 0.926 (a ground-truth voxel counts only when it is itself
-// occupied in the map; eval/coverage.h), 0.991 with the normal tolerance.
-// The asserts keep a margin below the measured values.
-constexpr double kMinCoverage = 0.88;
+// Measured with options() after the known-space rule (path_advect.h rule
+// 13; before it the disc came within 0.025 m of a sofa the robot had not
+// seen, and the run ended after 63 steps at 0.926): terminated after 80
+// time steps, 39.7 m of travel, strict coverage 0.878 (a ground-truth voxel
+// counts only when it is itself occupied in the map; eval/coverage.h; it
+// falls a little while the robot drives on, as rays grazing a scanned
+// surface clear some of its voxels again), 0.991 with the normal
+// tolerance. The asserts keep a margin below the measured values.
+constexpr double kMinCoverage = 0.85;
 constexpr double kMinCoverageNormal = 0.98;
 
 class ExploreSmall : public ::testing::Test {
@@ -98,30 +102,17 @@ TEST_F(ExploreSmall, TerminatesByTheStopRuleWithHighCoverage) {
               9.0 + 2.0 * (timeline.rows.size() - 1), 1e-9);
 }
 
-TEST_F(ExploreSmall, NeverEntersAnOccupiedGroundTruthCell) {
+// The robot disc, not only its centre, keeps clear of the ground truth's
+// occupied cells at every pose and every 1 cm between poses (the known-space
+// rule of path_advect.h keeps the disc off walls the robot has not seen).
+TEST_F(ExploreSmall, TheDiscNeverTouchesAnOccupiedGroundTruthCell) {
   ASSERT_EQ(result_->status, 0) << result_->err;
   const FloorMap truth = read_floor_map(run("scene/floor.yaml"));
   const std::vector<StampedPose> path = read_tum(run("path.tum"));
   ASSERT_GT(path.size(), 10u);
-  // Every pose and every point between poses (1 cm apart) lies in a free
-  // cell of the ground truth.
-  std::size_t checked = 0;
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    const Eigen::Vector2d a = path[k].pose.translation.head<2>();
-    const Eigen::Vector2d b =
-        path[k + 1 < path.size() ? k + 1 : k].pose.translation.head<2>();
-    const int n =
-        std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d p = a + (b - a) * (double(i) / n);
-      const Eigen::Vector2i c = truth.cells.world_to_cell(p);
-      ASSERT_TRUE(truth.cells.inside(c.x(), c.y())) << p.transpose();
-      ASSERT_NE(truth.cells.at(c.x(), c.y()), kCellOccupied)
-          << "pose " << k << " at " << p.transpose();
-      ++checked;
-    }
-  }
-  EXPECT_GT(checked, path.size());
+  const testing::PathClearance worst = testing::path_clearance(truth, path);
+  EXPECT_GE(worst.metres, 0.28 - 1e-6)
+      << "pose " << worst.pose << " t = " << path[worst.pose].time;
 }
 
 TEST_F(ExploreSmall, WritesTheWholeRunFolder) {

@@ -23,6 +23,7 @@
 
 #include "io/floor_map.h"
 #include "io/tum_trajectory.h"
+#include "support/ground_truth_clearance.h"
 #include "support/test_support.h"
 
 namespace ts {
@@ -59,24 +60,6 @@ LoopRun explore(const TempDir& dir, const std::string& scene_args) {
   return r;
 }
 
-// Smallest distance (m) from p to an occupied cell square of `map` within
-// `reach` metres (reach when there is none).
-double clearance(const FloorMap& map, const Eigen::Vector2d& p, double reach) {
-  const Grid2D<std::int8_t>& c = map.cells;
-  const double h = 0.5 * c.resolution();
-  const Eigen::Vector2i q = c.world_to_cell(p);
-  const int n = static_cast<int>(std::ceil(reach / c.resolution())) + 1;
-  double best = reach;
-  for (int j = q.y() - n; j <= q.y() + n; ++j)
-    for (int i = q.x() - n; i <= q.x() + n; ++i) {
-      if (!c.inside(i, j) || c.at(i, j) != kCellOccupied) continue;
-      const Eigen::Vector2d d =
-          ((c.cell_center(i, j) - p).cwiseAbs().array() - h).max(0.0);
-      best = std::min(best, d.norm());
-    }
-  return best;
-}
-
 void check_run(const LoopRun& r) {
   ASSERT_EQ(r.result.status, 0) << r.result.err;
   EXPECT_EQ(r.summary["stop_reason"], "terminated") << r.result.out;
@@ -92,23 +75,9 @@ void check_run(const LoopRun& r) {
   EXPECT_EQ(r.summary["motion"]["geodesic_transits"].get<int>(), 0);
   // The robot disc keeps clear of the ground truth's occupied cells.
   ASSERT_GT(r.path.size(), 10u);
-  double worst = 1.0;
-  std::size_t worst_k = 0;
-  for (std::size_t k = 0; k + 1 < r.path.size(); ++k) {
-    const Eigen::Vector2d a = r.path[k].pose.translation.head<2>();
-    const Eigen::Vector2d b = r.path[k + 1].pose.translation.head<2>();
-    const int n =
-        std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
-    for (int i = 0; i < n; ++i) {
-      const double d = clearance(r.truth, a + (b - a) * (double(i) / n), 1.0);
-      if (d < worst) {
-        worst = d;
-        worst_k = k;
-      }
-    }
-  }
-  EXPECT_GE(worst, kFetchRadius)
-      << "at pose " << worst_k << " t = " << r.path[worst_k].time;
+  const testing::PathClearance worst = testing::path_clearance(r.truth, r.path);
+  EXPECT_GE(worst.metres, kFetchRadius)
+      << "at pose " << worst.pose << " t = " << r.path[worst.pose].time;
   // Yaw rate over every 0.5 s window (yaw unwrapped along the path,
   // linear between poses as TUM readers interpolate).
   std::vector<double> yaw(r.path.size());
@@ -136,7 +105,7 @@ void check_run(const LoopRun& r) {
     }
   }
   EXPECT_LE(fastest, 1.1 * kFetchTurn) << "window from t = " << at;
-  std::cerr << "loop: " << r.result.out << "\nclearance " << worst
+  std::cerr << "loop: " << r.result.out << "\nclearance " << worst.metres
             << " m, fastest turn " << fastest * 180 / kPi << " deg/s\n";
 }
 

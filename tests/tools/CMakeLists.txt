@@ -4,6 +4,7 @@ ts_test(tools info_test.cpp ts_io ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_j
 ts_test(tools render_test.cpp ts_map nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 ts_shell_test(tools map_project_cli_test.sh)
 ts_shell_test(tools map_pipeline_test.sh)
+ts_shell_test(tools logged_step_test.sh)
 ts_shell_test(tools info_cli_test.sh)
 ts_shell_test(tools render_cli_test.sh)
 # Trajectories and meshes as evo and PLY readers see them (Debian python3).
