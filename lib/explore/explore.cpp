@@ -315,7 +315,7 @@ class Explorer {
   bool inside_scene(const Eigen::Vector2d& p) const;
   FrontierReport frontier(bool skip_given_up) const;
   bool give_up_frontier(const Eigen::Vector2d& target);
-  void end_travel(int t);
+  void end_travel(int t, bool nearest = false);
   // One sub-step's plan, executed by execute().
   struct SubPlan {
     MotionMode mode = MotionMode::kField;
@@ -486,11 +486,18 @@ bool Explorer::give_up_frontier(const Eigen::Vector2d& target) {
   return false;
 }
 
-void Explorer::end_travel(int t) {
+// A travel's target counts as visited (transit_goal, the skeleton target
+// rule) when the robot ended within transit_visited_radius of it, or
+// `nearest`: it got as near as it can (no path, or a path of no length).
+// A travel cut off by transit_max_steps farther away may be tried again.
+void Explorer::end_travel(int t, bool nearest) {
   if (!travelling_) return;
   travelling_ = false;
   travel_ended_step_ = t;
-  if (travel_mode_ != MotionMode::kFrontier) visited_.push_back(travel_target_);
+  if (travel_mode_ != MotionMode::kFrontier &&
+      (nearest || (pose_.position() - travel_target_).norm() <=
+                      o_.transit_visited_radius))
+    visited_.push_back(travel_target_);
 }
 
 // The travel path of sub-step s from the robot's pose: skeleton routing
@@ -517,12 +524,12 @@ bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
   } catch (const Error& e) {
     log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
               ": no " + to_string(travel_mode_) + " path: " + e.message());
-    end_travel(t);
+    end_travel(t, true);
     return false;
   }
   if (a.length <= 1e-6) {
     // Already at the drivable point nearest to the target.
-    end_travel(t);
+    end_travel(t, true);
     return false;
   }
   sub->mode = travel_mode_;

@@ -47,16 +47,19 @@
 //     target (the least-cost exploration of the minimum-cost spanning tree
 //     at the root, route_plan.h rule 5, c(e) = 1 / gain; when it lies
 //     within transit_radius of the robot or within transit_visited_radius
-//     of the target of a travel that ended before, the geodesic rule's
-//     target below instead): the robot drives
+//     of the target of a VISITED travel, the geodesic rule's target below
+//     instead; a travel's target is visited when the travel ended within
+//     transit_visited_radius of it or as near as the robot can get, no
+//     path or a path of no length, not when transit_max_steps cut it off
+//     farther away): the robot drives
 //     along the tree path from the root to the target's edge
 //     (route_skeleton of route_plan.h, plan_skeleton_path of transit.h),
 //     re-planned from its pose at every sub-step along the current
 //     route's tree to the fixed target. transit = "geodesic" (not in the
 //     paper; the older rule): a straight collision-free geodesic to the
 //     sample of largest gain of the accessible edge of largest mean gain
-//     whose sample lies farther than transit_visited_radius from the
-//     target of every travel that ended before and farther than
+//     whose sample lies farther than transit_visited_radius from every
+//     visited travel target and farther than
 //     arrive_distance from the robot. A travel ends at the start of the first sub-step where the
 //     robot is within arrive_distance of the target, transit_max_steps
 //     time steps after it began, or when its path has no length; that
