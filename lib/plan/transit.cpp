@@ -313,8 +313,14 @@ AdvectedPath plan_drivable_path(const FloorMap& input, const Pose2D& start,
         return kInf;
       return skel[static_cast<std::size_t>(c.y()) * g.width + c.x()];
     };
+    // (One cell diagonal of slack: d is the distance of a point's cell, so
+    // a straight jump between two points of equal d may cross cells a
+    // fraction of a cell farther; without it the first jump from a robot
+    // off the skeleton goes to the next cell centre, in any direction.)
     const double band =
-        skeleton ? std::max({skeleton->band, skel_at(a), skel_at(b)}) : kInf;
+        skeleton ? std::max({skeleton->band, skel_at(a), skel_at(b)}) +
+                       std::sqrt(2.0) * g.resolution
+                 : kInf;
     for (int k = 0; k <= n; ++k) {
       const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k) / n);
       if (space.classify(q) != SpaceClass::kFree) return false;

@@ -99,8 +99,10 @@ AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
 //      skeleton is preferred to a cut 0.1 m away from it. Ties: lower cell
 //      index first (deterministic).
 //  4'. Shortcuts as rule 4, and in addition every sampled point q of a
-//      jump [a, b] keeps d(q) <= max(band, d(a), d(b)), so that smoothing
-//      never leaves the skeleton's band.
+//      jump [a, b] keeps d(q) <= max(band, d(a), d(b)) + sqrt(2) cells
+//      (d is a cell's distance: the slack lets a jump between points of
+//      equal d cross cells a fraction farther), so that smoothing never
+//      leaves the skeleton's band.
 //  7'. The event is `skeleton_route` (target = the target).
 // An empty skeleton is an error (nothing to follow: use plan_transit).
 struct SkeletonCorridor {
