@@ -22,6 +22,7 @@ namespace {
 struct Options {
   ts::RoutePlanFiles files;
   std::string pose_text;  // "x,y,yaw" (m, m, rad)
+  std::string harvested_text;  // "x1,y1,x2,y2,..." (m)
   ts::Pose2D pose;
   ts::RoutePlanOptions route;
 
@@ -29,6 +30,16 @@ struct Options {
 
   void validate() {
     pose = ts::parse_pose2d(pose_text, "--pose");
+    if (!harvested_text.empty()) {
+      const std::vector<double> v =
+          ts::parse_double_list(harvested_text, "--harvested", "x,y,...");
+      if (v.size() % 2 != 0)
+        throw ts::Error("--harvested",
+                        "needs x,y pairs, got " + std::to_string(v.size()) +
+                            " numbers");
+      for (std::size_t k = 0; k < v.size(); k += 2)
+        route.harvested.emplace_back(v[k], v[k + 1]);
+    }
     route.validate();
   }
 };
@@ -70,6 +81,13 @@ int main(int argc, char** argv) {
       "Robot profile (name in data/robots or a .json path): its base radius "
       "is the contact-test radius",
       "Contact-test radius (m), instead of the robot profile's base radius");
+  cli.add_option("--harvested", o.harvested_text,
+                 "Places x1,y1,x2,y2,... (m) the robot went to while gain "
+                 "stayed there (explore's visited travel targets): gain "
+                 "samples within --harvested-radius of them count 0 for "
+                 "routing and termination");
+  cli.add_option("--harvested-radius", o.route.harvested_radius,
+                 "See --harvested (m)");
   cli.add_option("--trisector-radius", o.route.trisector_radius,
                  "The robot is at a trisector within this distance (m; the "
                  "docking distance); otherwise the tree is rooted at the "

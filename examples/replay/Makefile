@@ -54,7 +54,9 @@ endif
 define sub_rules
 $(OUT)/$(1)/route_$(2).json: $(OUT)/$(1)/topo.json $(OUT)/$(1)/floor.yaml
 	$(BIN)/route-plan $$< --map $(OUT)/$(1)/floor.yaml --robot $(ROBOT) \
-	  --pose $(POSE_$(1)_$(2)) --stop-gain $(STOP_GAIN) $(ROUTE_FLAGS) \
+	  --pose $(POSE_$(1)_$(2)) --stop-gain $(STOP_GAIN) \
+	  $(if $(HARVESTED_$(1)_$(2)),--harvested $(HARVESTED_$(1)_$(2)) \
+	    --harvested-radius $(HARVESTED_RADIUS)) $(ROUTE_FLAGS) \
 	  -o $$@ $(Q)
 $(OUT)/$(1)/path_$(2).tum: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml \
     $(OUT)/$(1)/route_$(2).json

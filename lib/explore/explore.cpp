@@ -889,7 +889,9 @@ bool Explorer::time_step(int t) {
     SubStepFiles sub;
     sub.sub_step = s;
     sub.pose = pose_;
-    sub.route = route_at(*stages_.gain, graph, floor_, pose_);
+    sub.harvested = visited_;
+    sub.route = route_at(*stages_.gain, graph, floor_, pose_, visited_,
+                         o_.transit_visited_radius);
     const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
     // Honest termination (explore.h, 2.): the §4.2 rule stops the run only
     // when no reachable floor borders unknown space; else the frontier net
@@ -1207,6 +1209,7 @@ void Explorer::write_outputs() {
     p.skeleton_weight = o_.skeleton_weight;
     p.skeleton_band = o_.skeleton_band;
     p.unknown_blocks = o_.unknown_blocks;
+    p.harvested_radius = o_.transit_visited_radius;
     p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;

@@ -42,14 +42,19 @@ void score_graph(GainState& s, const CameraIntrinsics& camera,
 }
 
 RoutePlan route_at(GainState& s, const TopologyGraph& graph,
-                   const FloorMap& floor, const Pose2D& pose) {
+                   const FloorMap& floor, const Pose2D& pose,
+                   const std::vector<Eigen::Vector2d>& harvested,
+                   double harvested_radius) {
   if (graph.edges.empty()) {
     RoutePlan none;
     none.stop_gain = s.route.stop_gain;
     none.reason = "the topology graph has no edges: nothing to route along";
     return none;
   }
-  return plan_route(graph, floor, pose, s.route);
+  RoutePlanOptions o = s.route;
+  o.harvested = harvested;
+  o.harvested_radius = harvested_radius;
+  return plan_route(graph, floor, pose, o);
 }
 
 bool graph_has_gains(const TopologyGraph& graph) {

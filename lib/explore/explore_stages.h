@@ -57,8 +57,12 @@ void score_graph(GainState& state, const CameraIntrinsics& camera,
                  TopologyGraph& graph);
 // route-plan at `pose` (the termination rule included). A graph without
 // edges gives an empty plan (no branch, no termination).
+// `harvested` / `harvested_radius`: RoutePlanOptions::harvested (explore's
+// visited travel targets, metres).
 RoutePlan route_at(GainState& state, const TopologyGraph& graph,
-                   const FloorMap& floor, const Pose2D& pose);
+                   const FloorMap& floor, const Pose2D& pose,
+                   const std::vector<Eigen::Vector2d>& harvested,
+                   double harvested_radius);
 bool graph_has_gains(const TopologyGraph& graph);
 
 // --- explore_camera.cpp ----------------------------------------------------

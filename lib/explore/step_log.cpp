@@ -77,7 +77,7 @@ void StepLog::write_step(const StepFiles& f) {
     write_route_json(dir + "/route_" + s + ".json", route);
     clock.subs.push_back({sub.sub_step, sub.pose, sub.end_time, sub.routed,
                           sub.transit, sub.skeleton, sub.transit_target,
-                          sub.reference_yaw, sub.mode});
+                          sub.reference_yaw, sub.mode, sub.harvested});
     if (sub.route.terminate) break;
     write_tum(dir + "/path_" + s + ".tum", sub.path, comment);
     PathEvents events = sub.events;
@@ -122,6 +122,7 @@ void StepLog::commit(const StepLogParams& p) {
      << "SKELETON_BAND := " << format_double(p.skeleton_band) << "\n"
      << "ARRIVE_DISTANCE := " << format_double(p.arrive_distance) << "\n"
      << "UNKNOWN_BLOCKS := " << (p.unknown_blocks ? 1 : 0) << "\n"
+     << "HARVESTED_RADIUS := " << format_double(p.harvested_radius) << "\n"
      << "TRAJ_SAMPLES := " << p.traj_samples << "\n"
      << "TRAJ_CANDIDATES := " << p.traj_candidates << "\n"
      << "TAU0 := " << format_double(tau0_) << "\n";
@@ -141,6 +142,13 @@ void StepLog::commit(const StepLogParams& p) {
     mk << "SUBS_" << s << " :=";
     for (const SubClock& sub : c.subs) mk << " " << sub.sub_step;
     mk << "\n";
+    for (const SubClock& sub : c.subs) {
+      mk << "HARVESTED_" << s << "_" << sub.sub_step << " :=";
+      for (std::size_t k = 0; k < sub.harvested.size(); ++k)
+        mk << (k ? "," : " ") << format_double(sub.harvested[k].x()) << ","
+           << format_double(sub.harvested[k].y());
+      mk << "\n";
+    }
     for (const SubClock& sub : c.subs)
       mk << "POSE_" << s << "_" << sub.sub_step
          << " := " << format_double(sub.pose.x) << ","

@@ -200,7 +200,39 @@ void RoutePlanOptions::validate() const {
   if (!std::isfinite(trisector_radius) || !(trisector_radius >= 0.0))
     throw Error("--trisector-radius", "must be a finite distance >= 0 m, got " +
                                           num(trisector_radius));
+  if (!std::isfinite(harvested_radius) || !(harvested_radius >= 0.0))
+    throw Error("--harvested-radius", "must be a finite distance >= 0 m, got " +
+                                          num(harvested_radius));
+  for (const Eigen::Vector2d& p : harvested)
+    if (!p.allFinite())
+      throw Error("--harvested", "every point must be finite");
 }
+
+namespace {
+// RoutePlanOptions::harvested: the gains of `graph` with every sample near
+// a harvested place set to 0 and the edges' means recomputed.
+TopologyGraph without_harvested(const TopologyGraph& graph,
+                                const RoutePlanOptions& o) {
+  TopologyGraph out = graph;
+  for (TopoEdge& e : out.edges) {
+    if (e.samples.empty() || e.samples.size() != e.sample_gain.size())
+      continue;
+    bool changed = false;
+    for (std::size_t k = 0; k < e.samples.size(); ++k)
+      for (const Eigen::Vector2d& h : o.harvested)
+        if ((e.samples[k] - h).norm() <= o.harvested_radius &&
+            e.sample_gain[k] != 0.0) {
+          e.sample_gain[k] = 0.0;
+          changed = true;
+        }
+    if (!changed) continue;
+    double sum = 0.0;
+    for (double g : e.sample_gain) sum += g;
+    e.mean_gain = sum / static_cast<double>(e.sample_gain.size());
+  }
+  return out;
+}
+}  // namespace
 
 // ----- contact test -----
 
@@ -371,10 +403,15 @@ bool ReachableSpace::accessible(const TopoEdge& edge) const {
 
 // ----- planning -----
 
-RoutePlan plan_route(const TopologyGraph& graph, const FloorMap& map,
+RoutePlan plan_route(const TopologyGraph& graph_in, const FloorMap& map,
                      const Pose2D& pose, const RoutePlanOptions& options) {
   options.validate();
-  check_graph(graph, "topology graph");
+  check_graph(graph_in, "topology graph");
+  const TopologyGraph harvested_graph =
+      options.harvested.empty() ? TopologyGraph()
+                                : without_harvested(graph_in, options);
+  const TopologyGraph& graph =
+      options.harvested.empty() ? graph_in : harvested_graph;
   check_pose(pose, map);
   const ContactTest contact(map, options.robot_radius);
   const ReachableSpace reach(map, contact, pose.position());

@@ -74,9 +74,19 @@ struct RoutePlanOptions {
   double robot_radius = 0.28;     // metres: the contact-test disc
   double trisector_radius = 0.5;  // metres: the robot is at a trisector
                                   // within this distance (§6 docking)
+  // Harvested places (metres, floor frame; explore's visited travel
+  // targets): the robot went there and the gain stayed, so what is left
+  // cannot be scanned from there (§4.3's dead end "whose round trip gains
+  // nothing"). Every gain sample within harvested_radius of one counts 0,
+  // each such edge's mean gain is recomputed over its samples, and routing
+  // and the termination rule both see the result. Empty: the gains as
+  // info-gain wrote them.
+  std::vector<Eigen::Vector2d> harvested;
+  double harvested_radius = 1.0;  // metres
   // Throws ts::Error("--stop-gain" / "--robot-radius" /
-  // "--trisector-radius", ...) when invalid: stop_gain in (0, 1],
-  // robot_radius >= 0, trisector_radius >= 0, all finite.
+  // "--trisector-radius" / "--harvested-radius", ...) when invalid:
+  // stop_gain in (0, 1], robot_radius >= 0, trisector_radius >= 0,
+  // harvested_radius >= 0, all finite (the harvested points too).
   void validate() const;
 };
 

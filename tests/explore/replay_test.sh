@@ -10,9 +10,9 @@ source "$TS_LIB_SH"
 LOG="$WORK/log"
 # A light scan and camera load keeps the test short (the stages are the same).
 LIGHT="--scan-rate 2 --map-stride 8 --fuse-every 4 --traj-samples 5 --traj-candidates 5"
-# Seven steps: the default small scene routes along the skeleton from step 5
-# on (SKELETON_* in steps.mk), after routed and field sub-steps.
-"$TS_BIN/explore" --preset small --max-steps 7 $LIGHT --log-steps "$LOG" \
+# Seven steps: small seed 2 has field, routed and skeleton-routing
+# sub-steps in them (MODE_* and SKELETON_* in steps.mk).
+"$TS_BIN/explore" --preset small --scene-seed 2 --max-steps 7 $LIGHT --log-steps "$LOG" \
   -o "$WORK/run" >"$WORK/summary.json" 2>"$WORK/explore.err" ||
   fail "explore: $(cat "$WORK/explore.err")"
 for f in steps.mk scans/depth.txt initial/path.tum step_000/map.ot \

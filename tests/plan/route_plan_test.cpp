@@ -241,6 +241,55 @@ TEST(RoutePlan, TerminatesWhenEveryGainIsBelowTheThresholdAndNotBefore) {
   EXPECT_DOUBLE_EQ(p.stop_gain, 0.005);
 }
 
+// RoutePlanOptions::harvested: gain left where the robot has been counts 0,
+// for routing and for the stop rule; elsewhere the gains stay.
+TEST(RoutePlan, HarvestedPlacesCountNoGain) {
+  GraphBuilder b = three_corridors();
+  for (TopoEdge& e : b.g.edges) {
+    e.sample_gain.assign(e.samples.size(), 0.0);
+    e.mean_gain = 0.0;
+  }
+  TopoEdge& north = b.g.edges[4];
+  north.sample_gain.assign(north.samples.size(), 0.5);
+  north.mean_gain = 0.5;
+  const FloorMap map = free_map();
+  const Pose2D pose = at(b.g, 0);
+  RoutePlanOptions o;
+  EXPECT_FALSE(plan_route(b.g, map, pose, o).terminate);
+  // A harvested place that covers the edge's samples: the stop rule fires.
+  Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& q : north.samples) mid += q;
+  mid /= static_cast<double>(north.samples.size());
+  double reach = 0.0;
+  for (const Eigen::Vector2d& q : north.samples)
+    reach = std::max(reach, (q - mid).norm());
+  o.harvested = {mid};
+  o.harvested_radius = reach + 1e-9;
+  RoutePlan p = plan_route(b.g, map, pose, o);
+  EXPECT_TRUE(p.terminate) << p.reason;
+  EXPECT_DOUBLE_EQ(p.max_remaining_gain, 0.0);
+  // Covering half of them halves the edge's mean gain (0.25 >= 0.01: the
+  // exploration goes on, towards that edge).
+  o.harvested_radius = 0.0;
+  std::size_t covered = 0;
+  std::vector<Eigen::Vector2d> half;
+  for (std::size_t k = 0; k < north.samples.size(); k += 2) {
+    half.push_back(north.samples[k]);
+    ++covered;
+  }
+  o.harvested = half;
+  p = plan_route(b.g, map, pose, o);
+  EXPECT_FALSE(p.terminate);
+  EXPECT_NEAR(p.max_remaining_gain,
+              0.5 * double(north.samples.size() - covered) /
+                  double(north.samples.size()),
+              1e-12);
+  EXPECT_EQ(p.target_edge, 4);
+  // Bad options.
+  o.harvested_radius = -1.0;
+  EXPECT_THROW(plan_route(b.g, map, pose, o), Error);
+}
+
 TEST(RoutePlan, IgnoresAnInaccessibleHighGainEdge) {
   GraphBuilder b = three_corridors();
   // A wall across the map at x = 6.5..6.6 with a 0.3 m door at y = 5: the
