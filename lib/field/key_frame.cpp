@@ -185,6 +185,11 @@ void KeyFrameOptions::validate() const {
   require(finite(min_coherence) && min_coherence >= 0.0 && min_coherence <= 1.0,
           "--min-coherence", "must lie in [0, 1]");
   require(finite(time), "--time", "must be a finite time (s)");
+  require(finite(snap_tolerance_deg) && snap_tolerance_deg >= 0.0 &&
+              snap_tolerance_deg <= 10.0,
+          "--snap-tolerance", "must lie in [0, 10] degrees (0: no snap)");
+  require(finite(snap_min_length) && snap_min_length >= 0.0,
+          "--snap-min-length", "must be >= 0 (m)");
 }
 
 double KeyFrameConstraint::theta() const {
@@ -270,6 +275,7 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
   if (a.x() == 0.0 && a.y() == 0.0) return t;  // no dominant direction
   t.coherence = a.norm() / static_cast<double>(all.cxx() + all.cyy());
   t.doubled = a / a.norm();  // (±1, 0) exactly when C_xy = 0
+  t.centroid = all.centroid();
   // One line (a wall, both faces of a thin wall, an arc, a wall cut short
   // by the map's edge) when every cell lies within kLineCells of the
   // disc's principal axis: that axis is the tangent.
@@ -287,7 +293,8 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
     double widest = 0.0;
     for (const Eigen::Vector2i& c : near)
       widest = std::max(widest, off_axis(c, centre, u));
-    if (widest <= kLineCells || !corner_own_wall) return t;
+    t.line = widest <= kLineCells;
+    if (t.line || !corner_own_wall) return t;
   }
   // Otherwise a corner (or a junction): the sample's own wall is the line
   // through it that holds the most cells within 0.75 cell (candidate
@@ -331,6 +338,8 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
     if (m.n < 2 || (d.x() == 0.0 && d.y() == 0.0)) break;
     t.doubled = d / d.norm();
     const Eigen::Vector2d u = axis_of(d), centre = m.centroid();
+    t.line = true;  // the sample's own wall
+    t.centroid = centre;
     bool changed = false;
     for (std::size_t k = 0; k < near.size(); ++k) {
       const char now = off_axis(near[k], centre, u) <= kRefineCells;
@@ -344,9 +353,72 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
 
 namespace {
 
+// Dominant wall orientations of line tangents `phi` (radians, any range),
+// modulo a right angle: see key_frame.h step 3b. Deterministic: the angles
+// are sorted, the fullest window wins, ties to the lowest angle.
+std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
+                                          std::size_t min_support) {
+  const double quarter = 0.5 * M_PI;
+  for (double& a : phi) {
+    a = std::fmod(a, quarter);
+    if (a < 0.0) a += quarter;
+    if (a >= quarter) a -= quarter;
+  }
+  std::sort(phi.begin(), phi.end());
+  std::vector<double> modes;
+  auto near = [&](double a, double m) {
+    return std::abs(std::remainder(a - m, quarter)) <= tol;
+  };
+  // The circular mean in the 4 phi domain (period a right angle).
+  auto mean_of = [&](const std::vector<double>& left, double m) {
+    double c = 0.0, s = 0.0;
+    for (double a : left)
+      if (near(a, m)) {
+        c += std::cos(4.0 * a);
+        s += std::sin(4.0 * a);
+      }
+    double r = 0.25 * std::atan2(s, c);
+    if (r < 0.0) r += quarter;
+    return r;
+  };
+  std::vector<double> left = phi;
+  while (!left.empty() && modes.size() < 8 && left.size() >= min_support) {
+    // Fullest window [a_k, a_k + 2 tol] (circular), two pointers.
+    const std::size_t n = left.size();
+    std::size_t best = 0, best_count = 0, end = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (end < k) end = k;
+      while (end + 1 < k + n) {
+        const std::size_t nx = end + 1;
+        const double a = left[nx % n] + (nx >= n ? quarter : 0.0);
+        if (a - left[k] > 2.0 * tol) break;
+        end = nx;
+      }
+      const std::size_t count = end - k + 1;
+      if (count > best_count) {
+        best_count = count;
+        best = k;
+      }
+    }
+    if (best_count < min_support) break;
+    double m = left[best] + tol;
+    for (int it = 0; it < 3; ++it) m = mean_of(left, m);
+    std::size_t members = 0;
+    for (double a : left) members += near(a, m);
+    if (members < min_support) break;
+    modes.push_back(m);
+    std::vector<double> rest;
+    for (double a : left)
+      if (!near(a, m)) rest.push_back(a);
+    left.swap(rest);
+  }
+  std::sort(modes.begin(), modes.end());
+  return modes;
+}
+
 std::vector<KeyFrameConstraint> sample_from_boundary(
     const Grid2D<std::uint8_t>& boundary, const KeyFrameOptions& options,
-    std::size_t* samples) {
+    std::size_t* samples, SamplingReport* report) {
   std::vector<Eigen::Vector2i> cells;
   for (int j = 0; j < boundary.height(); ++j)
     for (int i = 0; i < boundary.width(); ++i)
@@ -358,17 +430,66 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
   const double radius_cells =
       std::max(1.0, options.effective_tangent_radius() / res);
   if (samples) *samples = picked.size();
+  std::vector<BoundaryTangent> tangents(picked.size());
+  std::vector<double> line_angles;
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const Eigen::Vector2i c = cells[picked[k]];
+    tangents[k] = boundary_tangent(boundary, c.x(), c.y(), radius_cells,
+                                   options.corner_own_wall);
+    const BoundaryTangent& t = tangents[k];
+    if (t.line && t.coherence > 0.0 && t.coherence >= options.min_coherence)
+      line_angles.push_back(0.5 * std::atan2(t.doubled.y(), t.doubled.x()));
+  }
+  // Step 3b: the dominant orientations and the snap of the line tangents.
+  const double tol = options.snap_tolerance_deg * M_PI / 180.0;
+  std::vector<double> modes;
+  if (tol > 0.0) {
+    const std::size_t support = static_cast<std::size_t>(
+        std::max(2.0, std::ceil(options.snap_min_length / options.ds - 1e-9)));
+    modes = dominant_orientations(line_angles, tol, support);
+  }
+  std::size_t snapped = 0;
   std::vector<KeyFrameConstraint> constraints;
   constraints.reserve(picked.size());
-  for (std::uint32_t p : picked) {
-    const Eigen::Vector2i c = cells[p];
-    const BoundaryTangent t = boundary_tangent(
-        boundary, c.x(), c.y(), radius_cells, options.corner_own_wall);
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const Eigen::Vector2i c = cells[picked[k]];
+    BoundaryTangent t = tangents[k];
     if (t.coherence == 0.0 || t.coherence < options.min_coherence) continue;
-    KeyFrameConstraint k;
-    k.position = boundary.cell_center(c.x(), c.y());
-    k.doubled = t.doubled;
-    constraints.push_back(k);
+    KeyFrameConstraint kc;
+    kc.position = boundary.cell_center(c.x(), c.y());
+    if (t.line) {
+      const double theta = 0.5 * std::atan2(t.doubled.y(), t.doubled.x());
+      double best = tol;
+      int which = -1;
+      for (std::size_t m = 0; m < modes.size(); ++m) {
+        const double d = std::abs(std::remainder(theta - modes[m], 0.5 * M_PI));
+        if (d <= best) {
+          best = d;
+          which = static_cast<int>(m);
+        }
+      }
+      if (which >= 0) {
+        // theta = mode + q pi/2 exactly: T_i = (-1)^q T(mode), so that
+        // perpendicular walls get exactly opposite basis tensors.
+        const double m = modes[static_cast<std::size_t>(which)];
+        const long q = std::lround((theta - m) / (0.5 * M_PI));
+        const double sign = (q % 2 == 0) ? 1.0 : -1.0;
+        t.doubled = sign * Eigen::Vector2d(std::cos(2.0 * m), std::sin(2.0 * m));
+        ++snapped;
+      }
+      // On the wall's line: the projection of the cell centre onto the
+      // line through the disc's centroid along the tangent.
+      const double phi = 0.5 * std::atan2(t.doubled.y(), t.doubled.x());
+      const Eigen::Vector2d u(std::cos(phi), std::sin(phi));
+      const Eigen::Vector2d q = t.centroid + (-t.centroid).dot(u) * u;
+      kc.position += q * res;
+    }
+    kc.doubled = t.doubled;
+    constraints.push_back(kc);
+  }
+  if (report) {
+    report->orientations = modes;
+    report->snapped = snapped;
   }
   return constraints;
 }
@@ -376,9 +497,10 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
 }  // namespace
 
 std::vector<KeyFrameConstraint> sample_constraints(
-    const FloorMap& map, const KeyFrameOptions& options, std::size_t* samples) {
+    const FloorMap& map, const KeyFrameOptions& options, std::size_t* samples,
+    SamplingReport* report) {
   options.validate();
-  return sample_from_boundary(boundary_cells(map), options, samples);
+  return sample_from_boundary(boundary_cells(map), options, samples, report);
 }
 
 GridGeometry key_frame_grid(const GridGeometry& map,
@@ -598,7 +720,11 @@ KeyFrame build_key_frame(const FloorMap& map, const KeyFrameOptions& options,
                             " occupied cells): no boundary to take tensor "
                             "constraints from");
   }
-  key.constraints = sample_from_boundary(boundary, options, &key.sample_count);
+  SamplingReport report;
+  key.constraints =
+      sample_from_boundary(boundary, options, &key.sample_count, &report);
+  key.wall_orientations = report.orientations;
+  key.snapped_count = report.snapped;
   if (key.constraints.empty())
     throw Error(source, "none of the " + std::to_string(key.sample_count) +
                             " boundary samples has a tangent (coherence >= " +
@@ -666,6 +792,8 @@ std::string build_key_frame_file(const std::string& input,
   nlohmann::ordered_json j =
       nlohmann::ordered_json::parse(tensor_field_info(key.field, output));
   const double res = map.cells.resolution();
+  nlohmann::ordered_json orientations_deg = nlohmann::ordered_json::array();
+  for (double m : key.wall_orientations) orientations_deg.push_back(m * 180.0 / M_PI);
   j["key_frame"] = {
       {"boundary_cells", key.boundary_cell_count},
       {"boundary_length_m", key.boundary_cell_count * res},
@@ -677,6 +805,10 @@ std::string build_key_frame_file(const std::string& input,
       {"tangent_radius_m", std::max(res, options.effective_tangent_radius())},
       {"min_coherence", options.min_coherence},
       {"corner_own_wall", options.corner_own_wall},
+      {"snap_tolerance_deg", options.snap_tolerance_deg},
+      {"snap_min_length_m", options.snap_min_length},
+      {"wall_orientations_deg", orientations_deg},
+      {"snapped", key.snapped_count},
       {"constraints_path", with_csv ? nlohmann::ordered_json(constraints_output)
                                     : nlohmann::ordered_json(nullptr)}};
   return j.dump(2);

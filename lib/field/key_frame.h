@@ -124,6 +124,12 @@ struct KeyFrameOptions {
   // issue 5 relies on it); true: the sample's own wall, so the directions
   // follow each wall right up to the corner (--corner-own-wall).
   bool corner_own_wall = false;
+  // Step 3b: line tangents within this many degrees (modulo 90) of a
+  // dominant wall orientation of the map are replaced by it; 0: no snap.
+  double snap_tolerance_deg = 5.0;
+  // A dominant orientation needs line samples covering at least this much
+  // wall (metres; in samples: snap_min_length / d_s, at least 2).
+  double snap_min_length = 2.0;
   // Time of the key frame, seconds (the .tfield frame time).
   double time = 0.0;
 
@@ -153,15 +159,27 @@ Grid2D<std::uint8_t> boundary_cells(const FloorMap& map);
 // a tangent left out). Empty when the map has no boundary cell. Throws
 // ts::Error on invalid options. `samples` (optional) receives the number of
 // farthest-point samples, with and without a tangent.
+// `report` (optional) receives the dominant orientations and the number of
+// snapped tangents of step 3b.
+struct SamplingReport {
+  std::vector<double> orientations;  // radians in [0, pi/2), ascending
+  std::size_t snapped = 0;
+};
 std::vector<KeyFrameConstraint> sample_constraints(
     const FloorMap& map, const KeyFrameOptions& options,
-    std::size_t* samples = nullptr);
+    std::size_t* samples = nullptr, SamplingReport* report = nullptr);
 
 // Step 3 alone, around cell (i, j) of `boundary` from the boundary cells
 // within `radius_cells` cells of it.
 struct BoundaryTangent {
   Eigen::Vector2d doubled = Eigen::Vector2d(1.0, 0.0);  // (cos 2θ, sin 2θ)
   double coherence = 0.0;  // (λ1 − λ2) / (λ1 + λ2), 0 when undefined
+  // The disc holds one line (or, with corner_own_wall, the sample's own
+  // wall was fitted): the tangent is that line's.
+  bool line = false;
+  // Centroid of the fitted cells, offset from (i, j) in cells: the fitted
+  // line passes through it along the tangent.
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
 };
 BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
                                  int j, double radius_cells,
@@ -189,6 +207,8 @@ struct KeyFrame {
   std::vector<KeyFrameConstraint> constraints;
   std::size_t boundary_cell_count = 0;
   std::size_t sample_count = 0;  // farthest-point samples (>= constraints)
+  std::vector<double> wall_orientations;  // step 3b, radians in [0, pi/2)
+  std::size_t snapped_count = 0;          // constraints snapped in step 3b
 };
 
 // Steps 1-5 on `map`. The field's provenance is `provenance` followed by
