@@ -385,7 +385,8 @@ std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
   while (!left.empty() && modes.size() < 8 && left.size() >= min_support) {
     // Fullest window [a_k, a_k + 2 tol] (circular), two pointers.
     const std::size_t n = left.size();
-    std::size_t best = 0, best_count = 0, end = 0;
+    std::size_t best_count = 0, end = 0;
+    double best_mid = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       if (end < k) end = k;
       while (end + 1 < k + n) {
@@ -397,11 +398,12 @@ std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
       const std::size_t count = end - k + 1;
       if (count > best_count) {
         best_count = count;
-        best = k;
+        // The window's middle (its last angle unwrapped past a_k).
+        best_mid = 0.5 * (left[k] + left[end % n] + (end >= n ? quarter : 0.0));
       }
     }
     if (best_count < min_support) break;
-    double m = left[best] + tol;
+    double m = best_mid;
     for (int it = 0; it < 3; ++it) m = mean_of(left, m);
     std::size_t members = 0;
     for (double a : left) members += near(a, m);

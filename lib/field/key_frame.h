@@ -47,6 +47,39 @@
 //     occupied cell or a small blob) must reach min_coherence for the
 //     sample to become a constraint: a sample without a tangent has no
 //     basis tensor (it still counts for the sampling distance of step 2).
+//  3b. Dominant wall orientations and the snap (snap_tolerance_deg > 0,
+//     the default). Why: in a rectangular room the tangents of two
+//     perpendicular walls cancel along the corner bisectors, so the
+//     room's wedges sit where a component of T that only the corner
+//     samples feed (e^-16 of the walls' weight at a 6 x 4 m room's
+//     junctions) changes sign; an error of 0.01 degree between the two
+//     walls' tangents already moves them along the bisector or adds a
+//     wedge-trisector pair. The disc fit of step 3 errs by up to 5
+//     degrees on a staircase (one stair step in a short window at small
+//     angles). So the tangents must be consistent, not just accurate:
+//      - the tangent angles of the "one line" samples, taken modulo 90
+//        degrees, are grouped: the window of 2 x tolerance holding the
+//        most of them (ties: the lowest angle) gives an orientation, the
+//        circular mean (in 4 theta) of those within the tolerance of it,
+//        iterated three times; its members are removed and the next
+//        orientation sought, while a window holds at least snap_min_length
+//        / d_s samples (8 orientations at most);
+//      - every line sample whose tangent lies within the tolerance of an
+//        orientation m (modulo 90 degrees) gets m + q 90 degrees exactly,
+//        with the basis tensor (-1)^q T(m), so perpendicular walls get
+//        exactly opposite tensors and the field of a turned rectangle is
+//        the turned field of the unturned one (up to sample positions).
+//     The orientation itself is within 0.5 degree of the true wall angle
+//     (measured on a 10 x 2 m corridor at every degree and two lattice
+//     offsets, tests/topo/rotation_test.cpp). Corner samples (discs that
+//     are not one line) keep their fit (they turn through the corner by
+//     design). Walls within the tolerance of a dominant orientation but
+//     not on it (a wall at 3 degrees to the others) are straightened to
+//     it: the price of the consistency, 0 turns it off.
+//     Position: a line sample is moved onto its fitted line (the
+//     projection of its cell centre onto the line through the centroid of
+//     the disc's cells along the tangent), not left on a stair step; corner
+//     samples stay at their cell centre.
 //  4. Blend (eq. 3) at every cell centre p of the field grid, stored
 //     NORMALISED by the total weight (a normalised convolution):
 //
