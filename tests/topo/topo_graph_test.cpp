@@ -273,10 +273,15 @@ TEST(TopoGraph, RotationBy17DegreesKeepsTheDegeneratePoints) {
   }
 }
 
-TEST(TopoGraph, RotationOfFieldBuildRoomsReport) {
+TEST(TopoGraph, RotationOfFieldBuildRooms) {
   // The same comparison on fields built by field-build from the rasterised
-  // rooms, printed for the report: here the field itself changes with the
-  // rotation (staircase walls, corner tangents), not only its sampling.
+  // rooms: here the field itself changes with the rotation (staircase
+  // walls, corner tangents), not only its sampling. The graph's nodes at
+  // 17 degrees are those at 0 degrees turned by 17 degrees, to 0.15 m,
+  // with the same types; the winding sum is +2. The square room is the
+  // non-generic case: its four corner bisectors meet at the centre (a point
+  // of index +1, i.e. winding +2), which any perturbation splits into
+  // points near the centre, so only their total and place are fixed.
   for (const auto& [shape, w, h] :
        std::vector<std::tuple<RoomShape, double, double>>{
            {RoomShape::kRectangle, 4.0, 3.0},
@@ -284,6 +289,7 @@ TEST(TopoGraph, RotationOfFieldBuildRoomsReport) {
            {RoomShape::kRectangle, 3.0, 3.0},
            {RoomShape::kLShape, 4.0, 4.0},
            {RoomShape::kLShape, 3.0, 3.0}}) {
+    std::vector<DegeneratePoint> unturned;
     for (double rot : {0.0, 17.0}) {
       const Room r = make_room(shape, w, h, rot);
       const TopologyGraph g = extract_topology(r.field, 0, &r.map, {});
@@ -292,9 +298,30 @@ TEST(TopoGraph, RotationOfFieldBuildRoomsReport) {
         sum += p.winding;
         EXPECT_EQ(p.id, &p - g.points.data());
       }
-      std::printf("rotation (field-build): %s: %zu nodes, winding sum %d:%s\n",
-                  describe(r.spec).c_str(), g.points.size(), sum,
-                  list_points(g.points).c_str());
+      const std::string what =
+          describe(r.spec) + ":" + list_points(g.points);
+      EXPECT_EQ(sum, 2) << what;
+      const bool square = shape == RoomShape::kRectangle && w == h;
+      if (square) {
+        for (const DegeneratePoint& p : g.points)
+          EXPECT_LT(p.position.norm(), 0.15) << what;
+        continue;
+      }
+      EXPECT_EQ(g.points.size(), 2u) << what;
+      for (const DegeneratePoint& p : g.points)
+        EXPECT_EQ(p.type, DegenerateType::kWedge) << what;
+      if (rot == 0.0) {
+        unturned = g.points;
+        continue;
+      }
+      for (const DegeneratePoint& e : unturned) {
+        const Eigen::Vector2d want = testing::room_to_map(r.spec, e.position);
+        double nearest = 1e9;
+        for (const DegeneratePoint& p : g.points)
+          nearest = std::min(nearest, (p.position - want).norm());
+        EXPECT_LT(nearest, 0.15) << what << ": expected near "
+                                 << want.transpose();
+      }
     }
   }
 }
