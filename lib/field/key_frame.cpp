@@ -356,6 +356,8 @@ namespace {
 // Dominant wall orientations of line tangents `phi` (radians, any range),
 // modulo a right angle: see key_frame.h step 3b. Deterministic: the angles
 // are sorted, the fullest window wins, ties to the lowest angle.
+constexpr double kPeakRatio = 3.0;
+
 std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
                                           std::size_t min_support) {
   const double quarter = 0.5 * M_PI;
@@ -402,7 +404,13 @@ std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
         best_mid = 0.5 * (left[k] + left[end % n] + (end >= n ? quarter : 0.0));
       }
     }
-    if (best_count < min_support) break;
+    // A peak, not a fluctuation of scattered tangents (a noisy scan, curved
+    // walls): at least kPeakRatio times the count the window would hold if
+    // the remaining angles were spread evenly over the right angle.
+    const double even = static_cast<double>(n) * (2.0 * tol) / quarter;
+    if (best_count < min_support ||
+        static_cast<double>(best_count) < kPeakRatio * even)
+      break;
     double m = best_mid;
     for (int it = 0; it < 3; ++it) m = mean_of(left, m);
     std::size_t members = 0;

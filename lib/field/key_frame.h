@@ -63,7 +63,9 @@
 //        circular mean (in 4 theta) of those within the tolerance of it,
 //        iterated three times; its members are removed and the next
 //        orientation sought, while a window holds at least snap_min_length
-//        / d_s samples (8 orientations at most);
+//        / d_s samples and at least 3 times as many as it would if the
+//        remaining angles were spread evenly (a peak, not the scatter of a
+//        noisy scan or of curved walls; 8 orientations at most);
 //      - every line sample whose tangent lies within the tolerance of an
 //        orientation m (modulo 90 degrees) gets m + q 90 degrees exactly,
 //        with the basis tensor (-1)^q T(m), so perpendicular walls get
