@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/cell_class.h"
 #include "core/error.h"
 #include "core/parse.h"
 #include "io/artifact_info.h"
@@ -198,13 +199,20 @@ double KeyFrameConstraint::theta() const {
 
 Grid2D<std::uint8_t> boundary_cells(const FloorMap& map) {
   const Grid2D<std::int8_t>& c = map.cells;
+  // The map's own thresholds (core/cell_class.h), as the topology reads it.
+  Grid2D<std::uint8_t> cls(c.geometry(), 0);
+  for (std::size_t k = 0; k < cls.size(); ++k)
+    cls[k] = static_cast<std::uint8_t>(classify_occupancy(
+        c[k], map.meta.free_thresh, map.meta.occupied_thresh));
   Grid2D<std::uint8_t> boundary(c.geometry(), 0);
+  const auto kFree = static_cast<std::uint8_t>(SpaceClass::kFree);
+  const auto kOcc = static_cast<std::uint8_t>(SpaceClass::kOccupied);
   auto free_at = [&](int i, int j) {
-    return c.inside(i, j) && c.at(i, j) == kCellFree;
+    return cls.inside(i, j) && cls.at(i, j) == kFree;
   };
   for (int j = 0; j < c.height(); ++j)
     for (int i = 0; i < c.width(); ++i)
-      if (c.at(i, j) == kCellOccupied &&
+      if (cls.at(i, j) == kOcc &&
           (free_at(i - 1, j) || free_at(i + 1, j) || free_at(i, j - 1) ||
            free_at(i, j + 1)))
         boundary.at(i, j) = 1;
@@ -721,8 +729,10 @@ KeyFrame build_key_frame(const FloorMap& map, const KeyFrameOptions& options,
   if (key.boundary_cell_count == 0) {
     std::size_t free = 0, occupied = 0;
     for (std::int8_t v : map.cells.data()) {
-      free += v == kCellFree;
-      occupied += v == kCellOccupied;
+      const SpaceClass k = classify_occupancy(v, map.meta.free_thresh,
+                                              map.meta.occupied_thresh);
+      free += k == SpaceClass::kFree;
+      occupied += k == SpaceClass::kOccupied;
     }
     throw Error(source, "no occupied cell borders a free cell (the map has " +
                             std::to_string(free) + " free and " +

@@ -4,8 +4,11 @@
 // radial basis functions (eq. 3).
 //
 // The steps, all in the floor frame (metres):
-//  1. Boundary cells: occupied cells (value 100) that share an EDGE with a
-//     known free cell (value 0); cells outside the map count as unknown.
+//  1. Boundary cells: occupied cells that share an EDGE with a known free
+//     cell, both classed with the map's own thresholds by
+//     classify_occupancy (core/cell_class.h), as the topology stages class
+//     them (exactly 100 and 0 in a trinary map); cells outside the map
+//     count as unknown.
 //     Edge (4-) adjacency is used because the cell faces between a free and
 //     an occupied cell are the rasterised surface itself: an occupied cell
 //     that touches free space only at a corner lies behind two surface cells

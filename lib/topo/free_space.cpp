@@ -25,15 +25,9 @@ bool is_free(const Grid2D<std::uint8_t>& c, int i, int j) {
 
 FreeSpace::FreeSpace(const FloorMap& map)
     : has_map_(true), classes_(map.cells.geometry(), 0) {
-  const double free_max = 100.0 * map.meta.free_thresh;
-  const double occ_min = 100.0 * map.meta.occupied_thresh;
   for (std::size_t k = 0; k < classes_.size(); ++k) {
-    const int v = map.cells[k];
-    SpaceClass c = SpaceClass::kUnknown;
-    if (v >= 0 && v <= free_max)
-      c = SpaceClass::kFree;
-    else if (v >= occ_min && v <= 100)
-      c = SpaceClass::kOccupied;
+    const SpaceClass c = classify_occupancy(map.cells[k], map.meta.free_thresh,
+                                            map.meta.occupied_thresh);
     classes_[k] = static_cast<std::uint8_t>(c);
     occupied_ += c == SpaceClass::kOccupied;
   }

@@ -10,21 +10,19 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/cell_class.h"
 #include "core/grid2d.h"
 #include "core/topology.h"
 #include "io/floor_map.h"
 
 namespace ts {
 
-enum class SpaceClass : std::uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
-
 class FreeSpace {
  public:
   // No map: every point is free, nothing is occupied (analytic fields).
   FreeSpace() = default;
-  // Classes the cells of `map` with its own thresholds, as map_saver writes
-  // them: free for 0 <= v <= 100 free_thresh, occupied for v >= 100
-  // occupied_thresh, unknown otherwise (-1 and the undecided values).
+  // Classes the cells of `map` with its own thresholds by
+  // classify_occupancy (core/cell_class.h), as field-build does.
   explicit FreeSpace(const FloorMap& map);
 
   bool has_map() const { return has_map_; }

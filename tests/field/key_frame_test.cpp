@@ -538,3 +538,27 @@ TEST(KeyFrame, OptionsAreValidated) {
 
 }  // namespace
 }  // namespace ts
+
+namespace ts {
+namespace {
+
+TEST(BoundaryCells, ScaleMapsUseTheMapsThresholdsLikeTheTopology) {
+  // A "scale" map: occupancies between 0 and 100. With free_thresh 0.196
+  // and occupied_thresh 0.65, 15 is free and 80 occupied (as FreeSpace of
+  // lib/topo classes them), 50 is unknown: the cell with 80 next to 15 is
+  // boundary, the one with 80 next to 50 is not.
+  GridGeometry g{3, 1, 0.1, Eigen::Vector2d::Zero()};
+  FloorMap map = make_floor_map(g, kCellUnknown);
+  map.cells.at(0, 0) = 15;
+  map.cells.at(1, 0) = 80;
+  map.cells.at(2, 0) = 80;
+  const Grid2D<std::uint8_t> b = boundary_cells(map);
+  EXPECT_EQ(b.at(0, 0), 0);
+  EXPECT_EQ(b.at(1, 0), 1);
+  EXPECT_EQ(b.at(2, 0), 0);
+  map.meta.free_thresh = 0.1;  // now 15 is undecided: no boundary at all
+  EXPECT_EQ(boundary_cells(map).at(1, 0), 0);
+}
+
+}  // namespace
+}  // namespace ts
