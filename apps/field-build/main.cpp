@@ -69,6 +69,15 @@ int main(int argc, char** argv) {
                "At a corner, give each boundary sample the tangent of its own "
                "wall instead of the local fit that turns through the corner "
                "(the default keeps the field generic at corners)");
+  cli.add_option("--snap-tolerance", o.key.snap_tolerance_deg,
+                 "Give line tangents within this many degrees (mod 90) of a "
+                 "dominant wall orientation of the map exactly that "
+                 "orientation, so perpendicular walls get exactly "
+                 "perpendicular tangents and the field turns with the room "
+                 "(degrees, at most 10; 0: no snap)");
+  cli.add_option("--snap-min-length", o.key.snap_min_length,
+                 "Wall length (m) of line samples a dominant orientation "
+                 "needs at least");
   cli.add_option("--time", o.key.time, "Time of the key frame (s)");
   return tool.main(
       argc, argv, [&] { o.validate(); },

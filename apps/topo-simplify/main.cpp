@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
   cli.add_option("--corner-angle", s.corner_angle,
                  "A wedge whose two separatrices meet at less than this "
                  "(degrees) sits in a sharp corner (paper: 90)");
+  cli.add_option("--corner-margin", s.corner_margin,
+                 "The walls at the corner's apex must also meet at less than "
+                 "--corner-angle minus this (degrees), so rasterised right "
+                 "angles never count as sharp");
   cli.add_option("--corner-clearance", s.corner_clearance,
                  "A corner wedge stops this far (cells) from the nearest "
                  "occupied cell centre");

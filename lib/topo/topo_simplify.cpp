@@ -25,6 +25,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Radius (m) of the boundary around a corner apex whose walls are measured.
+constexpr double kApexRadius = 0.4;
+// Cells this close to the apex (cells) are left out of the wall fit.
+constexpr double kApexHole = 3.0;
 
 double degrees(double radians) { return radians * 180.0 / kPi; }
 
@@ -444,12 +448,78 @@ class Simplifier {
         refuse(e, key, "the way to the corner runs into unknown space", report);
         continue;
       }
+      // The walls at the apex decide, not the sector alone: a rasterised
+      // right angle makes sectors of 89.7-89.9 degrees (a knife edge at
+      // the paper's 90), its walls measure 90 to a few degrees.
+      const double wall_angle = apex_wall_angle(p.position + apex_distance * dir,
+                                                dir);
+      e.numbers.emplace_back("wall_angle_deg", wall_angle);
+      e.numbers.emplace_back("wall_threshold_deg",
+                             o_.corner_angle - o_.corner_margin);
+      if (!(wall_angle < o_.corner_angle - o_.corner_margin)) {
+        refuse(e, key,
+               wall_angle >= 180.0
+                   ? "no corner at the apex: one wall only"
+                   : "the walls at the apex meet at no less than "
+                     "--corner-angle minus --corner-margin",
+               report);
+        continue;
+      }
       if ((target - p.position).norm() < res_) {
         refuse(e, key, "already within one cell of its corner target", report);
         continue;
       }
       apply_move(p.id, target, e, key, "moved into the corner", report);
     }
+  }
+
+  // The opening angle (degrees) of the walls at `apex`, reached along `dir`:
+  // the boundary cells (occupied, with a free 4-neighbour) within
+  // kApexRadius of it but not within kApexHole cells are split by the side of the line through the apex
+  // along dir, each side's principal axis is oriented away from the apex,
+  // and the angle between the two is the corner's. 180 when a side holds
+  // fewer than 3 cells (the walk met a wall, not a corner).
+  double apex_wall_angle(const Eigen::Vector2d& apex,
+                         const Eigen::Vector2d& dir) const {
+    const Grid2D<std::uint8_t>& c = space_.classes();
+    const auto kFree = static_cast<std::uint8_t>(SpaceClass::kFree);
+    const auto kOcc = static_cast<std::uint8_t>(SpaceClass::kOccupied);
+    const double radius = std::max(4.0 * res_, kApexRadius);
+    const Eigen::Vector2i a = c.world_to_cell(apex);
+    const int r = static_cast<int>(std::ceil(radius / c.resolution()));
+    Eigen::Vector2d sum[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    Eigen::Matrix2d outer[2] = {Eigen::Matrix2d::Zero(),
+                                Eigen::Matrix2d::Zero()};
+    int n[2] = {0, 0};
+    auto free_at = [&](int i, int j) {
+      return c.inside(i, j) && c.at(i, j) == kFree;
+    };
+    for (int j = a.y() - r; j <= a.y() + r; ++j)
+      for (int i = a.x() - r; i <= a.x() + r; ++i) {
+        if (!c.inside(i, j) || c.at(i, j) != kOcc) continue;
+        if (!(free_at(i - 1, j) || free_at(i + 1, j) || free_at(i, j - 1) ||
+              free_at(i, j + 1)))
+          continue;
+        const Eigen::Vector2d d = c.cell_center(i, j) - apex;
+        // An annulus: the walk ends on one wall near the apex, whose cells
+        // next to it would fall on the other side of the walk's line.
+        if (d.norm() > radius || d.norm() < kApexHole * res_) continue;
+        const int side = dir.x() * d.y() - dir.y() * d.x() >= 0.0 ? 0 : 1;
+        sum[side] += d;
+        outer[side] += d * d.transpose();
+        ++n[side];
+      }
+    if (n[0] < 3 || n[1] < 3) return 180.0;
+    Eigen::Vector2d u[2];
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector2d m = sum[k] / n[k];
+      const Eigen::Matrix2d cov = outer[k] / n[k] - m * m.transpose();
+      const double phi =
+          0.5 * std::atan2(2.0 * cov(0, 1), cov(0, 0) - cov(1, 1));
+      u[k] = Eigen::Vector2d(std::cos(phi), std::sin(phi));
+      if (u[k].dot(m) < 0.0) u[k] = -u[k];
+    }
+    return degrees(std::acos(std::clamp(u[0].dot(u[1]), -1.0, 1.0)));
   }
 
   // --- (b) dead-end wedges -------------------------------------------------
@@ -720,6 +790,8 @@ void SimplifyOptions::validate() const {
   const auto check = [](bool ok, const char* option, const char* what) {
     if (!ok) throw Error(option, what);
   };
+  check(corner_margin >= 0.0 && corner_margin < 90.0, "--corner-margin",
+        "must lie in [0, 90) degrees");
   check(corner_angle > 0.0 && corner_angle <= 180.0, "--corner-angle",
         "must be in (0, 180] degrees");
   check(corner_clearance >= 0.5 && corner_clearance <= 20.0,
@@ -843,6 +915,7 @@ SimplifyResult simplify_topology(const TensorField& key, const FloorMap& map,
       {"trisector", options.trisector ? "on" : "off: --no-trisector"}};
   report.parameters = {
       {"corner_angle_deg", options.corner_angle},
+      {"corner_margin_deg", options.corner_margin},
       {"corner_clearance_cells", options.corner_clearance},
       {"gain_threshold", options.gain_threshold},
       {"gain_radius_m", options.gain_radius},

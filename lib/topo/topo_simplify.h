@@ -40,9 +40,16 @@
 // wedge. A wedge with one separatrix ray (the end of a skeleton branch)
 // is left to rule (b). For a linear wedge A z + B conj(z) with three rays
 // the angle lies in (0, 90) degrees; rasterised right-angle room corners
-// measure just under 90 (89.7-89.9), so with the paper's threshold of 90
-// the end wedges of rectangular rooms are moved into a corner too (use
-// e.g. --corner-angle 85 to keep them).
+// measure just under 90 (89.7-89.9), a knife edge at the paper's 90. So
+// the wall geometry at the apex decides too: the boundary cells within
+// 0.4 m (at least 4 cells) of the apex but farther than 3 cells, split by
+// the side of the walk's line, give each wall's principal axis, and the angle between the two
+// (oriented away from the apex) must lie below corner_angle minus
+// corner_margin (default 90 - 10 degrees). A rasterised right angle
+// measures 90 to a few degrees (staircases), so the junction wedges of
+// rectangular rooms stay, at any rotation; a 60-degree corner is sharp.
+// A walk that meets one wall, not a corner (a side with fewer than 3
+// cells), measures 180: refused.
 //
 // (b) Dead end (only with gains, e.g. topo.json written by info-gain): a
 // wedge whose surroundings offer no more information, i.e. the largest of
@@ -89,6 +96,9 @@ struct SimplifyOptions {
   bool corner = true;          // rule (a)
   bool trisector = true;       // rule (c); rule (b) is on iff gains are given
   double corner_angle = 90.0;  // degrees: sharper wedges are moved (a)
+  // degrees: (a) also needs the walls at the apex to meet at less than
+  // corner_angle - corner_margin
+  double corner_margin = 10.0;
   double corner_clearance = 1.5;  // cells to the nearest occupied centre
   double gain_threshold = 0.01;   // (b): gain below which nothing is left
   double gain_radius = 1.0;       // metres: (b) gain samples considered

@@ -21,6 +21,8 @@
 #include "topo/field_edit.h"
 #include "topo/free_space.h"
 #include "topo/separatrix.h"
+#include "field/key_frame.h"
+#include "topo/rotation_maps.h"
 
 namespace ts {
 namespace {
@@ -349,10 +351,10 @@ TEST(Rules, RefusesAPairFailingTheLfsRule) {
   EXPECT_EQ(r.field.frames[0].t12, f.frames[0].t12);
 }
 
-// A corner of two walls meeting at 80 degrees with its apex at (-0.8, 0),
-// opening towards +x; walls 0.2 m thick, unknown beyond.
-FloorMap corner_at_left(const GridGeometry& g) {
-  const double half = 40.0 * kPi / 180.0, apex = -0.8;
+// A corner of two walls meeting at `degrees` (80 by default) with its apex
+// at (-0.8, 0), opening towards +x; walls 0.2 m thick, unknown beyond.
+FloorMap corner_at_left(const GridGeometry& g, double degrees = 80.0) {
+  const double half = 0.5 * degrees * kPi / 180.0, apex = -0.8;
   const double back = 0.2 / std::sin(half);
   return testing::rasterise(g, [&](const Eigen::Vector2d& p) {
     if (p.x() > apex && std::abs(p.y()) < (p.x() - apex) * std::tan(half))
@@ -373,8 +375,16 @@ TEST(Rules, MovesASharpWedgeIntoItsCorner) {
   const TensorField f = analytic_field(
       g, [=](Complex z) { return (z - c) - 0.6 * std::conj(z - c); });
   const FloorMap map = corner_at_left(g);
-  const SimplifyResult r =
-      simplify_topology(f, map, nullptr, only(false, true, false));
+  // The walls measure about 80 degrees: sharp for a margin of 5 (below
+  // 90 - 5), not for the default 10 (the knife edge stays out).
+  SimplifyOptions o = only(false, true, false);
+  const SimplifyResult kept = simplify_topology(f, map, nullptr, o);
+  const SimplifyReportEntry* k = find_entry(kept.report, "corner");
+  ASSERT_NE(k, nullptr);
+  EXPECT_FALSE(k->done);
+  EXPECT_NEAR(number(*k, "wall_angle_deg"), 80.0, 3.0);
+  o.corner_margin = 5.0;
+  const SimplifyResult r = simplify_topology(f, map, nullptr, o);
   const SimplifyReportEntry* e = find_entry(r.report, "corner");
   ASSERT_NE(e, nullptr);
   ASSERT_TRUE(e->done) << e->reason;
@@ -396,6 +406,51 @@ TEST(Rules, MovesASharpWedgeIntoItsCorner) {
   ASSERT_EQ(q.size(), 1u);
   EXPECT_EQ(q[0].winding, 1);
   EXPECT_LE((q[0].position - e->target).norm(), kRes);
+}
+
+// Rule (a) on key frames built by field-build: the end wedges of a
+// rectangular room (junctions of right-angle corners) stay at 0, 17 and
+// 45 degrees, whatever their sectors measure; at a 60-degree corner the
+// walls are sharp and its wedge moves.
+std::vector<const SimplifyReportEntry*> corner_entries(const SimplifyReport& r) {
+  std::vector<const SimplifyReportEntry*> out;
+  for (const SimplifyReportEntry& e : r.operations)
+    if (e.rule == "corner") out.push_back(&e);
+  return out;
+}
+
+TEST(Rules, RightAngleCornersNeverMoveTheRoomsWedges) {
+  const testing::PolygonScene room = testing::rotation_scenes()[0];
+  for (double deg : {0.0, 17.0, 45.0}) {
+    const FloorMap map = testing::polygon_scene_map(room, deg, {0.0, 0.0});
+    const KeyFrame key = build_key_frame(map, KeyFrameOptions{});
+    const SimplifyResult r =
+        simplify_topology(key.field, map, nullptr, only(false, true, false));
+    for (const SimplifyReportEntry* e : corner_entries(r.report)) {
+      EXPECT_FALSE(e->done) << deg << ": " << e->reason;
+      for (const auto& [name, value] : e->numbers)
+        if (name == "wall_angle_deg") EXPECT_GE(value, 80.0) << deg;
+    }
+    EXPECT_EQ(r.report.after.wedges, r.report.before.wedges) << deg;
+    EXPECT_EQ(r.field.frames[0].t11, key.field.frames[0].t11) << deg;
+  }
+}
+
+TEST(Rules, ASixtyDegreeCornerMovesItsWedgeWithTheDefaultMargin) {
+  // The sharp wedge of MovesASharpWedgeIntoItsCorner in a corner of 60
+  // degrees: the walls measure 60, below 90 - 10, so it moves.
+  const GridGeometry g = square_grid(80);
+  const Complex c(0.013, -0.021);
+  const TensorField f = analytic_field(
+      g, [=](Complex z) { return (z - c) - 0.6 * std::conj(z - c); });
+  const SimplifyResult r = simplify_topology(f, corner_at_left(g, 60.0),
+                                             nullptr, only(false, true, false));
+  const SimplifyReportEntry* e = find_entry(r.report, "corner");
+  ASSERT_NE(e, nullptr);
+  EXPECT_TRUE(e->done) << e->reason;
+  EXPECT_NEAR(number(*e, "wall_angle_deg"), 60.0, 3.0);
+  EXPECT_NEAR(number(*e, "wall_threshold_deg"), 80.0, 1e-12);
+  EXPECT_LT(e->target.x(), -0.5);
 }
 
 // The routing separatrices of the trisector nearest to p traced in `f`:
