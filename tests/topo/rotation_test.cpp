@@ -23,6 +23,9 @@
 #include "core/field_sampler.h"
 #include "field/key_frame.h"
 #include "topo/degenerate.h"
+#include "io/floor_map.h"
+#include "io/topology_json.h"
+#include "support/test_support.h"
 #include "topo/rotation_maps.h"
 
 namespace ts {
@@ -278,6 +281,36 @@ TEST(Rotation, SnappedTangentsAreExactAndTheOrientationIsAccurate) {
   if (std::getenv("TS_ROTATION_REPORT"))
     std::printf("orientation error <= %.3f deg, raw line tangents <= %.2f\n",
                 worst_mode * 180 / M_PI, worst_raw * 180 / M_PI);
+}
+
+TEST(Rotation, FieldBuildAndTopoExtractOnTheSeventeenDegreeRoom) {
+  // The case through the tools, defaults, no simplification: the
+  // 6 x 4 m room turned by 17 degrees has exactly 2 wedges, at the
+  // junctions of its corner bisectors (+-1, 0) turned, to 0.15 m.
+  const testing::TempDir dir;
+  const FloorMap map =
+      testing::polygon_scene_map(testing::rotation_scenes()[0], 17.0, {0, 0});
+  write_floor_map(dir.file("room.yaml"), map);
+  const auto fb = testing::run_tool(
+      "field-build", "-q " + testing::quote(dir.file("room.yaml")) + " -o " +
+                         testing::quote(dir.file("key.tfield")));
+  ASSERT_EQ(fb.status, 0) << fb.err;
+  const auto te = testing::run_tool(
+      "topo-extract", "-q " + testing::quote(dir.file("key.tfield")) +
+                          " --map " + testing::quote(dir.file("room.yaml")) +
+                          " -o " + testing::quote(dir.file("topo.json")));
+  ASSERT_EQ(te.status, 0) << te.err;
+  const TopologyGraph g = read_topology_json(dir.file("topo.json"));
+  ASSERT_EQ(g.points.size(), 2u) << list(g.points);
+  for (const Eigen::Vector2d& want :
+       {rotate_deg({-1.0, 0.0}, 17.0), rotate_deg({1.0, 0.0}, 17.0)}) {
+    double nearest = 1e9;
+    for (const DegeneratePoint& p : g.points) {
+      EXPECT_EQ(p.type, DegenerateType::kWedge);
+      nearest = std::min(nearest, (p.position - want).norm());
+    }
+    EXPECT_LE(nearest, 0.15) << want.transpose() << ":" << list(g.points);
+  }
 }
 
 }  // namespace
