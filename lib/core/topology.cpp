@@ -50,6 +50,43 @@ bool parse_degenerate_type(const std::string& name, DegenerateType* type) {
   return false;
 }
 
+const char* to_string(DegeneratePoint::Location location) {
+  switch (location) {
+    case DegeneratePoint::Location::kBilinearRoot:
+      return "bilinear_root";
+    case DegeneratePoint::Location::kOutlineRoot:
+      return "outline_root";
+    case DegeneratePoint::Location::kMinimumNorm:
+      return "min_norm";
+  }
+  return "?";
+}
+
+const char* to_string(DegeneratePoint::RaySource rays) {
+  return rays == DegeneratePoint::RaySource::kJacobian ? "jacobian" : "circle";
+}
+
+bool parse_point_location(const std::string& s,
+                          DegeneratePoint::Location* location) {
+  using L = DegeneratePoint::Location;
+  for (L l : {L::kBilinearRoot, L::kOutlineRoot, L::kMinimumNorm})
+    if (s == to_string(l)) {
+      *location = l;
+      return true;
+    }
+  return false;
+}
+
+bool parse_ray_source(const std::string& s, DegeneratePoint::RaySource* rays) {
+  using R = DegeneratePoint::RaySource;
+  for (R r : {R::kJacobian, R::kCircle})
+    if (s == to_string(r)) {
+      *rays = r;
+      return true;
+    }
+  return false;
+}
+
 bool parse_edge_end(const std::string& name, EdgeEnd* end) {
   for (EdgeEnd e :
        {EdgeEnd::kDegeneratePoint, EdgeEnd::kObstacle, EdgeEnd::kUnknown,

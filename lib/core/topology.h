@@ -37,7 +37,33 @@ struct DegeneratePoint {
   // Local feature size: distance to the nearest occupied cell (metres);
   // negative when unknown (no floor map, or no occupied cell in it).
   double lfs = -1.0;
+  // How the detection found the point (topo/degenerate.h), so that a
+  // silent fallback shows in topo.json:
+  //  - kBilinearRoot: an isolated zero strictly inside its dual square;
+  //  - kOutlineRoot: the index was decided by the symbolic perturbation
+  //    and a zero of the right sign lies on the square's closed outline;
+  //  - kMinimumNorm: no such zero (a line of zeros, a degenerate
+  //    quadratic): the minimiser of |T| in the square.
+  // For a merged point, the weakest of its members' (the later one above).
+  enum class Location { kBilinearRoot, kOutlineRoot, kMinimumNorm };
+  Location location = Location::kBilinearRoot;
+  // Where the separatrix directions came from: the linearisation (the
+  // Jacobian) or the field sampled on a circle around the point (the
+  // Jacobian disagreed with the index or with the field a little farther
+  // out, or the point is merged).
+  enum class RaySource { kJacobian, kCircle };
+  RaySource rays = RaySource::kJacobian;
+  // Number of same-sign detections merged into this point (1: none); the
+  // winding is their sum, so a merged pair of wedges is one point of
+  // winding +2 whose parts the edits may have to treat one by one.
+  int merged = 1;
 };
+
+const char* to_string(DegeneratePoint::Location location);
+const char* to_string(DegeneratePoint::RaySource rays);
+bool parse_point_location(const std::string& s,
+                          DegeneratePoint::Location* location);
+bool parse_ray_source(const std::string& s, DegeneratePoint::RaySource* rays);
 
 enum class EdgeEnd {
   kDegeneratePoint,  // reached another (or the same) degenerate point

@@ -111,6 +111,9 @@ Json node_json(const DegeneratePoint& p) {
   j["separatrix_angles"] = p.separatrix_angles;
   j["delta"] = p.delta;
   j["lfs"] = p.lfs;
+  j["location"] = to_string(p.location);
+  j["rays"] = to_string(p.rays);
+  j["merged"] = p.merged;
   return j;
 }
 
@@ -167,7 +170,7 @@ DegeneratePoint read_node(const nlohmann::json& v, const std::string& source,
   if (!v.is_object()) throw Error(source, at + ": must be an object");
   const JsonFields f(v, source, at + ".");
   f.reject_unknown({"id", "type", "winding", "position", "separatrix_angles",
-                    "delta", "lfs"});
+                    "delta", "lfs", "location", "rays", "merged"});
   DegeneratePoint p;
   p.id = f.integer("id");
   if (!parse_degenerate_type(f.string("type"), &p.type))
@@ -182,6 +185,19 @@ DegeneratePoint read_node(const nlohmann::json& v, const std::string& source,
                                      at + ".separatrix_angles");
   p.delta = f.number("delta");
   p.lfs = f.number("lfs");
+  // Optional (older files have none): how the point was found.
+  if (f.has("location") &&
+      !parse_point_location(f.string("location"), &p.location))
+    throw Error(source, at + ".location: expected bilinear_root, "
+                             "outline_root or min_norm, got " +
+                            f.at("location").dump());
+  if (f.has("rays") && !parse_ray_source(f.string("rays"), &p.rays))
+    throw Error(source, at + ".rays: expected jacobian or circle, got " +
+                            f.at("rays").dump());
+  if (f.has("merged")) {
+    p.merged = f.integer("merged");
+    if (p.merged < 1) throw Error(source, at + ".merged: must be >= 1");
+  }
   return p;
 }
 

@@ -350,6 +350,7 @@ struct Found {
   int winding;
   double delta;
   Eigen::Matrix2d jacobian;  // per metre
+  DegeneratePoint::Location location;
 };
 
 }  // namespace
@@ -514,14 +515,16 @@ std::vector<DegeneratePoint> detect_degenerate_points(
       for (const Root& r : roots)
         if (strictly_inside(r)) interior_sum += r.sign;
       const Eigen::Vector2d corner = grid.cell_center(i, j);
-      auto emit = [&](double u, double v, int winding) {
+      using Location = DegeneratePoint::Location;
+      auto emit = [&](double u, double v, int winding, Location how) {
         const Eigen::Matrix2d jac = f.jacobian(u, v) / res;
         found.push_back({corner + Eigen::Vector2d(u, v) * res, winding,
-                         jac.determinant(), jac});
+                         jac.determinant(), jac, how});
       };
       if (isolated && interior_sum == w) {
         for (const Root& r : roots)
-          if (strictly_inside(r)) emit(r.u, r.v, r.sign);
+          if (strictly_inside(r))
+            emit(r.u, r.v, r.sign, Location::kBilinearRoot);
         continue;
       }
       if (w == 0) continue;
@@ -542,10 +545,11 @@ std::vector<DegeneratePoint> detect_degenerate_points(
         for (const Root& r : roots)
           if (r.sign == w && !best) best = &r;
       if (best) {
-        emit(std::clamp(best->u, 0.0, 1.0), std::clamp(best->v, 0.0, 1.0), w);
+        emit(std::clamp(best->u, 0.0, 1.0), std::clamp(best->v, 0.0, 1.0), w,
+             Location::kOutlineRoot);
       } else {
         const Eigen::Vector2d x = minimise_norm(a_zero || b_zero ? fe : f);
-        emit(x.x(), x.y(), w);
+        emit(x.x(), x.y(), w, Location::kMinimumNorm);
       }
     }
   }
@@ -600,7 +604,9 @@ std::vector<DegeneratePoint> detect_degenerate_points(
     for (std::size_t x : members) {
       sum += found[x].position;
       p.winding += found[x].winding;
+      p.location = std::max(p.location, found[x].location);
     }
+    p.merged = static_cast<int>(members.size());
     p.position = sum / static_cast<double>(members.size());
     p.type = type_of(p.winding);
     if (members.size() == 1) {
@@ -614,12 +620,15 @@ std::vector<DegeneratePoint> detect_degenerate_points(
       if (check_radius > 0.0)
         around = circle_angles(sampler, p.position, check_radius);
       if (consistent(p.winding, c) &&
-          (check_radius == 0.0 || around.size() == c.separatrix_angles.size()))
+          (check_radius == 0.0 ||
+           around.size() == c.separatrix_angles.size())) {
         p.separatrix_angles = c.separatrix_angles;
-      else
+      } else {
         p.separatrix_angles = check_radius > 0.0
                                   ? around
                                   : circle_angles(sampler, p.position, res);
+        p.rays = DegeneratePoint::RaySource::kCircle;
+      }
     } else {
       double extent = 0.0;
       for (std::size_t x : members)
@@ -629,6 +638,7 @@ std::vector<DegeneratePoint> detect_degenerate_points(
       p.delta = delta / static_cast<double>(members.size());
       p.separatrix_angles = circle_angles(sampler, p.position,
                                           extent + std::max(res, check_radius));
+      p.rays = DegeneratePoint::RaySource::kCircle;
     }
     points.push_back(std::move(p));
   }

@@ -52,6 +52,12 @@ Grid2D<float> obstacle_distance(const FreeSpace& space);
 
 // Local feature size at p (metres): the distance from p to the centre of
 // the nearest occupied cell (exact; a search in square rings around p).
+// Unknown cells do not count as boundary, on purpose: they are the
+// frontier the robot is to explore, not walls, and the same distance
+// (obstacle_distance) is the robot's clearance in route planning; a node
+// next to the frontier is thus judged by the walls seen so far (eq. 6 may
+// cancel a pair there that more scanning would show to be significant:
+// the next key frame detects it again).
 // -1 without a map, without occupied cells, or for p outside the map.
 double local_feature_size(const FreeSpace& space, const Eigen::Vector2d& p);
 // The same value, searched within the bound that the distance transform

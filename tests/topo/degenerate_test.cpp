@@ -73,6 +73,10 @@ TEST(Degenerate, LinearWedgeOffGrid) {
   // A = 1, B = 0: Im(e^{-i theta}) = 0 with positive real part -> theta = 0.
   expect_angles(p[0].separatrix_angles, {0.0}, 1.0 * kDeg);
   EXPECT_EQ(p[0].lfs, -1.0);
+  // Found as an isolated root, rays from the Jacobian, nothing merged.
+  EXPECT_EQ(p[0].location, DegeneratePoint::Location::kBilinearRoot);
+  EXPECT_EQ(p[0].rays, DegeneratePoint::RaySource::kJacobian);
+  EXPECT_EQ(p[0].merged, 1);
 }
 
 TEST(Degenerate, LinearTrisectorOffGridAndItsThreeSeparatrices) {
@@ -237,6 +241,9 @@ TEST(Degenerate, ZeroExactlyOnASampleIsFoundOnce) {
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].type, DegenerateType::kWedge);
   EXPECT_LT((p[0].position - s).norm(), 0.01 * kGrid.resolution);
+  // Not strictly inside any square: decided by the perturbation, located on
+  // a square's outline (topo.json says so).
+  EXPECT_EQ(p[0].location, DegeneratePoint::Location::kOutlineRoot);
   // The same with a trisector.
   const TensorFrame t = sample(kGrid, [&](double x, double y) {
     return Eigen::Vector2d(x - s.x(), s.y() - y);
@@ -329,6 +336,8 @@ TEST(Degenerate, HigherOrderPointIsReportedAsSuch) {
     EXPECT_EQ(p[0].type, DegenerateType::kHigherOrder);
     EXPECT_EQ(p[0].winding, 2 * s);
     EXPECT_LT((p[0].position - kP0).norm(), kGrid.resolution);
+    EXPECT_EQ(p[0].merged, 2);  // two same-sign detections
+    EXPECT_EQ(p[0].rays, DegeneratePoint::RaySource::kCircle);
     // z^2: the field is radial along theta where 2 theta = 2 theta... i.e.
     // everywhere on a circle for +2? No: tau e^{-2 i theta} = r^2 is real
     // positive for every theta, a "centre" with no isolated rays; conj(z)^2

@@ -40,11 +40,15 @@ TopologyGraph sample_graph() {
   t.separatrix_angles = {0.1, 2.2, 4.3};
   t.delta = -0.5;
   t.lfs = 0.9;
+  t.location = DegeneratePoint::Location::kMinimumNorm;
+  t.rays = DegeneratePoint::RaySource::kCircle;
   DegeneratePoint h;
   h.id = 2;
   h.type = DegenerateType::kHigherOrder;
   h.winding = -2;
   h.position = {-1.0, 1.0};
+  h.location = DegeneratePoint::Location::kOutlineRoot;
+  h.merged = 2;
   g.points = {w, t, h};
   TopoEdge e0;
   e0.id = 0;
@@ -105,6 +109,9 @@ TEST(TopologyJson, RoundTripIsExactAndBytesAreStable) {
     EXPECT_EQ(r.points[k].separatrix_angles, g.points[k].separatrix_angles);
     EXPECT_EQ(r.points[k].delta, g.points[k].delta);
     EXPECT_EQ(r.points[k].lfs, g.points[k].lfs);
+    EXPECT_EQ(r.points[k].location, g.points[k].location);
+    EXPECT_EQ(r.points[k].rays, g.points[k].rays);
+    EXPECT_EQ(r.points[k].merged, g.points[k].merged);
   }
   ASSERT_EQ(r.edges.size(), 3u);
   EXPECT_EQ(r.edges[1].to, -1);
