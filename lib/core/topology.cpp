@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/union_find.h"
+
 namespace ts {
 
 const char* to_string(DegenerateType type) {
@@ -102,21 +104,15 @@ bool parse_edge_end(const std::string& name, EdgeEnd* end) {
 
 std::vector<int> node_components(const TopologyGraph& graph) {
   const int n = static_cast<int>(graph.points.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind sets(static_cast<std::size_t>(n));
   for (const TopoEdge& e : graph.edges) {
     if (e.from < 0 || e.to < 0 || e.from >= n || e.to >= n) continue;
-    const int a = find(e.from), b = find(e.to);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    sets.unite(e.from, e.to);
   }
   std::vector<int> label(n, -1), out(n);
   int next = 0;
   for (int k = 0; k < n; ++k) {
-    const int r = find(k);
+    const int r = static_cast<int>(sets.find(k));
     if (label[r] < 0) label[r] = next++;
     out[k] = label[r];
   }

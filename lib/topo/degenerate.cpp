@@ -9,6 +9,8 @@
 
 #include "core/error.h"
 #include "core/field_sampler.h"
+#include "core/geometry2d.h"
+#include "core/union_find.h"
 
 namespace ts {
 namespace {
@@ -238,13 +240,6 @@ Eigen::Vector2d minimise_norm(const Bilinear& f) {
   return x;
 }
 
-double wrap_angle(double a) {
-  a = std::fmod(a, kTwoPi);
-  if (a < 0.0) a += kTwoPi;
-  if (a >= kTwoPi) a -= kTwoPi;
-  return a;
-}
-
 // Scan resolution of the ray searches, and a table of cos / sin of k theta
 // (k = 1, 2, 3) at the scan angles 2 pi m / kScan.
 constexpr int kScan = 360;
@@ -284,7 +279,7 @@ std::vector<double> periodic_roots(const double* scan, const G& g,
         hi = mid;
       }
     }
-    const double theta = wrap_angle(0.5 * (lo + hi));
+    const double theta = wrap_angle_2pi(0.5 * (lo + hi));
     if (keep(theta)) out.push_back(theta);
   }
   std::sort(out.begin(), out.end());
@@ -557,12 +552,7 @@ std::vector<DegeneratePoint> detect_degenerate_points(
   // Merge same-sign points closer than merge_radius cells (union-find over
   // the pairs found through a hash of their cells).
   const std::size_t m = found.size();
-  std::vector<std::size_t> parent(m);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind sets(m);
   const double merge = options.merge_radius * res;
   if (merge > 0.0 && m > 1) {
     // Points are in square order: sorting indices by cell row then column
@@ -579,17 +569,15 @@ std::vector<DegeneratePoint> detect_degenerate_points(
         const Found& q = found[order[t]];
         if (q.position.y() - p.position.y() >= merge) break;
         if ((p.winding > 0) != (q.winding > 0)) continue;
-        if ((p.position - q.position).norm() < merge) {
-          const std::size_t rp = find(order[s]), rq = find(order[t]);
-          if (rp != rq) parent[std::max(rp, rq)] = std::min(rp, rq);
-        }
+        if ((p.position - q.position).norm() < merge)
+          sets.unite(order[s], order[t]);
       }
     }
   }
 
   // Clusters in the order of their first (smallest-index) member.
   std::vector<std::vector<std::size_t>> clusters(m);
-  for (std::size_t x = 0; x < m; ++x) clusters[find(x)].push_back(x);
+  for (std::size_t x = 0; x < m; ++x) clusters[sets.find(x)].push_back(x);
   std::vector<DegeneratePoint> points;
   if (m == 0) return points;
   const TensorField one = single_frame(frame, grid);

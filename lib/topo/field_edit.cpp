@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/geometry2d.h"
 #include "core/field_sampler.h"
 
 namespace ts {
@@ -289,13 +290,6 @@ struct Unknowns {
   }
 };
 
-double wrap_angle(double a) {  // to (-pi, pi]
-  constexpr double kTwoPi = 6.283185307179586;
-  a = std::fmod(a, kTwoPi);
-  if (a <= -0.5 * kTwoPi) a += kTwoPi;
-  if (a > 0.5 * kTwoPi) a -= kTwoPi;
-  return a;
-}
 
 }  // namespace
 
@@ -352,7 +346,7 @@ std::size_t polar_harmonic_fill(TensorFrame& frame, const GridGeometry& grid,
         if (!grid.inside(i + di, j + dj)) continue;
         const std::size_t h = grid.index(i + di, j + dj);
         if (!on_ring[h]) continue;
-        const double step = wrap_angle(angle(h) - angle(g));
+        const double step = wrap_angle_pi(angle(h) - angle(g));
         if (!done[h]) {
           done[h] = 1;
           ++reached;

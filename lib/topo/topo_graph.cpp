@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/geometry2d.h"
+#include "core/union_find.h"
 #include "core/log.h"
 #include "core/parse.h"
 #include "io/tfield.h"
@@ -83,12 +85,6 @@ std::vector<Eigen::Vector2d> drop_collinear(
   }
   out.push_back(p.back());
   return out;
-}
-
-double polyline_length(const std::vector<Eigen::Vector2d>& p) {
-  double len = 0.0;
-  for (std::size_t k = 1; k < p.size(); ++k) len += (p[k] - p[k - 1]).norm();
-  return len;
 }
 
 // True when the closed curve `ring` (even-odd rule) encloses the centre of
@@ -232,17 +228,10 @@ void repair(TopologyGraph& g, const FreeSpace& space) {
   std::vector<SourcePair> pairs =
       adjacent_source_pairs(voronoi, space, sources);
   // Kruskal over the components.
-  std::vector<int> parent(components);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind sets(static_cast<std::size_t>(components));
   int added = 0;
   for (SourcePair& pair : pairs) {
-    const int ca = find(comp[pair.a]), cb = find(comp[pair.b]);
-    if (ca == cb) continue;
-    parent[std::max(ca, cb)] = std::min(ca, cb);
+    if (!sets.unite(comp[pair.a], comp[pair.b])) continue;
     TopoEdge e;
     e.from = pair.a;
     e.to = pair.b;
@@ -355,7 +344,34 @@ std::string extract_topology_file(const std::string& input, int frame,
   TopologyGraph g = extract_topology(field, k, &map, options, input);
   g.provenance = provenance;
   write_topology_json(output, g);
-  return topology_info(g, output);
+  nlohmann::ordered_json j =
+      nlohmann::ordered_json::parse(topology_info(g, output));
+  // The frames the robot follows (design.md §5: frames m..K of a sequence,
+  // m = K / 2): the interpolation matches the key frame K only softly and
+  // can bring back a pair that topo-simplify cancelled there, so their
+  // points are counted too (known free space, as the nodes).
+  if (field.frame_count() > 1) {
+    const FreeSpace space(map);
+    const std::size_t last = field.frame_count() - 1;
+    nlohmann::ordered_json frames = nlohmann::ordered_json::array();
+    for (std::size_t f = last / 2; f <= last; ++f) {
+      int wedges = 0, trisectors = 0, other = 0;
+      for (const DegeneratePoint& p : detect_degenerate_points(
+               field.frames[f], field.grid, options.detection)) {
+        if (space.classify(p.position) != SpaceClass::kFree) continue;
+        wedges += p.type == DegenerateType::kWedge;
+        trisectors += p.type == DegenerateType::kTrisector;
+        other += p.type == DegenerateType::kHigherOrder;
+      }
+      frames.push_back({{"frame", f},
+                        {"time", field.times[f]},
+                        {"wedges", wedges},
+                        {"trisectors", trisectors},
+                        {"higher_order", other}});
+    }
+    j["followed_frames"] = frames;
+  }
+  return j.dump(2);
 }
 
 }  // namespace ts

@@ -76,7 +76,12 @@ double polyline_hausdorff(const std::vector<Eigen::Vector2d>& a,
 // (.yaml), extracts the topology of frame `frame` (-1: the last frame),
 // writes `output` (.json, atomically, never over an input) with
 // `provenance`, and returns the JSON summary of the written graph
-// (topology_info of io/topology_json.h). Throws ts::Error(input, ...) for a
+// (topology_info of io/topology_json.h). For a sequence (more than one
+// frame, K = frames - 1) the summary also holds "followed_frames": per
+// frame m..K (m = K / 2, the frames the robot follows) its wedges,
+// trisectors and higher-order points in known free space: the
+// interpolation matches the key frame only softly and can bring back a
+// pair that topo-simplify cancelled in it. Throws ts::Error(input, ...) for a
 // frame out of range, and on unreadable input or an invalid output path.
 std::string extract_topology_file(const std::string& input, int frame,
                                   const std::string& map_path,

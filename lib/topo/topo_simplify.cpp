@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/geometry2d.h"
 #include "core/field_sampler.h"
 #include "core/parse.h"
 #include "io/robot_profile.h"
@@ -32,12 +33,6 @@ constexpr double kApexHole = 3.0;
 
 double degrees(double radians) { return radians * 180.0 / kPi; }
 
-double wrap_pi(double a) {  // to (-pi, pi]
-  a = std::fmod(a, 2.0 * kPi);
-  if (a <= -kPi) a += 2.0 * kPi;
-  if (a > kPi) a -= 2.0 * kPi;
-  return a;
-}
 
 SimplifyCounts count_points(const std::vector<DegeneratePoint>& points) {
   SimplifyCounts c;
@@ -99,13 +94,6 @@ Eigen::Vector2d point_at_arc(const std::vector<Eigen::Vector2d>& line,
     s -= l;
   }
   return line.back();
-}
-
-double polyline_length(const std::vector<Eigen::Vector2d>& line) {
-  double l = 0.0;
-  for (std::size_t k = 1; k < line.size(); ++k)
-    l += (line[k] - line[k - 1]).norm();
-  return l;
 }
 
 // The polyline points within `reach` metres of arc from its start (the
@@ -867,7 +855,7 @@ WedgeSector wedge_hyperbolic_sector(const TensorField& field, std::size_t frame,
     double change = 0.0, prev = g(t0);
     for (int s = 1; s <= kSamples; ++s) {
       const double cur = g(t0 + (t1 - t0) * s / kSamples);
-      change += wrap_pi(cur - prev);
+      change += wrap_angle_pi(cur - prev);
       prev = cur;
     }
     if (std::abs(change) > kPi) {

@@ -429,7 +429,9 @@ TEST(Rules, RightAngleCornersNeverMoveTheRoomsWedges) {
     for (const SimplifyReportEntry* e : corner_entries(r.report)) {
       EXPECT_FALSE(e->done) << deg << ": " << e->reason;
       for (const auto& [name, value] : e->numbers)
-        if (name == "wall_angle_deg") EXPECT_GE(value, 80.0) << deg;
+        if (name == "wall_angle_deg") {
+          EXPECT_GE(value, 80.0) << deg;
+        }
     }
     EXPECT_EQ(r.report.after.wedges, r.report.before.wedges) << deg;
     EXPECT_EQ(r.field.frames[0].t11, key.field.frames[0].t11) << deg;
