@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -11,8 +12,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/geometry2d.h"
 #include "core/field_sampler.h"
+#include "core/geometry2d.h"
 #include "core/parse.h"
 #include "io/robot_profile.h"
 #include "io/tfield.h"
@@ -975,7 +976,15 @@ std::string simplify_topology_file(const SimplifyFiles& files,
   }
   out.commit();
   if (rep) rep->commit();
-  return simplify_summary(report, files.report);
+  // What "after" was checked on: this key frame only. The robot follows the
+  // interpolated frames m..K, which match it only softly and can bring a
+  // cancelled pair back: topo-extract on the sequence counts their points.
+  nlohmann::ordered_json j =
+      nlohmann::ordered_json::parse(simplify_summary(report, files.report));
+  j["verified_on"] =
+      "the key frame only; topo-extract on the interpolated sequence reports "
+      "the points of the followed frames m..K (followed_frames)";
+  return j.dump(2);
 }
 
 }  // namespace ts

@@ -161,7 +161,10 @@ struct SimplifyFiles {
 // Reads the inputs, sets options.robot_radius from the robot profile,
 // simplifies, writes the output (provenance `provenance`, then " | " and
 // the input's provenance) and the report, each atomically and never over
-// an input, and returns the JSON summary (simplify_summary). Throws
+// an input, and returns the JSON summary (simplify_summary, plus
+// "verified_on": every edit is verified on the key frame only, not on the
+// interpolated frames the robot follows; see extract_topology_file's
+// "followed_frames"). Throws
 // ts::Error(file, ...) on unreadable or mismatched inputs, a gain file
 // without gains, or invalid output paths (.tfield, .json).
 std::string simplify_topology_file(const SimplifyFiles& files,

@@ -1,5 +1,5 @@
 ts_test(topo degenerate_test.cpp ts_topo)
-ts_test(topo topo_graph_test.cpp ts_topo)
+ts_test(topo topo_graph_test.cpp ts_topo nlohmann_json::nlohmann_json)
 ts_test(topo topo_simplify_test.cpp ts_topo nlohmann_json::nlohmann_json)
 target_include_directories(test_topo_topo_simplify PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ts_test(topo topology_json_test.cpp ts_io nlohmann_json::nlohmann_json)

@@ -9,14 +9,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "core/error.h"
 #include "field/key_frame.h"
+#include "io/tfield.h"
 #include "io/topology_json.h"
+#include "support/test_support.h"
 #include "topo/free_space.h"
 #include "topo/room_maps.h"
 
@@ -338,6 +342,33 @@ double rectangle_medial_axis_distance(double w, double h,
   d = std::min(d, testing::segment_distance(p, r, {a, -b}));
   d = std::min(d, testing::segment_distance(p, r, {a, b}));
   return d;
+}
+
+TEST(TopoGraph, ExtractFileCountsThePointsOfTheFollowedFrames) {
+  // A sequence of K + 1 = 5 frames: the summary lists frames m..K = 2..4
+  // with their points in free space (here all copies of the room's key
+  // frame: 2 wedges each).
+  const Room r = make_room(RoomShape::kRectangle, 4.0, 3.0, 17.0);
+  TensorField seq = r.field;
+  seq.times = {0.0, 1.0, 2.0, 3.0, 4.0};
+  seq.frames.assign(5, r.field.frames[0]);
+  const testing::TempDir dir;
+  {
+    std::ofstream out(dir.file("seq.tfield"), std::ios::binary);
+    write_tfield(out, seq);
+  }
+  write_floor_map(dir.file("room.yaml"), r.map);
+  const nlohmann::json j = nlohmann::json::parse(extract_topology_file(
+      dir.file("seq.tfield"), -1, dir.file("room.yaml"),
+      dir.file("topo.json"), {}, "test"));
+  ASSERT_TRUE(j.contains("followed_frames")) << j.dump();
+  const nlohmann::json& f = j["followed_frames"];
+  ASSERT_EQ(f.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(f[k]["frame"], k + 2);
+    EXPECT_EQ(f[k]["wedges"], 2);
+    EXPECT_EQ(f[k]["trisectors"], 0);
+  }
 }
 
 TEST(TopoGraph, RectangleGraphIsConnectedAndFollowsTheMedialAxis) {
