@@ -16,6 +16,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/lattice.h"
 #include "core/log.h"
 #include "core/parse.h"
 #include "io/artifact_info.h"
@@ -469,7 +470,7 @@ TensorFrame resample_key_frame(const TensorField& older,
   older.validate(source);
   require_key_frame(older, source);
   const GridGeometry& g = older.grid;
-  if (!(std::abs(g.resolution - target.resolution) <= 1e-9 * target.resolution))
+  if (!same_resolution(g, target))
     throw Error(source, "two key frames with different resolutions: " +
                             format_double(g.resolution) + " m here, " +
                             format_double(target.resolution) +
@@ -477,9 +478,9 @@ TensorFrame resample_key_frame(const TensorField& older,
   if (g.same_as(target)) return older.frames[0];
 
   // Offset of the old grid in cells of the new one.
-  const Eigen::Vector2d offset = (g.origin - target.origin) / target.resolution;
+  const Eigen::Vector2d offset = lattice_offset(g, target);
   const Eigen::Vector2d whole(std::round(offset.x()), std::round(offset.y()));
-  if (!((offset - whole).cwiseAbs().maxCoeff() <= 1e-6))
+  if (!on_common_lattice(g, target))
     throw Error(source,
                 "the two key frames are not on a common lattice: their "
                 "origins differ by (" +

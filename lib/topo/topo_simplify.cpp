@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/field_sampler.h"
 #include "core/geometry2d.h"
+#include "core/lattice.h"
 #include "core/parse.h"
 #include "io/robot_profile.h"
 #include "io/tfield.h"
@@ -119,15 +120,13 @@ bool routing_end(EdgeEnd end) {
 // number of cells apart) and overlap it.
 void check_grids(const GridGeometry& field, const GridGeometry& map,
                  const std::string& map_source) {
-  const double res = field.resolution;
-  if (std::abs(map.resolution - res) > 1e-9 * res) {
+  if (!same_resolution(map, field)) {
     std::ostringstream s;
     s << "the floor map's resolution (" << map.resolution
-      << " m) differs from the field's (" << res << " m)";
+      << " m) differs from the field's (" << field.resolution << " m)";
     throw Error(map_source, s.str());
   }
-  const Eigen::Vector2d offset = (map.origin - field.origin) / res;
-  if ((offset - offset.array().round().matrix()).cwiseAbs().maxCoeff() > 1e-6)
+  if (!on_common_lattice(map, field))
     throw Error(map_source,
                 "the floor map's origin is not on the field's "
                 "cell lattice (mismatched grids)");
