@@ -398,9 +398,11 @@ std::vector<double> separatrix_angles_on_circle(const TensorFrame& frame,
   return circle_angles(FieldSampler(one), centre, radius);
 }
 
-std::vector<DegeneratePoint> detect_degenerate_points(
-    const TensorFrame& frame, const GridGeometry& grid,
-    const DetectionOptions& options) {
+namespace {
+
+// Stage 1: checks the inputs; returns max |T|^2 over the frame.
+double checked_scale2(const TensorFrame& frame, const GridGeometry& grid,
+                      const DetectionOptions& options) {
   options.validate();
   const std::size_t n = grid.size();
   if (grid.width < 1 || grid.height < 1 || !(grid.resolution > 0.0))
@@ -420,45 +422,32 @@ std::vector<DegeneratePoint> detect_degenerate_points(
                           std::to_string(k / grid.width));
     scale2 = std::max(scale2, a * a + b * b);
   }
+  return scale2;
+}
+
+// Stage 2: the samples with their geometric perturbation g + i h =
+// -(d tau / dz)^2, d/dz = (d/dx - i d/dy) / 2, from central differences in
+// cell units (one-sided at the grid border) of the zero-snapped values,
+// rounded to float32 and zero-snapped; computed when a square first needs
+// them (a value depends only on the frame, so every square sees the same).
+class PerturbedSamples {
+ public:
   // Values below tol are zeros; so are derivatives below tol per cell, and
   // the perturbation (a square of derivatives) below tol^2.
-  const double tol = options.zero_tolerance * std::sqrt(scale2);
-  const double g_tol = tol * tol;
-  auto snap = [](double v, double t) { return std::abs(v) <= t ? 0.0 : v; };
+  PerturbedSamples(const TensorFrame& frame, const GridGeometry& grid,
+                   double tol)
+      : frame_(frame),
+        grid_(grid),
+        tol_(tol),
+        g_tol_(tol * tol),
+        cache_(new Sample[grid.size()]),
+        cached_(grid.size(), 0) {}
 
-  const int i0 = std::max(0, options.i_begin);
-  const int j0 = std::max(0, options.j_begin);
-  const int i1 = std::min(grid.width - 1, options.i_end);
-  const int j1 = std::min(grid.height - 1, options.j_end);
-  const double res = grid.resolution;
-  std::vector<Found> found;
-  if (i0 >= i1 || j0 >= j1) return {};
-
-  // Samples with the geometric perturbation g + i h = -(d tau / dz)^2,
-  // d/dz = (d/dx - i d/dy) / 2, from central differences in cell units
-  // (one-sided at the grid border) of the zero-snapped values, rounded to
-  // float32 and zero-snapped; computed when a square first needs them (a
-  // value depends only on the frame, so every square sees the same one).
-  std::unique_ptr<Sample[]> cache(new Sample[n]);
-  std::vector<std::uint8_t> cached(n, 0);
-  auto raw = [&](int i, int j, bool second) {
-    const std::size_t k = grid.index(i, j);
-    return snap(second ? frame.t12[k] : frame.t11[k], tol);
-  };
-  auto derivative = [&](int i, int j, bool second, bool along_x) {
-    const int lo_i = along_x ? std::max(0, i - 1) : i;
-    const int hi_i = along_x ? std::min(grid.width - 1, i + 1) : i;
-    const int lo_j = along_x ? j : std::max(0, j - 1);
-    const int hi_j = along_x ? j : std::min(grid.height - 1, j + 1);
-    const int span = along_x ? hi_i - lo_i : hi_j - lo_j;
-    if (span == 0) return 0.0;
-    return (raw(hi_i, hi_j, second) - raw(lo_i, lo_j, second)) / span;
-  };
-  auto sample = [&](int i, int j) -> const Sample& {
-    const std::size_t k = grid.index(i, j);
-    Sample& x = cache[k];
-    if (cached[k]) return x;
-    cached[k] = 1;
+  const Sample& at(int i, int j) {
+    const std::size_t k = grid_.index(i, j);
+    Sample& x = cache_[k];
+    if (cached_[k]) return x;
+    cached_[k] = 1;
     x.a = raw(i, j, false);
     x.b = raw(i, j, true);
     // d tau / dz = (P + i Q) / 2 with P = a_x + b_y, Q = b_x - a_y.
@@ -466,11 +455,44 @@ std::vector<DegeneratePoint> detect_degenerate_points(
         derivative(i, j, false, true) + derivative(i, j, true, false);
     const double q =
         derivative(i, j, true, true) - derivative(i, j, false, false);
-    x.g = snap(static_cast<float>(-(p * p - q * q) / 4.0), g_tol);
-    x.h = snap(static_cast<float>(-(p * q) / 2.0), g_tol);
+    x.g = snap(static_cast<float>(-(p * p - q * q) / 4.0), g_tol_);
+    x.h = snap(static_cast<float>(-(p * q) / 2.0), g_tol_);
     return x;
-  };
+  }
 
+ private:
+  static double snap(double v, double t) { return std::abs(v) <= t ? 0.0 : v; }
+  double raw(int i, int j, bool second) const {
+    const std::size_t k = grid_.index(i, j);
+    return snap(second ? frame_.t12[k] : frame_.t11[k], tol_);
+  }
+  double derivative(int i, int j, bool second, bool along_x) const {
+    const int lo_i = along_x ? std::max(0, i - 1) : i;
+    const int hi_i = along_x ? std::min(grid_.width - 1, i + 1) : i;
+    const int lo_j = along_x ? j : std::max(0, j - 1);
+    const int hi_j = along_x ? j : std::min(grid_.height - 1, j + 1);
+    const int span = along_x ? hi_i - lo_i : hi_j - lo_j;
+    if (span == 0) return 0.0;
+    return (raw(hi_i, hi_j, second) - raw(lo_i, lo_j, second)) / span;
+  }
+
+  const TensorFrame& frame_;
+  const GridGeometry& grid_;
+  const double tol_, g_tol_;
+  std::unique_ptr<Sample[]> cache_;
+  std::vector<std::uint8_t> cached_;
+};
+
+// Stage 3: the points of every dual square (i0..i1-1) x (j0..j1-1), in
+// square order: index by winding, location by the bilinear solve or its
+// fallbacks (degenerate.h).
+std::vector<Found> find_in_squares(const TensorFrame& frame,
+                                   const GridGeometry& grid,
+                                   const DetectionOptions& options, double tol,
+                                   PerturbedSamples& samples, int i0, int j0,
+                                   int i1, int j1) {
+  const double res = grid.resolution;
+  std::vector<Found> found;
   const float* t11 = frame.t11.data();
   const float* t12 = frame.t12.data();
   const float ftol = static_cast<float>(tol);
@@ -491,8 +513,8 @@ std::vector<DegeneratePoint> detect_degenerate_points(
         const auto& m = options.mask->data();
         if (!m[k[0]] || !m[k[1]] || !m[k[2]] || !m[k[3]]) continue;
       }
-      const Sample c[4] = {sample(i, j), sample(i + 1, j), sample(i + 1, j + 1),
-                           sample(i, j + 1)};
+      const Sample c[4] = {samples.at(i, j), samples.at(i + 1, j),
+                           samples.at(i + 1, j + 1), samples.at(i, j + 1)};
       // A perturbed channel of one sign on all four corners can neither
       // wind nor (see below) hold an isolated zero of the unperturbed one.
       int sa = 0, sb = 0;
@@ -549,11 +571,18 @@ std::vector<DegeneratePoint> detect_degenerate_points(
     }
   }
 
-  // Merge same-sign points closer than merge_radius cells (union-find over
-  // the pairs found through a hash of their cells).
+  return found;
+}
+
+// Stage 4: clusters of same-sign points closer than `merge` metres, in
+// the order of their first (smallest-index) member; an empty entry for
+// every index that is not a cluster's first.
+std::vector<std::vector<std::size_t>> merge_clusters(
+    const std::vector<Found>& found, double merge) {
+  // Same-sign points closer than `merge` metres: union-find over the pairs
+  // found by a sweep over the points sorted by y.
   const std::size_t m = found.size();
   UnionFind sets(m);
-  const double merge = options.merge_radius * res;
   if (merge > 0.0 && m > 1) {
     // Points are in square order: sorting indices by cell row then column
     // allows a sweep over a window of rows.
@@ -578,6 +607,18 @@ std::vector<DegeneratePoint> detect_degenerate_points(
   // Clusters in the order of their first (smallest-index) member.
   std::vector<std::vector<std::size_t>> clusters(m);
   for (std::size_t x = 0; x < m; ++x) clusters[sets.find(x)].push_back(x);
+  return clusters;
+}
+
+// Stage 5: one point per cluster: position, winding and type, Jacobian
+// classification and separatrix rays (linearisation or circle), location
+// and merge count.
+std::vector<DegeneratePoint> classify_clusters(
+    const TensorFrame& frame, const GridGeometry& grid,
+    const DetectionOptions& options, const std::vector<Found>& found,
+    const std::vector<std::vector<std::size_t>>& clusters) {
+  const std::size_t m = found.size();
+  const double res = grid.resolution;
   std::vector<DegeneratePoint> points;
   if (m == 0) return points;
   const TensorField one = single_frame(frame, grid);
@@ -631,6 +672,26 @@ std::vector<DegeneratePoint> detect_degenerate_points(
     points.push_back(std::move(p));
   }
   return points;
+}
+
+}  // namespace
+
+std::vector<DegeneratePoint> detect_degenerate_points(
+    const TensorFrame& frame, const GridGeometry& grid,
+    const DetectionOptions& options) {
+  const double scale2 = checked_scale2(frame, grid, options);
+  const double tol = options.zero_tolerance * std::sqrt(scale2);
+  const int i0 = std::max(0, options.i_begin);
+  const int j0 = std::max(0, options.j_begin);
+  const int i1 = std::min(grid.width - 1, options.i_end);
+  const int j1 = std::min(grid.height - 1, options.j_end);
+  if (i0 >= i1 || j0 >= j1) return {};
+  PerturbedSamples samples(frame, grid, tol);
+  const std::vector<Found> found =
+      find_in_squares(frame, grid, options, tol, samples, i0, j0, i1, j1);
+  const std::vector<std::vector<std::size_t>> clusters =
+      merge_clusters(found, options.merge_radius * grid.resolution);
+  return classify_clusters(frame, grid, options, found, clusters);
 }
 
 }  // namespace ts
