@@ -545,6 +545,172 @@ GridGeometry key_frame_grid(const GridGeometry& map,
   return g;
 }
 
+namespace {
+
+// The per-thread work space of blend_constraints.
+struct BlendScratch {
+  std::vector<std::pair<std::uint32_t, double>> found;
+  std::vector<std::uint32_t> order;
+  // The tile's candidate constraints in constraint order: positions and
+  // (cos 2 theta, sin 2 theta); d2 doubles as the weights.
+  std::vector<double> cx, cy, cc, cs, d2, gx, gy;
+};
+
+// Blend stage 1: the candidates of the tile [i0, i1) x [j0, j1) into `ws`
+// (constraint order); returns `reach`, an upper bound (metres) on the
+// distance from any cell of the tile to its nearest constraint.
+double tile_candidates(const KdTree& tree,
+                       const std::vector<KeyFrameConstraint>& constraints,
+                       const GridGeometry& grid, double cut, int i0, int j0,
+                       int i1, int j1, BlendScratch& ws) {
+  const double res = grid.resolution;
+  auto& found = ws.found;
+  auto& order = ws.order;
+  const Eigen::Vector2d centre =
+      0.5 * (grid.cell_center(i0, j0) + grid.cell_center(i1 - 1, j1 - 1));
+  const double h =
+      0.5 * res * std::hypot(double(i1 - 1 - i0), double(j1 - 1 - j0));
+  // Nearest constraint of the tile centre at D0: every cell of the tile
+  // has d_min <= D0 + h, so its terms within the cut-off lie within
+  // sqrt((D0 + h)^2 + cut) of the cell, hence within R of the centre.
+  std::uint32_t nearest = 0;
+  double nearest_d2 = 0.0;
+  tree.knnSearch(centre.data(), 1, &nearest, &nearest_d2);
+  const double reach = std::sqrt(nearest_d2) + h;
+  const double radius = std::sqrt(reach * reach + cut) + h;
+  found.clear();
+  // nanoflann keeps d^2 < radius^2 strictly: widen by a hair.
+  tree.radiusSearch(centre.data(), radius * radius * (1 + 1e-12) + 1e-12,
+                    found, nanoflann::SearchParams(32, 0.0f, false));
+  // Keep those within reach of the rectangle of the tile's cell centres
+  // (the disc around the centre is a superset).
+  const Eigen::Vector2d lo = grid.cell_center(i0, j0);
+  const Eigen::Vector2d hi = grid.cell_center(i1 - 1, j1 - 1);
+  const double need = reach * reach + cut;
+  order.clear();
+  for (const auto& f : found) {
+    const Eigen::Vector2d p = constraints[f.first].position;
+    const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+    const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
+    if (dx * dx + dy * dy <= need * (1 + 1e-12)) order.push_back(f.first);
+  }
+  std::sort(order.begin(), order.end());  // sum in constraint order
+  const std::size_t n = order.size();
+  ws.cx.resize(n);
+  ws.cy.resize(n);
+  ws.cc.resize(n);
+  ws.cs.resize(n);
+  ws.d2.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const KeyFrameConstraint& c = constraints[order[k]];
+    ws.cx[k] = c.position.x();
+    ws.cy[k] = c.position.y();
+    ws.cc[k] = c.doubled.x();
+    ws.cs[k] = c.doubled.y();
+  }
+  return reach;
+}
+
+// Blend stage 2, near the constraints (the nearest within about 24 sigma
+// of every cell of the tile): exp(-d^2/sigma^2) itself is representable
+// for every term within the cut-off, and it factors into x and y parts:
+// w_k = gx_k(i) gy_k(j). The common factor exp(d_min^2/sigma^2) of the
+// normalised weights cancels in T^ = sum w T / sum w, and the cut-off
+// w_k / w_nearest < e^-C reads w_k < e^-C max_k w_k. So the tile needs
+// (width + height) exps per candidate instead of one per cell and
+// candidate.
+void blend_tile_separable(const GridGeometry& grid, double inv_s2,
+                          double keep_ratio, int i0, int j0, int i1, int j1,
+                          BlendScratch& ws, TensorFrame& frame) {
+  const double res = grid.resolution;
+  const std::size_t n = ws.cx.size();
+  const int tw = i1 - i0, th = j1 - j0;
+  ws.gx.resize(n * tw);
+  ws.gy.resize(n * th);
+  // Along a row of cells at spacing res the Gaussian obeys
+  // g(c + 1) = g(c) s(c), s(c + 1) = s(c) q, q = exp(-2 res^2 /
+  // sigma^2): two exps per candidate and axis instead of one per cell
+  // (the recurrence adds a few ulps over a tile).
+  const double q = std::exp(-2.0 * res * res * inv_s2);
+  auto table = [&](std::vector<double>& g, const std::vector<double>& at,
+                   double first, int count) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = first - at[k];
+      double v = std::exp(-(d * d) * inv_s2);
+      double step = std::exp(-(2.0 * d * res + res * res) * inv_s2);
+      for (int c = 0; c < count; ++c) {
+        g[c * n + k] = v;
+        v *= step;
+        step *= q;
+      }
+    }
+  };
+  table(ws.gx, ws.cx, grid.cell_center(i0, j0).x(), tw);
+  table(ws.gy, ws.cy, grid.cell_center(i0, j0).y(), th);
+  for (int r = 0; r < th; ++r) {
+    const double* __restrict gyr = ws.gy.data() + r * n;
+    const double* __restrict ccp = ws.cc.data();
+    const double* __restrict csp = ws.cs.data();
+    double* __restrict w = ws.d2.data();  // the weights, reusing d2
+    for (int c = 0; c < tw; ++c) {
+      const double* __restrict gxc = ws.gx.data() + c * n;
+      double wmax = 0.0;
+#pragma omp simd reduction(max : wmax)
+      for (std::size_t k = 0; k < n; ++k) {
+        w[k] = gxc[k] * gyr[k];
+        wmax = w[k] > wmax ? w[k] : wmax;
+      }
+      const double keep = wmax * keep_ratio;
+      double t11 = 0.0, t12 = 0.0, wsum = 0.0;
+      // A SIMD reduction: the compiled order of the partial sums is
+      // fixed, so the result is the same on every run.
+#pragma omp simd reduction(+ : t11, t12, wsum)
+      for (std::size_t k = 0; k < n; ++k) {
+        const double wk = w[k] >= keep ? w[k] : 0.0;
+        t11 += wk * ccp[k];
+        t12 += wk * csp[k];
+        wsum += wk;
+      }
+      const std::size_t at = grid.index(i0 + c, j0 + r);
+      frame.t11[at] = static_cast<float>(t11 / wsum);
+      frame.t12[at] = static_cast<float>(t12 / wsum);
+    }
+  }
+}
+
+// Blend stage 2, far from everything: weights relative to the nearest
+// constraint, exp(-(|p - p_i|^2 - d_min^2) / sigma^2) per term.
+void blend_tile_direct(const GridGeometry& grid, double cut, double inv_s2,
+                       int i0, int j0, int i1, int j1, BlendScratch& ws,
+                       TensorFrame& frame) {
+  const std::size_t n = ws.cx.size();
+  for (int j = j0; j < j1; ++j) {
+    for (int i = i0; i < i1; ++i) {
+      const Eigen::Vector2d p = grid.cell_center(i, j);
+      double dmin2 = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double dx = ws.cx[k] - p.x(), dy = ws.cy[k] - p.y();
+        ws.d2[k] = dx * dx + dy * dy;
+        dmin2 = std::min(dmin2, ws.d2[k]);
+      }
+      double t11 = 0.0, t12 = 0.0, wsum = 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double excess = ws.d2[k] - dmin2;
+        if (excess > cut) continue;  // w < e^-C
+        const double w = std::exp(-excess * inv_s2);
+        t11 += w * ws.cc[k];
+        t12 += w * ws.cs[k];
+        wsum += w;
+      }
+      const std::size_t at = grid.index(i, j);  // wsum >= 1 (nearest)
+      frame.t11[at] = static_cast<float>(t11 / wsum);
+      frame.t12[at] = static_cast<float>(t12 / wsum);
+    }
+  }
+}
+
+}  // namespace
+
 TensorFrame blend_constraints(
     const std::vector<KeyFrameConstraint>& constraints,
     const GridGeometry& grid, double sigma, double cutoff) {
@@ -576,144 +742,20 @@ TensorFrame blend_constraints(
 
 #pragma omp parallel
   {
-    std::vector<std::pair<std::uint32_t, double>> found;
-    std::vector<double> cx, cy, cc, cs, d2, gx, gy;
-    std::vector<std::uint32_t> order;
+    BlendScratch ws;
 #pragma omp for schedule(dynamic, 8)
     for (long t = 0; t < tiles; ++t) {
       const int i0 = static_cast<int>(t % tiles_x) * tile;
       const int j0 = static_cast<int>(t / tiles_x) * tile;
       const int i1 = std::min(grid.width, i0 + tile);
       const int j1 = std::min(grid.height, j0 + tile);
-      const Eigen::Vector2d centre =
-          0.5 * (grid.cell_center(i0, j0) + grid.cell_center(i1 - 1, j1 - 1));
-      const double h =
-          0.5 * res * std::hypot(double(i1 - 1 - i0), double(j1 - 1 - j0));
-      // Nearest constraint of the tile centre at D0: every cell of the tile
-      // has d_min <= D0 + h, so its terms within the cut-off lie within
-      // sqrt((D0 + h)^2 + cut) of the cell, hence within R of the centre.
-      std::uint32_t nearest = 0;
-      double nearest_d2 = 0.0;
-      tree.knnSearch(centre.data(), 1, &nearest, &nearest_d2);
-      const double reach = std::sqrt(nearest_d2) + h;
-      const double radius = std::sqrt(reach * reach + cut) + h;
-      found.clear();
-      // nanoflann keeps d^2 < radius^2 strictly: widen by a hair.
-      tree.radiusSearch(centre.data(), radius * radius * (1 + 1e-12) + 1e-12,
-                        found, nanoflann::SearchParams(32, 0.0f, false));
-      // Keep those within reach of the rectangle of the tile's cell centres
-      // (the disc around the centre is a superset).
-      const Eigen::Vector2d lo = grid.cell_center(i0, j0);
-      const Eigen::Vector2d hi = grid.cell_center(i1 - 1, j1 - 1);
-      const double need = reach * reach + cut;
-      order.clear();
-      for (const auto& f : found) {
-        const Eigen::Vector2d p = constraints[f.first].position;
-        const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
-        const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
-        if (dx * dx + dy * dy <= need * (1 + 1e-12)) order.push_back(f.first);
-      }
-      std::sort(order.begin(), order.end());  // sum in constraint order
-      const std::size_t n = order.size();
-      cx.resize(n);
-      cy.resize(n);
-      cc.resize(n);
-      cs.resize(n);
-      d2.resize(n);
-      for (std::size_t k = 0; k < n; ++k) {
-        const KeyFrameConstraint& c = constraints[order[k]];
-        cx[k] = c.position.x();
-        cy[k] = c.position.y();
-        cc[k] = c.doubled.x();
-        cs[k] = c.doubled.y();
-      }
-      // Near the constraints (the nearest within about 24 sigma of every
-      // cell of the tile), exp(-d^2/sigma^2) itself is representable for
-      // every term within the cut-off, and it factors into x and y parts:
-      // w_k = gx_k(i) gy_k(j). The common factor exp(d_min^2/sigma^2) of
-      // the normalised weights cancels in T^ = sum w T / sum w, and the
-      // cut-off w_k / w_nearest < e^-C reads w_k < e^-C max_k w_k. So the
-      // tile needs (width + height) exps per candidate instead of one per
-      // cell and candidate.
-      if (reach * reach * inv_s2 + cutoff < kSeparableExponent) {
-        const int tw = i1 - i0, th = j1 - j0;
-        gx.resize(n * tw);
-        gy.resize(n * th);
-        // Along a row of cells at spacing res the Gaussian obeys
-        // g(c + 1) = g(c) s(c), s(c + 1) = s(c) q, q = exp(-2 res^2 /
-        // sigma^2): two exps per candidate and axis instead of one per cell
-        // (the recurrence adds a few ulps over a tile).
-        const double q = std::exp(-2.0 * res * res * inv_s2);
-        auto table = [&](std::vector<double>& g, const std::vector<double>& at,
-                         double first, int count) {
-          for (std::size_t k = 0; k < n; ++k) {
-            const double d = first - at[k];
-            double v = std::exp(-(d * d) * inv_s2);
-            double step = std::exp(-(2.0 * d * res + res * res) * inv_s2);
-            for (int c = 0; c < count; ++c) {
-              g[c * n + k] = v;
-              v *= step;
-              step *= q;
-            }
-          }
-        };
-        table(gx, cx, grid.cell_center(i0, j0).x(), tw);
-        table(gy, cy, grid.cell_center(i0, j0).y(), th);
-        for (int r = 0; r < th; ++r) {
-          const double* __restrict gyr = gy.data() + r * n;
-          const double* __restrict ccp = cc.data();
-          const double* __restrict csp = cs.data();
-          double* __restrict w = d2.data();  // the weights, reusing d2
-          for (int c = 0; c < tw; ++c) {
-            const double* __restrict gxc = gx.data() + c * n;
-            double wmax = 0.0;
-#pragma omp simd reduction(max : wmax)
-            for (std::size_t k = 0; k < n; ++k) {
-              w[k] = gxc[k] * gyr[k];
-              wmax = w[k] > wmax ? w[k] : wmax;
-            }
-            const double keep = wmax * keep_ratio;
-            double t11 = 0.0, t12 = 0.0, wsum = 0.0;
-            // A SIMD reduction: the compiled order of the partial sums is
-            // fixed, so the result is the same on every run.
-#pragma omp simd reduction(+ : t11, t12, wsum)
-            for (std::size_t k = 0; k < n; ++k) {
-              const double wk = w[k] >= keep ? w[k] : 0.0;
-              t11 += wk * ccp[k];
-              t12 += wk * csp[k];
-              wsum += wk;
-            }
-            const std::size_t at = grid.index(i0 + c, j0 + r);
-            frame.t11[at] = static_cast<float>(t11 / wsum);
-            frame.t12[at] = static_cast<float>(t12 / wsum);
-          }
-        }
-        continue;
-      }
-      // Far from everything: weights relative to the nearest constraint.
-      for (int j = j0; j < j1; ++j) {
-        for (int i = i0; i < i1; ++i) {
-          const Eigen::Vector2d p = grid.cell_center(i, j);
-          double dmin2 = std::numeric_limits<double>::infinity();
-          for (std::size_t k = 0; k < n; ++k) {
-            const double dx = cx[k] - p.x(), dy = cy[k] - p.y();
-            d2[k] = dx * dx + dy * dy;
-            dmin2 = std::min(dmin2, d2[k]);
-          }
-          double t11 = 0.0, t12 = 0.0, wsum = 0.0;
-          for (std::size_t k = 0; k < n; ++k) {
-            const double excess = d2[k] - dmin2;
-            if (excess > cut) continue;  // w < e^-C
-            const double w = std::exp(-excess * inv_s2);
-            t11 += w * cc[k];
-            t12 += w * cs[k];
-            wsum += w;
-          }
-          const std::size_t at = grid.index(i, j);  // wsum >= 1 (nearest)
-          frame.t11[at] = static_cast<float>(t11 / wsum);
-          frame.t12[at] = static_cast<float>(t12 / wsum);
-        }
-      }
+      const double reach =
+          tile_candidates(tree, constraints, grid, cut, i0, j0, i1, j1, ws);
+      if (reach * reach * inv_s2 + cutoff < kSeparableExponent)
+        blend_tile_separable(grid, inv_s2, keep_ratio, i0, j0, i1, j1, ws,
+                             frame);
+      else
+        blend_tile_direct(grid, cut, inv_s2, i0, j0, i1, j1, ws, frame);
     }
   }
   return frame;
