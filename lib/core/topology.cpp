@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/union_find.h"
+
 namespace ts {
 
 const char* to_string(DegenerateType type) {
@@ -50,6 +52,43 @@ bool parse_degenerate_type(const std::string& name, DegenerateType* type) {
   return false;
 }
 
+const char* to_string(DegeneratePoint::Location location) {
+  switch (location) {
+    case DegeneratePoint::Location::kBilinearRoot:
+      return "bilinear_root";
+    case DegeneratePoint::Location::kOutlineRoot:
+      return "outline_root";
+    case DegeneratePoint::Location::kMinimumNorm:
+      return "min_norm";
+  }
+  return "?";
+}
+
+const char* to_string(DegeneratePoint::RaySource rays) {
+  return rays == DegeneratePoint::RaySource::kJacobian ? "jacobian" : "circle";
+}
+
+bool parse_point_location(const std::string& s,
+                          DegeneratePoint::Location* location) {
+  using L = DegeneratePoint::Location;
+  for (L l : {L::kBilinearRoot, L::kOutlineRoot, L::kMinimumNorm})
+    if (s == to_string(l)) {
+      *location = l;
+      return true;
+    }
+  return false;
+}
+
+bool parse_ray_source(const std::string& s, DegeneratePoint::RaySource* rays) {
+  using R = DegeneratePoint::RaySource;
+  for (R r : {R::kJacobian, R::kCircle})
+    if (s == to_string(r)) {
+      *rays = r;
+      return true;
+    }
+  return false;
+}
+
 bool parse_edge_end(const std::string& name, EdgeEnd* end) {
   for (EdgeEnd e :
        {EdgeEnd::kDegeneratePoint, EdgeEnd::kObstacle, EdgeEnd::kUnknown,
@@ -65,21 +104,15 @@ bool parse_edge_end(const std::string& name, EdgeEnd* end) {
 
 std::vector<int> node_components(const TopologyGraph& graph) {
   const int n = static_cast<int>(graph.points.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind sets(static_cast<std::size_t>(n));
   for (const TopoEdge& e : graph.edges) {
     if (e.from < 0 || e.to < 0 || e.from >= n || e.to >= n) continue;
-    const int a = find(e.from), b = find(e.to);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    sets.unite(e.from, e.to);
   }
   std::vector<int> label(n, -1), out(n);
   int next = 0;
   for (int k = 0; k < n; ++k) {
-    const int r = find(k);
+    const int r = static_cast<int>(sets.find(k));
     if (label[r] < 0) label[r] = next++;
     out[k] = label[r];
   }

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/cell_class.h"
 #include "core/error.h"
 #include "core/parse.h"
 #include "io/artifact_info.h"
@@ -185,6 +186,11 @@ void KeyFrameOptions::validate() const {
   require(finite(min_coherence) && min_coherence >= 0.0 && min_coherence <= 1.0,
           "--min-coherence", "must lie in [0, 1]");
   require(finite(time), "--time", "must be a finite time (s)");
+  require(finite(snap_tolerance_deg) && snap_tolerance_deg >= 0.0 &&
+              snap_tolerance_deg <= 10.0,
+          "--snap-tolerance", "must lie in [0, 10] degrees (0: no snap)");
+  require(finite(snap_min_length) && snap_min_length >= 0.0,
+          "--snap-min-length", "must be >= 0 (m)");
 }
 
 double KeyFrameConstraint::theta() const {
@@ -193,13 +199,20 @@ double KeyFrameConstraint::theta() const {
 
 Grid2D<std::uint8_t> boundary_cells(const FloorMap& map) {
   const Grid2D<std::int8_t>& c = map.cells;
+  // The map's own thresholds (core/cell_class.h), as the topology reads it.
+  Grid2D<std::uint8_t> cls(c.geometry(), 0);
+  for (std::size_t k = 0; k < cls.size(); ++k)
+    cls[k] = static_cast<std::uint8_t>(classify_occupancy(
+        c[k], map.meta.free_thresh, map.meta.occupied_thresh));
   Grid2D<std::uint8_t> boundary(c.geometry(), 0);
+  const auto kFree = static_cast<std::uint8_t>(SpaceClass::kFree);
+  const auto kOcc = static_cast<std::uint8_t>(SpaceClass::kOccupied);
   auto free_at = [&](int i, int j) {
-    return c.inside(i, j) && c.at(i, j) == kCellFree;
+    return cls.inside(i, j) && cls.at(i, j) == kFree;
   };
   for (int j = 0; j < c.height(); ++j)
     for (int i = 0; i < c.width(); ++i)
-      if (c.at(i, j) == kCellOccupied &&
+      if (cls.at(i, j) == kOcc &&
           (free_at(i - 1, j) || free_at(i + 1, j) || free_at(i, j - 1) ||
            free_at(i, j + 1)))
         boundary.at(i, j) = 1;
@@ -270,6 +283,7 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
   if (a.x() == 0.0 && a.y() == 0.0) return t;  // no dominant direction
   t.coherence = a.norm() / static_cast<double>(all.cxx() + all.cyy());
   t.doubled = a / a.norm();  // (±1, 0) exactly when C_xy = 0
+  t.centroid = all.centroid();
   // One line (a wall, both faces of a thin wall, an arc, a wall cut short
   // by the map's edge) when every cell lies within kLineCells of the
   // disc's principal axis: that axis is the tangent.
@@ -287,7 +301,8 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
     double widest = 0.0;
     for (const Eigen::Vector2i& c : near)
       widest = std::max(widest, off_axis(c, centre, u));
-    if (widest <= kLineCells || !corner_own_wall) return t;
+    t.line = widest <= kLineCells;
+    if (t.line || !corner_own_wall) return t;
   }
   // Otherwise a corner (or a junction): the sample's own wall is the line
   // through it that holds the most cells within 0.75 cell (candidate
@@ -331,6 +346,8 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
     if (m.n < 2 || (d.x() == 0.0 && d.y() == 0.0)) break;
     t.doubled = d / d.norm();
     const Eigen::Vector2d u = axis_of(d), centre = m.centroid();
+    t.line = true;  // the sample's own wall
+    t.centroid = centre;
     bool changed = false;
     for (std::size_t k = 0; k < near.size(); ++k) {
       const char now = off_axis(near[k], centre, u) <= kRefineCells;
@@ -344,9 +361,82 @@ BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
 
 namespace {
 
+// Dominant wall orientations of line tangents `phi` (radians, any range),
+// modulo a right angle: see key_frame.h step 3b. Deterministic: the angles
+// are sorted, the fullest window wins, ties to the lowest angle.
+constexpr double kPeakRatio = 3.0;
+
+std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
+                                          std::size_t min_support) {
+  const double quarter = 0.5 * M_PI;
+  for (double& a : phi) {
+    a = std::fmod(a, quarter);
+    if (a < 0.0) a += quarter;
+    if (a >= quarter) a -= quarter;
+  }
+  std::sort(phi.begin(), phi.end());
+  std::vector<double> modes;
+  auto near = [&](double a, double m) {
+    return std::abs(std::remainder(a - m, quarter)) <= tol;
+  };
+  // The circular mean in the 4 phi domain (period a right angle).
+  auto mean_of = [&](const std::vector<double>& left, double m) {
+    double c = 0.0, s = 0.0;
+    for (double a : left)
+      if (near(a, m)) {
+        c += std::cos(4.0 * a);
+        s += std::sin(4.0 * a);
+      }
+    double r = 0.25 * std::atan2(s, c);
+    if (r < 0.0) r += quarter;
+    return r;
+  };
+  std::vector<double> left = phi;
+  while (!left.empty() && modes.size() < 8 && left.size() >= min_support) {
+    // Fullest window [a_k, a_k + 2 tol] (circular), two pointers.
+    const std::size_t n = left.size();
+    std::size_t best_count = 0, end = 0;
+    double best_mid = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (end < k) end = k;
+      while (end + 1 < k + n) {
+        const std::size_t nx = end + 1;
+        const double a = left[nx % n] + (nx >= n ? quarter : 0.0);
+        if (a - left[k] > 2.0 * tol) break;
+        end = nx;
+      }
+      const std::size_t count = end - k + 1;
+      if (count > best_count) {
+        best_count = count;
+        // The window's middle (its last angle unwrapped past a_k).
+        best_mid = 0.5 * (left[k] + left[end % n] + (end >= n ? quarter : 0.0));
+      }
+    }
+    // A peak, not a fluctuation of scattered tangents (a noisy scan, curved
+    // walls): at least kPeakRatio times the count the window would hold if
+    // the remaining angles were spread evenly over the right angle.
+    const double even = static_cast<double>(n) * (2.0 * tol) / quarter;
+    if (best_count < min_support ||
+        static_cast<double>(best_count) < kPeakRatio * even)
+      break;
+    double m = best_mid;
+    for (int it = 0; it < 3; ++it) m = mean_of(left, m);
+    std::size_t members = 0;
+    for (double a : left) members += near(a, m);
+    if (members < min_support) break;
+    modes.push_back(m);
+    std::vector<double> rest;
+    for (double a : left)
+      if (!near(a, m)) rest.push_back(a);
+    left.swap(rest);
+  }
+  std::sort(modes.begin(), modes.end());
+  return modes;
+}
+
 std::vector<KeyFrameConstraint> sample_from_boundary(
     const Grid2D<std::uint8_t>& boundary, const KeyFrameOptions& options,
-    std::size_t* samples) {
+    std::size_t* samples, SamplingReport* report) {
   std::vector<Eigen::Vector2i> cells;
   for (int j = 0; j < boundary.height(); ++j)
     for (int i = 0; i < boundary.width(); ++i)
@@ -358,17 +448,66 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
   const double radius_cells =
       std::max(1.0, options.effective_tangent_radius() / res);
   if (samples) *samples = picked.size();
+  std::vector<BoundaryTangent> tangents(picked.size());
+  std::vector<double> line_angles;
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const Eigen::Vector2i c = cells[picked[k]];
+    tangents[k] = boundary_tangent(boundary, c.x(), c.y(), radius_cells,
+                                   options.corner_own_wall);
+    const BoundaryTangent& t = tangents[k];
+    if (t.line && t.coherence > 0.0 && t.coherence >= options.min_coherence)
+      line_angles.push_back(0.5 * std::atan2(t.doubled.y(), t.doubled.x()));
+  }
+  // Step 3b: the dominant orientations and the snap of the line tangents.
+  const double tol = options.snap_tolerance_deg * M_PI / 180.0;
+  std::vector<double> modes;
+  if (tol > 0.0) {
+    const std::size_t support = static_cast<std::size_t>(
+        std::max(2.0, std::ceil(options.snap_min_length / options.ds - 1e-9)));
+    modes = dominant_orientations(line_angles, tol, support);
+  }
+  std::size_t snapped = 0;
   std::vector<KeyFrameConstraint> constraints;
   constraints.reserve(picked.size());
-  for (std::uint32_t p : picked) {
-    const Eigen::Vector2i c = cells[p];
-    const BoundaryTangent t = boundary_tangent(
-        boundary, c.x(), c.y(), radius_cells, options.corner_own_wall);
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const Eigen::Vector2i c = cells[picked[k]];
+    BoundaryTangent t = tangents[k];
     if (t.coherence == 0.0 || t.coherence < options.min_coherence) continue;
-    KeyFrameConstraint k;
-    k.position = boundary.cell_center(c.x(), c.y());
-    k.doubled = t.doubled;
-    constraints.push_back(k);
+    KeyFrameConstraint kc;
+    kc.position = boundary.cell_center(c.x(), c.y());
+    if (t.line) {
+      const double theta = 0.5 * std::atan2(t.doubled.y(), t.doubled.x());
+      double best = tol;
+      int which = -1;
+      for (std::size_t m = 0; m < modes.size(); ++m) {
+        const double d = std::abs(std::remainder(theta - modes[m], 0.5 * M_PI));
+        if (d <= best) {
+          best = d;
+          which = static_cast<int>(m);
+        }
+      }
+      if (which >= 0) {
+        // theta = mode + q pi/2 exactly: T_i = (-1)^q T(mode), so that
+        // perpendicular walls get exactly opposite basis tensors.
+        const double m = modes[static_cast<std::size_t>(which)];
+        const long q = std::lround((theta - m) / (0.5 * M_PI));
+        const double sign = (q % 2 == 0) ? 1.0 : -1.0;
+        t.doubled = sign * Eigen::Vector2d(std::cos(2.0 * m), std::sin(2.0 * m));
+        ++snapped;
+      }
+      // On the wall's line: the projection of the cell centre onto the
+      // line through the disc's centroid along the tangent.
+      const double phi = 0.5 * std::atan2(t.doubled.y(), t.doubled.x());
+      const Eigen::Vector2d u(std::cos(phi), std::sin(phi));
+      const Eigen::Vector2d q = t.centroid + (-t.centroid).dot(u) * u;
+      kc.position += q * res;
+    }
+    kc.doubled = t.doubled;
+    constraints.push_back(kc);
+  }
+  if (report) {
+    report->orientations = modes;
+    report->snapped = snapped;
   }
   return constraints;
 }
@@ -376,9 +515,10 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
 }  // namespace
 
 std::vector<KeyFrameConstraint> sample_constraints(
-    const FloorMap& map, const KeyFrameOptions& options, std::size_t* samples) {
+    const FloorMap& map, const KeyFrameOptions& options, std::size_t* samples,
+    SamplingReport* report) {
   options.validate();
-  return sample_from_boundary(boundary_cells(map), options, samples);
+  return sample_from_boundary(boundary_cells(map), options, samples, report);
 }
 
 GridGeometry key_frame_grid(const GridGeometry& map,
@@ -404,6 +544,172 @@ GridGeometry key_frame_grid(const GridGeometry& map,
   g.origin = map.origin - Eigen::Vector2d(m * res, m * res);
   return g;
 }
+
+namespace {
+
+// The per-thread work space of blend_constraints.
+struct BlendScratch {
+  std::vector<std::pair<std::uint32_t, double>> found;
+  std::vector<std::uint32_t> order;
+  // The tile's candidate constraints in constraint order: positions and
+  // (cos 2 theta, sin 2 theta); d2 doubles as the weights.
+  std::vector<double> cx, cy, cc, cs, d2, gx, gy;
+};
+
+// Blend stage 1: the candidates of the tile [i0, i1) x [j0, j1) into `ws`
+// (constraint order); returns `reach`, an upper bound (metres) on the
+// distance from any cell of the tile to its nearest constraint.
+double tile_candidates(const KdTree& tree,
+                       const std::vector<KeyFrameConstraint>& constraints,
+                       const GridGeometry& grid, double cut, int i0, int j0,
+                       int i1, int j1, BlendScratch& ws) {
+  const double res = grid.resolution;
+  auto& found = ws.found;
+  auto& order = ws.order;
+  const Eigen::Vector2d centre =
+      0.5 * (grid.cell_center(i0, j0) + grid.cell_center(i1 - 1, j1 - 1));
+  const double h =
+      0.5 * res * std::hypot(double(i1 - 1 - i0), double(j1 - 1 - j0));
+  // Nearest constraint of the tile centre at D0: every cell of the tile
+  // has d_min <= D0 + h, so its terms within the cut-off lie within
+  // sqrt((D0 + h)^2 + cut) of the cell, hence within R of the centre.
+  std::uint32_t nearest = 0;
+  double nearest_d2 = 0.0;
+  tree.knnSearch(centre.data(), 1, &nearest, &nearest_d2);
+  const double reach = std::sqrt(nearest_d2) + h;
+  const double radius = std::sqrt(reach * reach + cut) + h;
+  found.clear();
+  // nanoflann keeps d^2 < radius^2 strictly: widen by a hair.
+  tree.radiusSearch(centre.data(), radius * radius * (1 + 1e-12) + 1e-12,
+                    found, nanoflann::SearchParams(32, 0.0f, false));
+  // Keep those within reach of the rectangle of the tile's cell centres
+  // (the disc around the centre is a superset).
+  const Eigen::Vector2d lo = grid.cell_center(i0, j0);
+  const Eigen::Vector2d hi = grid.cell_center(i1 - 1, j1 - 1);
+  const double need = reach * reach + cut;
+  order.clear();
+  for (const auto& f : found) {
+    const Eigen::Vector2d p = constraints[f.first].position;
+    const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+    const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
+    if (dx * dx + dy * dy <= need * (1 + 1e-12)) order.push_back(f.first);
+  }
+  std::sort(order.begin(), order.end());  // sum in constraint order
+  const std::size_t n = order.size();
+  ws.cx.resize(n);
+  ws.cy.resize(n);
+  ws.cc.resize(n);
+  ws.cs.resize(n);
+  ws.d2.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const KeyFrameConstraint& c = constraints[order[k]];
+    ws.cx[k] = c.position.x();
+    ws.cy[k] = c.position.y();
+    ws.cc[k] = c.doubled.x();
+    ws.cs[k] = c.doubled.y();
+  }
+  return reach;
+}
+
+// Blend stage 2, near the constraints (the nearest within about 24 sigma
+// of every cell of the tile): exp(-d^2/sigma^2) itself is representable
+// for every term within the cut-off, and it factors into x and y parts:
+// w_k = gx_k(i) gy_k(j). The common factor exp(d_min^2/sigma^2) of the
+// normalised weights cancels in T^ = sum w T / sum w, and the cut-off
+// w_k / w_nearest < e^-C reads w_k < e^-C max_k w_k. So the tile needs
+// (width + height) exps per candidate instead of one per cell and
+// candidate.
+void blend_tile_separable(const GridGeometry& grid, double inv_s2,
+                          double keep_ratio, int i0, int j0, int i1, int j1,
+                          BlendScratch& ws, TensorFrame& frame) {
+  const double res = grid.resolution;
+  const std::size_t n = ws.cx.size();
+  const int tw = i1 - i0, th = j1 - j0;
+  ws.gx.resize(n * tw);
+  ws.gy.resize(n * th);
+  // Along a row of cells at spacing res the Gaussian obeys
+  // g(c + 1) = g(c) s(c), s(c + 1) = s(c) q, q = exp(-2 res^2 /
+  // sigma^2): two exps per candidate and axis instead of one per cell
+  // (the recurrence adds a few ulps over a tile).
+  const double q = std::exp(-2.0 * res * res * inv_s2);
+  auto table = [&](std::vector<double>& g, const std::vector<double>& at,
+                   double first, int count) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = first - at[k];
+      double v = std::exp(-(d * d) * inv_s2);
+      double step = std::exp(-(2.0 * d * res + res * res) * inv_s2);
+      for (int c = 0; c < count; ++c) {
+        g[c * n + k] = v;
+        v *= step;
+        step *= q;
+      }
+    }
+  };
+  table(ws.gx, ws.cx, grid.cell_center(i0, j0).x(), tw);
+  table(ws.gy, ws.cy, grid.cell_center(i0, j0).y(), th);
+  for (int r = 0; r < th; ++r) {
+    const double* __restrict gyr = ws.gy.data() + r * n;
+    const double* __restrict ccp = ws.cc.data();
+    const double* __restrict csp = ws.cs.data();
+    double* __restrict w = ws.d2.data();  // the weights, reusing d2
+    for (int c = 0; c < tw; ++c) {
+      const double* __restrict gxc = ws.gx.data() + c * n;
+      double wmax = 0.0;
+#pragma omp simd reduction(max : wmax)
+      for (std::size_t k = 0; k < n; ++k) {
+        w[k] = gxc[k] * gyr[k];
+        wmax = w[k] > wmax ? w[k] : wmax;
+      }
+      const double keep = wmax * keep_ratio;
+      double t11 = 0.0, t12 = 0.0, wsum = 0.0;
+      // A SIMD reduction: the compiled order of the partial sums is
+      // fixed, so the result is the same on every run.
+#pragma omp simd reduction(+ : t11, t12, wsum)
+      for (std::size_t k = 0; k < n; ++k) {
+        const double wk = w[k] >= keep ? w[k] : 0.0;
+        t11 += wk * ccp[k];
+        t12 += wk * csp[k];
+        wsum += wk;
+      }
+      const std::size_t at = grid.index(i0 + c, j0 + r);
+      frame.t11[at] = static_cast<float>(t11 / wsum);
+      frame.t12[at] = static_cast<float>(t12 / wsum);
+    }
+  }
+}
+
+// Blend stage 2, far from everything: weights relative to the nearest
+// constraint, exp(-(|p - p_i|^2 - d_min^2) / sigma^2) per term.
+void blend_tile_direct(const GridGeometry& grid, double cut, double inv_s2,
+                       int i0, int j0, int i1, int j1, BlendScratch& ws,
+                       TensorFrame& frame) {
+  const std::size_t n = ws.cx.size();
+  for (int j = j0; j < j1; ++j) {
+    for (int i = i0; i < i1; ++i) {
+      const Eigen::Vector2d p = grid.cell_center(i, j);
+      double dmin2 = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double dx = ws.cx[k] - p.x(), dy = ws.cy[k] - p.y();
+        ws.d2[k] = dx * dx + dy * dy;
+        dmin2 = std::min(dmin2, ws.d2[k]);
+      }
+      double t11 = 0.0, t12 = 0.0, wsum = 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double excess = ws.d2[k] - dmin2;
+        if (excess > cut) continue;  // w < e^-C
+        const double w = std::exp(-excess * inv_s2);
+        t11 += w * ws.cc[k];
+        t12 += w * ws.cs[k];
+        wsum += w;
+      }
+      const std::size_t at = grid.index(i, j);  // wsum >= 1 (nearest)
+      frame.t11[at] = static_cast<float>(t11 / wsum);
+      frame.t12[at] = static_cast<float>(t12 / wsum);
+    }
+  }
+}
+
+}  // namespace
 
 TensorFrame blend_constraints(
     const std::vector<KeyFrameConstraint>& constraints,
@@ -436,144 +742,20 @@ TensorFrame blend_constraints(
 
 #pragma omp parallel
   {
-    std::vector<std::pair<std::uint32_t, double>> found;
-    std::vector<double> cx, cy, cc, cs, d2, gx, gy;
-    std::vector<std::uint32_t> order;
+    BlendScratch ws;
 #pragma omp for schedule(dynamic, 8)
     for (long t = 0; t < tiles; ++t) {
       const int i0 = static_cast<int>(t % tiles_x) * tile;
       const int j0 = static_cast<int>(t / tiles_x) * tile;
       const int i1 = std::min(grid.width, i0 + tile);
       const int j1 = std::min(grid.height, j0 + tile);
-      const Eigen::Vector2d centre =
-          0.5 * (grid.cell_center(i0, j0) + grid.cell_center(i1 - 1, j1 - 1));
-      const double h =
-          0.5 * res * std::hypot(double(i1 - 1 - i0), double(j1 - 1 - j0));
-      // Nearest constraint of the tile centre at D0: every cell of the tile
-      // has d_min <= D0 + h, so its terms within the cut-off lie within
-      // sqrt((D0 + h)^2 + cut) of the cell, hence within R of the centre.
-      std::uint32_t nearest = 0;
-      double nearest_d2 = 0.0;
-      tree.knnSearch(centre.data(), 1, &nearest, &nearest_d2);
-      const double reach = std::sqrt(nearest_d2) + h;
-      const double radius = std::sqrt(reach * reach + cut) + h;
-      found.clear();
-      // nanoflann keeps d^2 < radius^2 strictly: widen by a hair.
-      tree.radiusSearch(centre.data(), radius * radius * (1 + 1e-12) + 1e-12,
-                        found, nanoflann::SearchParams(32, 0.0f, false));
-      // Keep those within reach of the rectangle of the tile's cell centres
-      // (the disc around the centre is a superset).
-      const Eigen::Vector2d lo = grid.cell_center(i0, j0);
-      const Eigen::Vector2d hi = grid.cell_center(i1 - 1, j1 - 1);
-      const double need = reach * reach + cut;
-      order.clear();
-      for (const auto& f : found) {
-        const Eigen::Vector2d p = constraints[f.first].position;
-        const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
-        const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
-        if (dx * dx + dy * dy <= need * (1 + 1e-12)) order.push_back(f.first);
-      }
-      std::sort(order.begin(), order.end());  // sum in constraint order
-      const std::size_t n = order.size();
-      cx.resize(n);
-      cy.resize(n);
-      cc.resize(n);
-      cs.resize(n);
-      d2.resize(n);
-      for (std::size_t k = 0; k < n; ++k) {
-        const KeyFrameConstraint& c = constraints[order[k]];
-        cx[k] = c.position.x();
-        cy[k] = c.position.y();
-        cc[k] = c.doubled.x();
-        cs[k] = c.doubled.y();
-      }
-      // Near the constraints (the nearest within about 24 sigma of every
-      // cell of the tile), exp(-d^2/sigma^2) itself is representable for
-      // every term within the cut-off, and it factors into x and y parts:
-      // w_k = gx_k(i) gy_k(j). The common factor exp(d_min^2/sigma^2) of
-      // the normalised weights cancels in T^ = sum w T / sum w, and the
-      // cut-off w_k / w_nearest < e^-C reads w_k < e^-C max_k w_k. So the
-      // tile needs (width + height) exps per candidate instead of one per
-      // cell and candidate.
-      if (reach * reach * inv_s2 + cutoff < kSeparableExponent) {
-        const int tw = i1 - i0, th = j1 - j0;
-        gx.resize(n * tw);
-        gy.resize(n * th);
-        // Along a row of cells at spacing res the Gaussian obeys
-        // g(c + 1) = g(c) s(c), s(c + 1) = s(c) q, q = exp(-2 res^2 /
-        // sigma^2): two exps per candidate and axis instead of one per cell
-        // (the recurrence adds a few ulps over a tile).
-        const double q = std::exp(-2.0 * res * res * inv_s2);
-        auto table = [&](std::vector<double>& g, const std::vector<double>& at,
-                         double first, int count) {
-          for (std::size_t k = 0; k < n; ++k) {
-            const double d = first - at[k];
-            double v = std::exp(-(d * d) * inv_s2);
-            double step = std::exp(-(2.0 * d * res + res * res) * inv_s2);
-            for (int c = 0; c < count; ++c) {
-              g[c * n + k] = v;
-              v *= step;
-              step *= q;
-            }
-          }
-        };
-        table(gx, cx, grid.cell_center(i0, j0).x(), tw);
-        table(gy, cy, grid.cell_center(i0, j0).y(), th);
-        for (int r = 0; r < th; ++r) {
-          const double* __restrict gyr = gy.data() + r * n;
-          const double* __restrict ccp = cc.data();
-          const double* __restrict csp = cs.data();
-          double* __restrict w = d2.data();  // the weights, reusing d2
-          for (int c = 0; c < tw; ++c) {
-            const double* __restrict gxc = gx.data() + c * n;
-            double wmax = 0.0;
-#pragma omp simd reduction(max : wmax)
-            for (std::size_t k = 0; k < n; ++k) {
-              w[k] = gxc[k] * gyr[k];
-              wmax = w[k] > wmax ? w[k] : wmax;
-            }
-            const double keep = wmax * keep_ratio;
-            double t11 = 0.0, t12 = 0.0, wsum = 0.0;
-            // A SIMD reduction: the compiled order of the partial sums is
-            // fixed, so the result is the same on every run.
-#pragma omp simd reduction(+ : t11, t12, wsum)
-            for (std::size_t k = 0; k < n; ++k) {
-              const double wk = w[k] >= keep ? w[k] : 0.0;
-              t11 += wk * ccp[k];
-              t12 += wk * csp[k];
-              wsum += wk;
-            }
-            const std::size_t at = grid.index(i0 + c, j0 + r);
-            frame.t11[at] = static_cast<float>(t11 / wsum);
-            frame.t12[at] = static_cast<float>(t12 / wsum);
-          }
-        }
-        continue;
-      }
-      // Far from everything: weights relative to the nearest constraint.
-      for (int j = j0; j < j1; ++j) {
-        for (int i = i0; i < i1; ++i) {
-          const Eigen::Vector2d p = grid.cell_center(i, j);
-          double dmin2 = std::numeric_limits<double>::infinity();
-          for (std::size_t k = 0; k < n; ++k) {
-            const double dx = cx[k] - p.x(), dy = cy[k] - p.y();
-            d2[k] = dx * dx + dy * dy;
-            dmin2 = std::min(dmin2, d2[k]);
-          }
-          double t11 = 0.0, t12 = 0.0, wsum = 0.0;
-          for (std::size_t k = 0; k < n; ++k) {
-            const double excess = d2[k] - dmin2;
-            if (excess > cut) continue;  // w < e^-C
-            const double w = std::exp(-excess * inv_s2);
-            t11 += w * cc[k];
-            t12 += w * cs[k];
-            wsum += w;
-          }
-          const std::size_t at = grid.index(i, j);  // wsum >= 1 (nearest)
-          frame.t11[at] = static_cast<float>(t11 / wsum);
-          frame.t12[at] = static_cast<float>(t12 / wsum);
-        }
-      }
+      const double reach =
+          tile_candidates(tree, constraints, grid, cut, i0, j0, i1, j1, ws);
+      if (reach * reach * inv_s2 + cutoff < kSeparableExponent)
+        blend_tile_separable(grid, inv_s2, keep_ratio, i0, j0, i1, j1, ws,
+                             frame);
+      else
+        blend_tile_direct(grid, cut, inv_s2, i0, j0, i1, j1, ws, frame);
     }
   }
   return frame;
@@ -589,8 +771,10 @@ KeyFrame build_key_frame(const FloorMap& map, const KeyFrameOptions& options,
   if (key.boundary_cell_count == 0) {
     std::size_t free = 0, occupied = 0;
     for (std::int8_t v : map.cells.data()) {
-      free += v == kCellFree;
-      occupied += v == kCellOccupied;
+      const SpaceClass k = classify_occupancy(v, map.meta.free_thresh,
+                                              map.meta.occupied_thresh);
+      free += k == SpaceClass::kFree;
+      occupied += k == SpaceClass::kOccupied;
     }
     throw Error(source, "no occupied cell borders a free cell (the map has " +
                             std::to_string(free) + " free and " +
@@ -598,7 +782,11 @@ KeyFrame build_key_frame(const FloorMap& map, const KeyFrameOptions& options,
                             " occupied cells): no boundary to take tensor "
                             "constraints from");
   }
-  key.constraints = sample_from_boundary(boundary, options, &key.sample_count);
+  SamplingReport report;
+  key.constraints =
+      sample_from_boundary(boundary, options, &key.sample_count, &report);
+  key.wall_orientations = report.orientations;
+  key.snapped_count = report.snapped;
   if (key.constraints.empty())
     throw Error(source, "none of the " + std::to_string(key.sample_count) +
                             " boundary samples has a tangent (coherence >= " +
@@ -666,6 +854,8 @@ std::string build_key_frame_file(const std::string& input,
   nlohmann::ordered_json j =
       nlohmann::ordered_json::parse(tensor_field_info(key.field, output));
   const double res = map.cells.resolution();
+  nlohmann::ordered_json orientations_deg = nlohmann::ordered_json::array();
+  for (double m : key.wall_orientations) orientations_deg.push_back(m * 180.0 / M_PI);
   j["key_frame"] = {
       {"boundary_cells", key.boundary_cell_count},
       {"boundary_length_m", key.boundary_cell_count * res},
@@ -677,6 +867,10 @@ std::string build_key_frame_file(const std::string& input,
       {"tangent_radius_m", std::max(res, options.effective_tangent_radius())},
       {"min_coherence", options.min_coherence},
       {"corner_own_wall", options.corner_own_wall},
+      {"snap_tolerance_deg", options.snap_tolerance_deg},
+      {"snap_min_length_m", options.snap_min_length},
+      {"wall_orientations_deg", orientations_deg},
+      {"snapped", key.snapped_count},
       {"constraints_path", with_csv ? nlohmann::ordered_json(constraints_output)
                                     : nlohmann::ordered_json(nullptr)}};
   return j.dump(2);

@@ -4,8 +4,11 @@
 // radial basis functions (eq. 3).
 //
 // The steps, all in the floor frame (metres):
-//  1. Boundary cells: occupied cells (value 100) that share an EDGE with a
-//     known free cell (value 0); cells outside the map count as unknown.
+//  1. Boundary cells: occupied cells that share an EDGE with a known free
+//     cell, both classed with the map's own thresholds by
+//     classify_occupancy (core/cell_class.h), as the topology stages class
+//     them (exactly 100 and 0 in a trinary map); cells outside the map
+//     count as unknown.
 //     Edge (4-) adjacency is used because the cell faces between a free and
 //     an occupied cell are the rasterised surface itself: an occupied cell
 //     that touches free space only at a corner lies behind two surface cells
@@ -47,6 +50,41 @@
 //     occupied cell or a small blob) must reach min_coherence for the
 //     sample to become a constraint: a sample without a tangent has no
 //     basis tensor (it still counts for the sampling distance of step 2).
+//  3b. Dominant wall orientations and the snap (snap_tolerance_deg > 0,
+//     the default). Why: in a rectangular room the tangents of two
+//     perpendicular walls cancel along the corner bisectors, so the
+//     room's wedges sit where a component of T that only the corner
+//     samples feed (e^-16 of the walls' weight at a 6 x 4 m room's
+//     junctions) changes sign; an error of 0.01 degree between the two
+//     walls' tangents already moves them along the bisector or adds a
+//     wedge-trisector pair. The disc fit of step 3 errs by up to 5
+//     degrees on a staircase (one stair step in a short window at small
+//     angles). So the tangents must be consistent, not just accurate:
+//      - the tangent angles of the "one line" samples, taken modulo 90
+//        degrees, are grouped: the window of 2 x tolerance holding the
+//        most of them (ties: the lowest angle) gives an orientation, the
+//        circular mean (in 4 theta) of those within the tolerance of it,
+//        iterated three times; its members are removed and the next
+//        orientation sought, while a window holds at least snap_min_length
+//        / d_s samples and at least 3 times as many as it would if the
+//        remaining angles were spread evenly (a peak, not the scatter of a
+//        noisy scan or of curved walls; 8 orientations at most);
+//      - every line sample whose tangent lies within the tolerance of an
+//        orientation m (modulo 90 degrees) gets m + q 90 degrees exactly,
+//        with the basis tensor (-1)^q T(m), so perpendicular walls get
+//        exactly opposite tensors and the field of a turned rectangle is
+//        the turned field of the unturned one (up to sample positions).
+//     The orientation itself is within 0.5 degree of the true wall angle
+//     (measured on a 10 x 2 m corridor at every degree and two lattice
+//     offsets, tests/topo/rotation_test.cpp). Corner samples (discs that
+//     are not one line) keep their fit (they turn through the corner by
+//     design). Walls within the tolerance of a dominant orientation but
+//     not on it (a wall at 3 degrees to the others) are straightened to
+//     it: the price of the consistency, 0 turns it off.
+//     Position: a line sample is moved onto its fitted line (the
+//     projection of its cell centre onto the line through the centroid of
+//     the disc's cells along the tangent), not left on a stair step; corner
+//     samples stay at their cell centre.
 //  4. Blend (eq. 3) at every cell centre p of the field grid, stored
 //     NORMALISED by the total weight (a normalised convolution):
 //
@@ -124,6 +162,12 @@ struct KeyFrameOptions {
   // issue 5 relies on it); true: the sample's own wall, so the directions
   // follow each wall right up to the corner (--corner-own-wall).
   bool corner_own_wall = false;
+  // Step 3b: line tangents within this many degrees (modulo 90) of a
+  // dominant wall orientation of the map are replaced by it; 0: no snap.
+  double snap_tolerance_deg = 5.0;
+  // A dominant orientation needs line samples covering at least this much
+  // wall (metres; in samples: snap_min_length / d_s, at least 2).
+  double snap_min_length = 2.0;
   // Time of the key frame, seconds (the .tfield frame time).
   double time = 0.0;
 
@@ -153,15 +197,27 @@ Grid2D<std::uint8_t> boundary_cells(const FloorMap& map);
 // a tangent left out). Empty when the map has no boundary cell. Throws
 // ts::Error on invalid options. `samples` (optional) receives the number of
 // farthest-point samples, with and without a tangent.
+// `report` (optional) receives the dominant orientations and the number of
+// snapped tangents of step 3b.
+struct SamplingReport {
+  std::vector<double> orientations;  // radians in [0, pi/2), ascending
+  std::size_t snapped = 0;
+};
 std::vector<KeyFrameConstraint> sample_constraints(
     const FloorMap& map, const KeyFrameOptions& options,
-    std::size_t* samples = nullptr);
+    std::size_t* samples = nullptr, SamplingReport* report = nullptr);
 
 // Step 3 alone, around cell (i, j) of `boundary` from the boundary cells
 // within `radius_cells` cells of it.
 struct BoundaryTangent {
   Eigen::Vector2d doubled = Eigen::Vector2d(1.0, 0.0);  // (cos 2θ, sin 2θ)
   double coherence = 0.0;  // (λ1 − λ2) / (λ1 + λ2), 0 when undefined
+  // The disc holds one line (or, with corner_own_wall, the sample's own
+  // wall was fitted): the tangent is that line's.
+  bool line = false;
+  // Centroid of the fitted cells, offset from (i, j) in cells: the fitted
+  // line passes through it along the tangent.
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
 };
 BoundaryTangent boundary_tangent(const Grid2D<std::uint8_t>& boundary, int i,
                                  int j, double radius_cells,
@@ -189,6 +245,8 @@ struct KeyFrame {
   std::vector<KeyFrameConstraint> constraints;
   std::size_t boundary_cell_count = 0;
   std::size_t sample_count = 0;  // farthest-point samples (>= constraints)
+  std::vector<double> wall_orientations;  // step 3b, radians in [0, pi/2)
+  std::size_t snapped_count = 0;          // constraints snapped in step 3b
 };
 
 // Steps 1-5 on `map`. The field's provenance is `provenance` followed by

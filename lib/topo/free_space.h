@@ -10,21 +10,19 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/cell_class.h"
 #include "core/grid2d.h"
 #include "core/topology.h"
 #include "io/floor_map.h"
 
 namespace ts {
 
-enum class SpaceClass : std::uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
-
 class FreeSpace {
  public:
   // No map: every point is free, nothing is occupied (analytic fields).
   FreeSpace() = default;
-  // Classes the cells of `map` with its own thresholds, as map_saver writes
-  // them: free for 0 <= v <= 100 free_thresh, occupied for v >= 100
-  // occupied_thresh, unknown otherwise (-1 and the undecided values).
+  // Classes the cells of `map` with its own thresholds by
+  // classify_occupancy (core/cell_class.h), as field-build does.
   explicit FreeSpace(const FloorMap& map);
 
   bool has_map() const { return has_map_; }
@@ -54,6 +52,12 @@ Grid2D<float> obstacle_distance(const FreeSpace& space);
 
 // Local feature size at p (metres): the distance from p to the centre of
 // the nearest occupied cell (exact; a search in square rings around p).
+// Unknown cells do not count as boundary, on purpose: they are the
+// frontier the robot is to explore, not walls, and the same distance
+// (obstacle_distance) is the robot's clearance in route planning; a node
+// next to the frontier is thus judged by the walls seen so far (eq. 6 may
+// cancel a pair there that more scanning would show to be significant:
+// the next key frame detects it again).
 // -1 without a map, without occupied cells, or for p outside the map.
 double local_feature_size(const FreeSpace& space, const Eigen::Vector2d& p);
 // The same value, searched within the bound that the distance transform

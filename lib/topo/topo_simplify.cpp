@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -12,6 +13,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/field_sampler.h"
+#include "core/geometry2d.h"
+#include "core/lattice.h"
 #include "core/parse.h"
 #include "io/robot_profile.h"
 #include "io/tfield.h"
@@ -25,15 +28,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Radius (m) of the boundary around a corner apex whose walls are measured.
+constexpr double kApexRadius = 0.4;
+// Cells this close to the apex (cells) are left out of the wall fit.
+constexpr double kApexHole = 3.0;
 
 double degrees(double radians) { return radians * 180.0 / kPi; }
 
-double wrap_pi(double a) {  // to (-pi, pi]
-  a = std::fmod(a, 2.0 * kPi);
-  if (a <= -kPi) a += 2.0 * kPi;
-  if (a > kPi) a -= 2.0 * kPi;
-  return a;
-}
 
 SimplifyCounts count_points(const std::vector<DegeneratePoint>& points) {
   SimplifyCounts c;
@@ -97,13 +98,6 @@ Eigen::Vector2d point_at_arc(const std::vector<Eigen::Vector2d>& line,
   return line.back();
 }
 
-double polyline_length(const std::vector<Eigen::Vector2d>& line) {
-  double l = 0.0;
-  for (std::size_t k = 1; k < line.size(); ++k)
-    l += (line[k] - line[k - 1]).norm();
-  return l;
-}
-
 // The polyline points within `reach` metres of arc from its start (the
 // start itself excluded).
 std::vector<Eigen::Vector2d> near_samples(
@@ -126,15 +120,13 @@ bool routing_end(EdgeEnd end) {
 // number of cells apart) and overlap it.
 void check_grids(const GridGeometry& field, const GridGeometry& map,
                  const std::string& map_source) {
-  const double res = field.resolution;
-  if (std::abs(map.resolution - res) > 1e-9 * res) {
+  if (!same_resolution(map, field)) {
     std::ostringstream s;
     s << "the floor map's resolution (" << map.resolution
-      << " m) differs from the field's (" << res << " m)";
+      << " m) differs from the field's (" << field.resolution << " m)";
     throw Error(map_source, s.str());
   }
-  const Eigen::Vector2d offset = (map.origin - field.origin) / res;
-  if ((offset - offset.array().round().matrix()).cwiseAbs().maxCoeff() > 1e-6)
+  if (!on_common_lattice(map, field))
     throw Error(map_source,
                 "the floor map's origin is not on the field's "
                 "cell lattice (mismatched grids)");
@@ -444,12 +436,78 @@ class Simplifier {
         refuse(e, key, "the way to the corner runs into unknown space", report);
         continue;
       }
+      // The walls at the apex decide, not the sector alone: a rasterised
+      // right angle makes sectors of 89.7-89.9 degrees (a knife edge at
+      // the paper's 90), its walls measure 90 to a few degrees.
+      const double wall_angle = apex_wall_angle(p.position + apex_distance * dir,
+                                                dir);
+      e.numbers.emplace_back("wall_angle_deg", wall_angle);
+      e.numbers.emplace_back("wall_threshold_deg",
+                             o_.corner_angle - o_.corner_margin);
+      if (!(wall_angle < o_.corner_angle - o_.corner_margin)) {
+        refuse(e, key,
+               wall_angle >= 180.0
+                   ? "no corner at the apex: one wall only"
+                   : "the walls at the apex meet at no less than "
+                     "--corner-angle minus --corner-margin",
+               report);
+        continue;
+      }
       if ((target - p.position).norm() < res_) {
         refuse(e, key, "already within one cell of its corner target", report);
         continue;
       }
       apply_move(p.id, target, e, key, "moved into the corner", report);
     }
+  }
+
+  // The opening angle (degrees) of the walls at `apex`, reached along `dir`:
+  // the boundary cells (occupied, with a free 4-neighbour) within
+  // kApexRadius of it but not within kApexHole cells are split by the side of the line through the apex
+  // along dir, each side's principal axis is oriented away from the apex,
+  // and the angle between the two is the corner's. 180 when a side holds
+  // fewer than 3 cells (the walk met a wall, not a corner).
+  double apex_wall_angle(const Eigen::Vector2d& apex,
+                         const Eigen::Vector2d& dir) const {
+    const Grid2D<std::uint8_t>& c = space_.classes();
+    const auto kFree = static_cast<std::uint8_t>(SpaceClass::kFree);
+    const auto kOcc = static_cast<std::uint8_t>(SpaceClass::kOccupied);
+    const double radius = std::max(4.0 * res_, kApexRadius);
+    const Eigen::Vector2i a = c.world_to_cell(apex);
+    const int r = static_cast<int>(std::ceil(radius / c.resolution()));
+    Eigen::Vector2d sum[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    Eigen::Matrix2d outer[2] = {Eigen::Matrix2d::Zero(),
+                                Eigen::Matrix2d::Zero()};
+    int n[2] = {0, 0};
+    auto free_at = [&](int i, int j) {
+      return c.inside(i, j) && c.at(i, j) == kFree;
+    };
+    for (int j = a.y() - r; j <= a.y() + r; ++j)
+      for (int i = a.x() - r; i <= a.x() + r; ++i) {
+        if (!c.inside(i, j) || c.at(i, j) != kOcc) continue;
+        if (!(free_at(i - 1, j) || free_at(i + 1, j) || free_at(i, j - 1) ||
+              free_at(i, j + 1)))
+          continue;
+        const Eigen::Vector2d d = c.cell_center(i, j) - apex;
+        // An annulus: the walk ends on one wall near the apex, whose cells
+        // next to it would fall on the other side of the walk's line.
+        if (d.norm() > radius || d.norm() < kApexHole * res_) continue;
+        const int side = dir.x() * d.y() - dir.y() * d.x() >= 0.0 ? 0 : 1;
+        sum[side] += d;
+        outer[side] += d * d.transpose();
+        ++n[side];
+      }
+    if (n[0] < 3 || n[1] < 3) return 180.0;
+    Eigen::Vector2d u[2];
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector2d m = sum[k] / n[k];
+      const Eigen::Matrix2d cov = outer[k] / n[k] - m * m.transpose();
+      const double phi =
+          0.5 * std::atan2(2.0 * cov(0, 1), cov(0, 0) - cov(1, 1));
+      u[k] = Eigen::Vector2d(std::cos(phi), std::sin(phi));
+      if (u[k].dot(m) < 0.0) u[k] = -u[k];
+    }
+    return degrees(std::acos(std::clamp(u[0].dot(u[1]), -1.0, 1.0)));
   }
 
   // --- (b) dead-end wedges -------------------------------------------------
@@ -720,6 +778,8 @@ void SimplifyOptions::validate() const {
   const auto check = [](bool ok, const char* option, const char* what) {
     if (!ok) throw Error(option, what);
   };
+  check(corner_margin >= 0.0 && corner_margin < 90.0, "--corner-margin",
+        "must lie in [0, 90) degrees");
   check(corner_angle > 0.0 && corner_angle <= 180.0, "--corner-angle",
         "must be in (0, 180] degrees");
   check(corner_clearance >= 0.5 && corner_clearance <= 20.0,
@@ -795,7 +855,7 @@ WedgeSector wedge_hyperbolic_sector(const TensorField& field, std::size_t frame,
     double change = 0.0, prev = g(t0);
     for (int s = 1; s <= kSamples; ++s) {
       const double cur = g(t0 + (t1 - t0) * s / kSamples);
-      change += wrap_pi(cur - prev);
+      change += wrap_angle_pi(cur - prev);
       prev = cur;
     }
     if (std::abs(change) > kPi) {
@@ -843,6 +903,7 @@ SimplifyResult simplify_topology(const TensorField& key, const FloorMap& map,
       {"trisector", options.trisector ? "on" : "off: --no-trisector"}};
   report.parameters = {
       {"corner_angle_deg", options.corner_angle},
+      {"corner_margin_deg", options.corner_margin},
       {"corner_clearance_cells", options.corner_clearance},
       {"gain_threshold", options.gain_threshold},
       {"gain_radius_m", options.gain_radius},
@@ -914,7 +975,15 @@ std::string simplify_topology_file(const SimplifyFiles& files,
   }
   out.commit();
   if (rep) rep->commit();
-  return simplify_summary(report, files.report);
+  // What "after" was checked on: this key frame only. The robot follows the
+  // interpolated frames m..K, which match it only softly and can bring a
+  // cancelled pair back: topo-extract on the sequence counts their points.
+  nlohmann::ordered_json j =
+      nlohmann::ordered_json::parse(simplify_summary(report, files.report));
+  j["verified_on"] =
+      "the key frame only; topo-extract on the interpolated sequence reports "
+      "the points of the followed frames m..K (followed_frames)";
+  return j.dump(2);
 }
 
 }  // namespace ts

@@ -9,14 +9,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "core/error.h"
 #include "field/key_frame.h"
+#include "io/tfield.h"
 #include "io/topology_json.h"
+#include "support/test_support.h"
 #include "topo/free_space.h"
 #include "topo/room_maps.h"
 
@@ -273,10 +277,15 @@ TEST(TopoGraph, RotationBy17DegreesKeepsTheDegeneratePoints) {
   }
 }
 
-TEST(TopoGraph, RotationOfFieldBuildRoomsReport) {
+TEST(TopoGraph, RotationOfFieldBuildRooms) {
   // The same comparison on fields built by field-build from the rasterised
-  // rooms, printed for the report: here the field itself changes with the
-  // rotation (staircase walls, corner tangents), not only its sampling.
+  // rooms: here the field itself changes with the rotation (staircase
+  // walls, corner tangents), not only its sampling. The graph's nodes at
+  // 17 degrees are those at 0 degrees turned by 17 degrees, to 0.15 m,
+  // with the same types; the winding sum is +2. The square room is the
+  // non-generic case: its four corner bisectors meet at the centre (a point
+  // of index +1, i.e. winding +2), which any perturbation splits into
+  // points near the centre, so only their total and place are fixed.
   for (const auto& [shape, w, h] :
        std::vector<std::tuple<RoomShape, double, double>>{
            {RoomShape::kRectangle, 4.0, 3.0},
@@ -284,6 +293,7 @@ TEST(TopoGraph, RotationOfFieldBuildRoomsReport) {
            {RoomShape::kRectangle, 3.0, 3.0},
            {RoomShape::kLShape, 4.0, 4.0},
            {RoomShape::kLShape, 3.0, 3.0}}) {
+    std::vector<DegeneratePoint> unturned;
     for (double rot : {0.0, 17.0}) {
       const Room r = make_room(shape, w, h, rot);
       const TopologyGraph g = extract_topology(r.field, 0, &r.map, {});
@@ -292,9 +302,30 @@ TEST(TopoGraph, RotationOfFieldBuildRoomsReport) {
         sum += p.winding;
         EXPECT_EQ(p.id, &p - g.points.data());
       }
-      std::printf("rotation (field-build): %s: %zu nodes, winding sum %d:%s\n",
-                  describe(r.spec).c_str(), g.points.size(), sum,
-                  list_points(g.points).c_str());
+      const std::string what =
+          describe(r.spec) + ":" + list_points(g.points);
+      EXPECT_EQ(sum, 2) << what;
+      const bool square = shape == RoomShape::kRectangle && w == h;
+      if (square) {
+        for (const DegeneratePoint& p : g.points)
+          EXPECT_LT(p.position.norm(), 0.15) << what;
+        continue;
+      }
+      EXPECT_EQ(g.points.size(), 2u) << what;
+      for (const DegeneratePoint& p : g.points)
+        EXPECT_EQ(p.type, DegenerateType::kWedge) << what;
+      if (rot == 0.0) {
+        unturned = g.points;
+        continue;
+      }
+      for (const DegeneratePoint& e : unturned) {
+        const Eigen::Vector2d want = testing::room_to_map(r.spec, e.position);
+        double nearest = 1e9;
+        for (const DegeneratePoint& p : g.points)
+          nearest = std::min(nearest, (p.position - want).norm());
+        EXPECT_LT(nearest, 0.15) << what << ": expected near "
+                                 << want.transpose();
+      }
     }
   }
 }
@@ -311,6 +342,33 @@ double rectangle_medial_axis_distance(double w, double h,
   d = std::min(d, testing::segment_distance(p, r, {a, -b}));
   d = std::min(d, testing::segment_distance(p, r, {a, b}));
   return d;
+}
+
+TEST(TopoGraph, ExtractFileCountsThePointsOfTheFollowedFrames) {
+  // A sequence of K + 1 = 5 frames: the summary lists frames m..K = 2..4
+  // with their points in free space (here all copies of the room's key
+  // frame: 2 wedges each).
+  const Room r = make_room(RoomShape::kRectangle, 4.0, 3.0, 17.0);
+  TensorField seq = r.field;
+  seq.times = {0.0, 1.0, 2.0, 3.0, 4.0};
+  seq.frames.assign(5, r.field.frames[0]);
+  const testing::TempDir dir;
+  {
+    std::ofstream out(dir.file("seq.tfield"), std::ios::binary);
+    write_tfield(out, seq);
+  }
+  write_floor_map(dir.file("room.yaml"), r.map);
+  const nlohmann::json j = nlohmann::json::parse(extract_topology_file(
+      dir.file("seq.tfield"), -1, dir.file("room.yaml"),
+      dir.file("topo.json"), {}, "test"));
+  ASSERT_TRUE(j.contains("followed_frames")) << j.dump();
+  const nlohmann::json& f = j["followed_frames"];
+  ASSERT_EQ(f.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(f[k]["frame"], k + 2);
+    EXPECT_EQ(f[k]["wedges"], 2);
+    EXPECT_EQ(f[k]["trisectors"], 0);
+  }
 }
 
 TEST(TopoGraph, RectangleGraphIsConnectedAndFollowsTheMedialAxis) {
