@@ -290,6 +290,9 @@ class Explorer {
   int travel_started_step_ = 0;
   int travel_ended_step_ = -1000000;
   std::vector<Eigen::Vector2d> visited_;  // targets of ended travels
+  // Targets a travel arrived at (within arrive_distance): their remaining
+  // gain is harvested (route-plan --harvested, radius arrive_distance).
+  std::vector<Eigen::Vector2d> harvested_;
   bool frontier_left_ = false;            // the stop rule fired with frontier
   // Frontier targets given up: the robot stood within arrive_distance of
   // one for kFrontierPatience sub-steps and it still bordered unknown space
@@ -494,10 +497,11 @@ void Explorer::end_travel(int t, bool nearest) {
   if (!travelling_) return;
   travelling_ = false;
   travel_ended_step_ = t;
-  if (travel_mode_ != MotionMode::kFrontier &&
-      (nearest || (pose_.position() - travel_target_).norm() <=
-                      o_.transit_visited_radius))
+  if (travel_mode_ == MotionMode::kFrontier) return;
+  const double d = (pose_.position() - travel_target_).norm();
+  if (nearest || d <= o_.transit_visited_radius)
     visited_.push_back(travel_target_);
+  if (d <= o_.arrive_distance + 1e-9) harvested_.push_back(travel_target_);
 }
 
 // The travel path of sub-step s from the robot's pose: skeleton routing
@@ -889,9 +893,9 @@ bool Explorer::time_step(int t) {
     SubStepFiles sub;
     sub.sub_step = s;
     sub.pose = pose_;
-    sub.harvested = visited_;
-    sub.route = route_at(*stages_.gain, graph, floor_, pose_, visited_,
-                         o_.transit_visited_radius);
+    sub.harvested = harvested_;
+    sub.route = route_at(*stages_.gain, graph, floor_, pose_, harvested_,
+                         o_.arrive_distance);
     const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
     // Honest termination (explore.h, 2.): the §4.2 rule stops the run only
     // when no reachable floor borders unknown space; else the frontier net
@@ -1209,7 +1213,7 @@ void Explorer::write_outputs() {
     p.skeleton_weight = o_.skeleton_weight;
     p.skeleton_band = o_.skeleton_band;
     p.unknown_blocks = o_.unknown_blocks;
-    p.harvested_radius = o_.transit_visited_radius;
+    p.harvested_radius = o_.arrive_distance;
     p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;

@@ -67,10 +67,11 @@
 //     arrive_distance travels, by the routing in use, to the robot's own
 //     position: the drivable point nearest to it, clear of the wall.
 //     Harvested gain (§4.3's dead end "whose round trip gains nothing"):
-//     route-plan sees every gain sample within transit_visited_radius of a
-//     visited travel target as 0 (RoutePlanOptions::harvested), for the
-//     branch and for the stop rule: the robot was there and the gain
-//     stayed, so it cannot be scanned from the skeleton.
+//     route-plan sees every gain sample within arrive_distance of a travel
+//     target the robot arrived at (ended within arrive_distance of it) as
+//     0 (RoutePlanOptions::harvested), for the branch and for the stop
+//     rule: the robot was there and the gain stayed, so it cannot be
+//     scanned from the skeleton.
 //     Honest termination (issue 13 item 2): when the §4.2 rule fires, the
 //     run only terminates if no reachable floor cell borders unknown space
 //     inside the scene (lib/plan/frontier.h; the scene's extent is its

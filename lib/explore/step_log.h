@@ -63,8 +63,8 @@ struct SubStepFiles {
   // the pose's yaw, --reference-yaw not given).
   double reference_yaw = std::numeric_limits<double>::quiet_NaN();
   MotionMode mode = MotionMode::kField;  // how the sub-step was planned
-  // route-plan --harvested: the visited travel targets (metres) the route
-  // was planned with.
+  // route-plan --harvested: the travel targets the robot arrived at
+  // (metres) the route was planned with.
   std::vector<Eigen::Vector2d> harvested;
   std::vector<StampedPose> path;
   PathEvents events;
@@ -113,7 +113,7 @@ struct StepLogParams {
   double skeleton_band = 0.3;     // path-advect --skeleton-band
   double arrive_distance = 0.5;   // path-advect --arrive-distance
   bool unknown_blocks = true;     // false: path-advect --drive-into-unknown
-  double harvested_radius = 1.0;  // route-plan --harvested-radius
+  double harvested_radius = 0.5;  // route-plan --harvested-radius
   int traj_samples = 10;
   int traj_candidates = 10;
 };
