@@ -7,7 +7,9 @@
 #   bench/loop_table.sh [OUT_DIR] [extra explore options]
 #
 # OUT_DIR (default out/loop_table) keeps every run folder; a run folder
-# already there with a run.json is reused (delete it to run again).
+# already there with a run.json is reused (delete it to run again), unless
+# the run was interrupted (stop_reason "interrupted"): that one is run
+# again. An interrupted explore (exit 130/143) stops the script (set -e).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/loop_table}
@@ -31,7 +33,8 @@ for scene in "${scenes[@]}"; do
   fi
   for routing in skeleton geodesic; do
     run="$out/${name}_$routing"
-    if [ ! -s "$run/run.json" ]; then
+    if [ ! -s "$run/run.json" ] ||
+       jq -e '.stop_reason == "interrupted"' "$run/run.json" >/dev/null; then
       "$bin/explore" -q "${args[@]}" --transit "$routing" ${extra[@]+"${extra[@]}"} --force \
         -o "$run" >/dev/null
     fi

@@ -5,8 +5,14 @@
 //   explore [--scene SCENE_DIR|mesh [--start x,y,yaw]] [--robot fetch]
 //           [--log-steps DIR] -o RUN_DIR
 //
-// Ctrl-C finishes the current time step and writes a consistent run folder.
+// SIGINT (Ctrl-C) or SIGTERM finishes the current time step, writes a
+// consistent run folder (run.json: stop_reason "interrupted") and exits
+// 128 + the signal (130, 143), so that make and other pipelines treat the
+// run as failed. A second signal of the same kind kills at once.
 
+#include <signal.h>
+
+#include <atomic>
 #include <csignal>
 #include <iostream>
 
@@ -18,8 +24,27 @@
 namespace {
 
 std::atomic<bool> g_stop{false};
+// The first signal received (0: none), for the exit status.
+volatile std::sig_atomic_t g_signal = 0;
 
-extern "C" void on_interrupt(int) { g_stop.store(true); }
+// Async-signal-safe: only a lock-free atomic store and a sig_atomic_t.
+extern "C" void on_signal(int sig) {
+  if (g_signal == 0) g_signal = sig;
+  g_stop.store(true);
+}
+
+// SA_RESETHAND: the handler runs once per signal, so a second Ctrl-C
+// terminates the process the default way (nothing is then written; the
+// run folder's temporary folder is left behind). SA_RESTART: reads and
+// writes in progress are not cut short by EINTR.
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND | SA_RESTART;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 struct Options {
   ts::ExploreOptions run;
@@ -168,12 +193,17 @@ int main(int argc, char** argv) {
   cli.add_option("--tsdf-voxel", r.tsdf.voxel_size, "TSDF voxel size (m)");
   cli.add_option("--tsdf-truncation", r.tsdf.truncation,
                  "TSDF truncation distance (m)");
-  std::signal(SIGINT, on_interrupt);
-  return tool.main(
+  install_signal_handlers();
+  const int status = tool.main(
       argc, argv, [&] { o.validate(); },
       [&] {
         const ts::ExploreSummary s =
             ts::run_explore(o.run, tool.provenance(), &g_stop);
         std::cout << s.to_json() << '\n';
       });
+  // Interrupted: the outputs are written (marked "interrupted") but the run
+  // is not the one asked for, so the exit status says failure, the shell's
+  // way (128 + signal number). A runtime or usage error keeps its 1 or 2.
+  if (status == 0 && g_signal != 0) return 128 + g_signal;
+  return status;
 }

@@ -24,6 +24,13 @@ BIN ?= $(abspath $(HERE)../../build/bin)
 
 include $(LOG)/steps.mk
 
+# A run stopped by SIGINT/SIGTERM (explore exited 130/143, run.json says
+# "interrupted") is not a result: replaying it fails unless asked for.
+ALLOW_INTERRUPTED ?= 0
+ifeq ($(INTERRUPTED)$(ALLOW_INTERRUPTED),10)
+$(error $(LOG) is the log of an interrupted explore run (steps.mk: INTERRUPTED := 1); replay it anyway with ALLOW_INTERRUPTED=1)
+endif
+
 # Extra options per stage (empty: the options explore used).
 MAP_BUILD_FLAGS ?=
 MAP_PROJECT_FLAGS ?=

@@ -1197,6 +1197,7 @@ void Explorer::write_outputs() {
     p.smoothing = o_.smoothing;
     p.traj_samples = o_.traj_samples;
     p.traj_candidates = o_.traj_candidates;
+    p.interrupted = summary_.stop_reason == "interrupted";
     log_->commit(p);
   }
   run_->commit();

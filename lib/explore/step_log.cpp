@@ -123,7 +123,8 @@ void StepLog::commit(const StepLogParams& p) {
      << "ARRIVE_DISTANCE := " << format_double(p.arrive_distance) << "\n"
      << "TRAJ_SAMPLES := " << p.traj_samples << "\n"
      << "TRAJ_CANDIDATES := " << p.traj_candidates << "\n"
-     << "TAU0 := " << format_double(tau0_) << "\n";
+     << "TAU0 := " << format_double(tau0_) << "\n"
+     << "INTERRUPTED := " << (p.interrupted ? 1 : 0) << "\n";
   mk << "STEPS :=";
   for (std::size_t t = 0; t < clocks_.size(); ++t)
     mk << " " << step_name(static_cast<int>(t));

@@ -111,6 +111,9 @@ struct StepLogParams {
   double arrive_distance = 0.5;   // path-advect --arrive-distance
   int traj_samples = 10;
   int traj_candidates = 10;
+  // The run was stopped by a signal (stop_reason "interrupted"): steps.mk
+  // says INTERRUPTED := 1 and the replay Makefile refuses the log.
+  bool interrupted = false;
 };
 
 class StepLog {

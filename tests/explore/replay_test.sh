@@ -4,8 +4,7 @@
 # logged scans with the individual tools (make -j2), and compare.sh asserts
 # that every replayed file equals the logged one byte for byte apart from
 # the provenance (which names the tool that wrote it). Also: the step log's
-# layout, and a run interrupted by SIGINT (Ctrl-C) still leaves a
-# consistent run folder.
+# layout. (Interrupted runs and the Makefile: interrupt_test.sh.)
 source "$TS_LIB_SH"
 LOG="$WORK/log"
 # A light scan and camera load keeps the test short (the stages are the same).
@@ -43,24 +42,4 @@ cmp -s <(grep -av PROVENANCE "$LOG/step_000/key_raw.tfield") \
   <(grep -av PROVENANCE "$WORK/replay2/step_000/key_raw.tfield") &&
   fail "field-build --ds 0.3 gave the logged key frame"
 
-# Ctrl-C: the step in progress is finished and the folder written.
-"$TS_BIN/explore" --preset small --max-steps 50 $LIGHT -o "$WORK/int" \
-  >"$WORK/int.json" 2>"$WORK/int.err" &
-pid=$!
-for _ in $(seq 1 600); do
-  grep -q "time step 1/" "$WORK/int.err" && break
-  sleep 0.2
-done
-kill -INT $pid
-wait $pid; status=$?
-[ "$status" -eq 0 ] || fail "interrupted explore exited $status: $(tail -2 "$WORK/int.err")"
-jq -e '.stop_reason == "interrupted" and .steps >= 1' "$WORK/int/run.json" >/dev/null ||
-  fail "run.json after Ctrl-C: $(cat "$WORK/int/run.json")"
-for f in map.ot path.tum camera.tum timeline.csv metrics.json summary.png \
-         coverage.png mesh.ply; do
-  [ -s "$WORK/int/$f" ] || fail "interrupted run lacks $f"
-done
-steps=$(jq .steps "$WORK/int/run.json")
-rows=$(grep -c '^[0-9]' "$WORK/int/timeline.csv")
-[ "$rows" -eq "$steps" ] || fail "timeline has $rows rows for $steps steps"
 finish
