@@ -1,8 +1,10 @@
 #include "common/tool.h"
 
+#include <csignal>
 #include <iostream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/version.h"
@@ -63,10 +65,18 @@ int Tool::main(int argc, char** argv, const std::function<void()>& validate,
               << app_.config_to_str(true, true);
     return 0;
   }
+  // A write beyond the file size limit (ulimit -f, RLIMIT_FSIZE) would
+  // kill the tool by SIGXFSZ and leave its temporary files; ignored, the
+  // write fails with EFBIG like one on a full disk, the writer throws and
+  // the temporary output is removed (one error line, exit 1).
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     run();
   } catch (const Error& e) {
-    std::cerr << name_ << ": error: " << e.message() << '\n';
+    // A file inside a temporary output folder is named by where it was
+    // to go (the temporary folder is gone by now).
+    std::cerr << name_ << ": error: "
+              << Error(final_path(e.file()), e.what()).message() << '\n';
     return 1;
   } catch (const std::exception& e) {
     std::string what = e.what();

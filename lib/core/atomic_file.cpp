@@ -94,6 +94,27 @@ void write_atomic(const std::string& path,
   file.commit();
 }
 
+std::string final_path(const std::string& path) {
+  static const std::string kTmp = ".tmp.";
+  constexpr std::size_t kSuffix = 6;  // the XXXXXX of mkstemp/mkdtemp
+  std::string out;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    std::size_t end = path.find('/', start);
+    if (end == std::string::npos) end = path.size();
+    std::string part = path.substr(start, end - start);
+    const std::size_t n = part.size();
+    if (n > 1 + kTmp.size() + kSuffix && part[0] == '.' &&
+        part.compare(n - kSuffix - kTmp.size(), kTmp.size(), kTmp) == 0)
+      part = part.substr(1, n - 1 - kTmp.size() - kSuffix);
+    out += part;
+    if (end == path.size()) break;
+    out += '/';
+    start = end + 1;
+  }
+  return out;
+}
+
 void check_not_input(const std::string& output,
                      const std::initializer_list<std::string>& inputs) {
   struct stat so {};

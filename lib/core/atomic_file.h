@@ -40,6 +40,13 @@ class AtomicFile {
 void write_atomic(const std::string& path,
                   const std::function<void(std::ostream&)>& write);
 
+// The path a file inside a temporary output stands for once it is renamed
+// into place: every component ".NAME.tmp.XXXXXX" (the temporary names of
+// AtomicFile and of the output folders written as a whole) becomes NAME, so
+// "run/.x.tmp.Ab12Cd/map.ot" -> "run/x/map.ot". Error messages name the
+// output the user asked for, not the temporary file that failed.
+std::string final_path(const std::string& path);
+
 // Throws ts::Error(output) if `output` names the same existing file as any
 // of `inputs` (a tool must never overwrite its input).
 void check_not_input(const std::string& output,

@@ -659,7 +659,7 @@ std::string build_key_frame_file(const std::string& input,
   if (csv_file)
     write_constraints_csv(csv_file->stream(),
                           tangent_constraints(key.constraints));
-  write_tfield(field_file.stream(), key.field);
+  write_tfield(field_file.stream(), key.field, output);
   if (csv_file) csv_file->commit();
   field_file.commit();
 

@@ -157,8 +157,9 @@ long positive_int(const std::string& text, const std::string& source,
 
 }  // namespace
 
-void write_tfield(std::ostream& out, const TensorField& field) {
-  write_tfield_to(out, field, "tfield output");
+void write_tfield(std::ostream& out, const TensorField& field,
+                  const std::string& source) {
+  write_tfield_to(out, field, source);
 }
 
 void write_tfield(const std::string& path, const TensorField& field) {

@@ -11,8 +11,11 @@
 
 namespace ts {
 
-// Writes `field` (validated first). Throws ts::Error on invalid fields.
-void write_tfield(std::ostream& out, const TensorField& field);
+// Writes `field` (validated first). Throws ts::Error(source, ...) on invalid
+// fields or a failed write; `source` names the file the stream goes to
+// (e.g. AtomicFile::path()).
+void write_tfield(std::ostream& out, const TensorField& field,
+                  const std::string& source = "tfield output");
 // Atomic write to `path` (temporary file + rename).
 void write_tfield(const std::string& path, const TensorField& field);
 

@@ -906,7 +906,7 @@ std::string simplify_topology_file(const SimplifyFiles& files,
   report.provenance = provenance;
   // Both outputs are prepared before either is committed.
   AtomicFile out(files.output);
-  write_tfield(out.stream(), result.field);
+  write_tfield(out.stream(), result.field, files.output);
   std::unique_ptr<AtomicFile> rep;
   if (!files.report.empty()) {
     rep = std::make_unique<AtomicFile>(files.report);

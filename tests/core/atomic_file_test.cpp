@@ -60,3 +60,18 @@ TEST(AtomicFile, RefusesToOverwriteAnInput) {
 
 }  // namespace
 }  // namespace ts
+
+// Error messages name the output, not its temporary stand-in.
+TEST(AtomicFile, FinalPathDropsTemporaryNames) {
+  EXPECT_EQ(ts::final_path("out/.run.tmp.Ab12Cd/map.ot"), "out/run/map.ot");
+  EXPECT_EQ(ts::final_path("/w/.scans.tmp.1L2Ca2/depth/0.000000.png"),
+            "/w/scans/depth/0.000000.png");
+  EXPECT_EQ(ts::final_path("dir/.map.ot.tmp.XyZ123"), "dir/map.ot");
+  EXPECT_EQ(ts::final_path(".a.tmp.abcdef"), "a");
+  // Not temporary names: kept as they are.
+  EXPECT_EQ(ts::final_path("out/run/map.ot"), "out/run/map.ot");
+  EXPECT_EQ(ts::final_path("out/.tmp.abcdef/x"), "out/.tmp.abcdef/x");
+  EXPECT_EQ(ts::final_path("out/.a.tmp.abc/x"), "out/.a.tmp.abc/x");
+  EXPECT_EQ(ts::final_path(""), "");
+  EXPECT_EQ(ts::final_path("/"), "/");
+}

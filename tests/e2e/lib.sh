@@ -7,13 +7,28 @@ trap 'chmod -R u+w "$WORK" 2>/dev/null; rm -rf "$WORK"' EXIT
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 pass() { echo "ok: $*"; }
+# A command prefix expect_error runs the tool under (empty: none), e.g.
+# WRAP=("${FULL_DISK[@]}") or WRAP=("${NO_DAC[@]}") below.
+WRAP=()
+# Runs a command with a file size limit of 16 KiB: a write beyond it fails
+# with EFBIG as on a full disk (the tools ignore SIGXFSZ).
+FULL_DISK=(bash -c 'ulimit -f 16 && exec "$@"' full-disk)
+# Runs a command without the capabilities that let root write into a
+# read-only folder (nothing when not root): a chmod a-w folder then refuses
+# writes as it does for any user.
+NO_DAC=()
+if [ "$(id -u)" -eq 0 ]; then
+  NO_DAC=(setpriv --bounding-set=-dac_override,-dac_read_search
+          --inh-caps=-dac_override,-dac_read_search)
+fi
 # expect_error <tool> <expected-exit> <output-file-that-must-not-exist> -- args...
-# Runs the tool, checks the exit status, that stderr is exactly one line of
-# the form "<tool>: error: ..." and that the output file was not created.
+# Runs the tool (under "${WRAP[@]}"), checks the exit status, that stderr is
+# exactly one line of the form "<tool>: error: ..." and that the output file
+# was not created.
 expect_error() {
   local tool=$1 code=$2 out=$3; shift 4
   local err="$WORK/stderr.txt" status
-  "$TS_BIN/$tool" "$@" >/dev/null 2>"$err"; status=$?
+  "${WRAP[@]}" "$TS_BIN/$tool" "$@" >/dev/null 2>"$err"; status=$?
   [ "$status" -eq "$code" ] || fail "$tool $*: exit $status, expected $code"
   [ "$(wc -l <"$err")" -eq 1 ] || fail "$tool $*: stderr has $(wc -l <"$err") lines: $(cat "$err")"
   grep -q "^$tool: error: " "$err" || fail "$tool $*: stderr is '$(cat "$err")'"

@@ -33,3 +33,5 @@ ts_test(tools topo_extract_test.cpp ts_topo ts_map nlohmann_json::nlohmann_json 
 target_include_directories(test_tools_topo_extract PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_tools_topo_extract topo-extract field-build map-project render info)
 ts_shell_test(tools topo_extract_cli_test.sh)
+# Unwritable outputs (read-only folder, full disk): exit 1, nothing left.
+ts_shell_test(tools write_failure_test.sh)
