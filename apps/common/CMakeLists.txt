@@ -1,4 +1,7 @@
 # The frame every tool shares (options, error boundary, provenance).
 add_library(ts_app STATIC tool.cpp)
 target_include_directories(ts_app PUBLIC ${PROJECT_SOURCE_DIR}/apps)
-target_link_libraries(ts_app PUBLIC ts_core CLI11::CLI11)
+# TBB: the tools cap its threads (Embree, Open3D and OpenCV run on it) at
+# OMP_NUM_THREADS, like OpenMP's (tool.cpp).
+find_package(TBB REQUIRED)
+target_link_libraries(ts_app PUBLIC ts_core CLI11::CLI11 PRIVATE TBB::tbb)

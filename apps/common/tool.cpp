@@ -1,7 +1,11 @@
 #include "common/tool.h"
 
+#include <tbb/global_control.h>
+
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -10,6 +14,21 @@
 #include "core/version.h"
 
 namespace ts::app {
+
+namespace {
+
+// The thread count OMP_NUM_THREADS asks for (its first entry: "4,2" sets
+// nested levels), or 0 when it is unset or not a positive number.
+int omp_num_threads() {
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  if (!env) return 0;
+  char* end = nullptr;
+  const long n = std::strtol(env, &end, 10);
+  if (end == env || n <= 0 || n > 4096) return 0;
+  return static_cast<int>(n);
+}
+
+}  // namespace
 
 Tool::Tool(std::string name, std::string description)
     : name_(std::move(name)), app_(std::move(description), name_) {
@@ -70,6 +89,15 @@ int Tool::main(int argc, char** argv, const std::function<void()>& validate,
   // write fails with EFBIG like one on a full disk, the writer throws and
   // the temporary output is removed (one error line, exit 1).
   std::signal(SIGXFSZ, SIG_IGN);
+  // OMP_NUM_THREADS limits OpenMP by itself; TBB reads no environment
+  // variable, so the same limit is set here for its threads (Embree's BVH
+  // builds, Open3D, OpenCV). The outputs do not depend on either count
+  // (tests/tools/threads_test.sh); the limit is for shared machines.
+  std::unique_ptr<tbb::global_control> tbb_limit;
+  if (const int n = omp_num_threads(); n > 0)
+    tbb_limit = std::make_unique<tbb::global_control>(
+        tbb::global_control::max_allowed_parallelism,
+        static_cast<std::size_t>(n));
   try {
     run();
   } catch (const Error& e) {

@@ -35,3 +35,5 @@ add_dependencies(test_tools_topo_extract topo-extract field-build map-project re
 ts_shell_test(tools topo_extract_cli_test.sh)
 # Unwritable outputs (read-only folder, full disk): exit 1, nothing left.
 ts_shell_test(tools write_failure_test.sh)
+# Byte-identical outputs with 1 and 2 threads (OpenMP, TBB, Embree).
+ts_shell_test(tools threads_test.sh)
