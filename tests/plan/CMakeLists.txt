@@ -10,3 +10,6 @@ ts_test(plan transit_test.cpp ts_plan ts_field nlohmann_json::nlohmann_json)
 add_dependencies(test_plan_transit path-advect)
 ts_test(plan turn_rate_test.cpp ts_plan)
 ts_test(plan frontier_test.cpp ts_plan ts_field)
+# Load (issue 15 item 6): 1000 random starts per preset scene, disc check.
+ts_test(plan path_advect_load_test.cpp ts_plan ts_field ts_sim ts_io)
+add_dependencies(test_plan_path_advect_load path-advect)
