@@ -81,7 +81,10 @@ same_across_threads metrics.json -- eval --scene "$R/scene" --run "$R" -o "$O/me
 same_across_threads field.png -- render "$S/seq.tfield" --map "$S/floor.yaml" -o "$O/field.png"
 
 # OMP_NUM_THREADS=1 holds TBB (Embree's BVH build in scan-sim) to one thread
-# too: the process never has a second thread (sampled every 20 ms).
+# too: the process never has a second thread (sampled every 20 ms). Not
+# under AddressSanitizer (scripts/test --sanitize), whose leak check at exit
+# runs a thread of its own.
+if ldd "$TS_BIN/scan-sim" | grep -q libasan; then finish; fi
 rm -rf "$O/scans"
 OMP_NUM_THREADS=1 "$TS_BIN/scan-sim" -q --scene "$R/scene" --trajectory "$R/camera.tum" \
   -o "$O/scans" >/dev/null &
