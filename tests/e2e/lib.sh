@@ -36,6 +36,25 @@ expect_error() {
   ls -a "$(dirname "${out:-$WORK/x}")" | grep -q '\.tmp\.' && fail "$tool $*: left a temporary file"
   pass "$tool $* -> $code: $(cat "$err")"
 }
+# write_room_obj FILE: a 4 x 3 m room as a Wavefront OBJ, floor frame: the
+# floor [0, 4] x [0, 3] at z = 0 and four walls 2.5 m high, no ceiling.
+write_room_obj() {
+  cat >"$1" <<'OBJ'
+v 0 0 0
+v 4 0 0
+v 4 3 0
+v 0 3 0
+v 0 0 2.5
+v 4 0 2.5
+v 4 3 2.5
+v 0 3 2.5
+f 1 2 3 4
+f 1 2 6 5
+f 2 3 7 6
+f 3 4 8 7
+f 4 1 5 8
+OBJ
+}
 finish() {
   if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
   echo "all checks passed"; exit 0

@@ -9,21 +9,7 @@ source "$TS_LIB_SH"
 
 # A 4 x 3 m room (floor and four walls, 2.5 m high) and four camera poses
 # at its middle, 1 m up, looking along +x, +y, -x, -y (camera z forward).
-cat >"$WORK/room.obj" <<'OBJ'
-v 0 0 0
-v 4 0 0
-v 4 3 0
-v 0 3 0
-v 0 0 2.5
-v 4 0 2.5
-v 4 3 2.5
-v 0 3 2.5
-f 1 2 3 4
-f 1 2 6 5
-f 2 3 7 6
-f 3 4 8 7
-f 4 1 5 8
-OBJ
+write_room_obj "$WORK/room.obj"
 cat >"$WORK/cam.tum" <<'TUM'
 # timestamp tx ty tz qx qy qz qw
 0.0 2 1.5 1 -0.5 0.5 -0.5 0.5
