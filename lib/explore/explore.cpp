@@ -315,7 +315,7 @@ class Explorer {
   bool inside_scene(const Eigen::Vector2d& p) const;
   FrontierReport frontier(bool skip_given_up) const;
   bool give_up_frontier(const Eigen::Vector2d& target);
-  void end_travel(int t);
+  void end_travel(int t, bool nearest = false);
   // One sub-step's plan, executed by execute().
   struct SubPlan {
     MotionMode mode = MotionMode::kField;
@@ -376,8 +376,9 @@ bool Explorer::locally_exhausted(const TopologyGraph& graph) const {
 }
 
 // The map's entropy fell by less than transit_stall_fraction of its value
-// over the last transit_stall_steps time steps (and did not grow: a growing
-// map is seeing new space), counted after the last travel ended.
+// over the last transit_stall_steps time steps (or grew: new space only
+// lowers it, noise on known surfaces raises it), counted after the last
+// travel ended.
 bool Explorer::entropy_stalled(int t) const {
   const int n = o_.transit_stall_steps;
   if (n <= 0 || static_cast<int>(rows_.size()) < n ||
@@ -386,7 +387,7 @@ bool Explorer::entropy_stalled(int t) const {
   const double before =
       rows_[rows_.size() - static_cast<std::size_t>(n)].entropy_bits;
   const double now = rows_.back().entropy_bits;
-  return now <= before && before - now < o_.transit_stall_fraction * before;
+  return before - now < o_.transit_stall_fraction * before;
 }
 
 // No progress (trigger (e)): over the last kProgressSteps time steps, all
@@ -485,11 +486,18 @@ bool Explorer::give_up_frontier(const Eigen::Vector2d& target) {
   return false;
 }
 
-void Explorer::end_travel(int t) {
+// A travel's target counts as visited (transit_goal, the skeleton target
+// rule) when the robot ended within transit_visited_radius of it, or
+// `nearest`: it got as near as it can (no path, or a path of no length).
+// A travel cut off by transit_max_steps farther away may be tried again.
+void Explorer::end_travel(int t, bool nearest) {
   if (!travelling_) return;
   travelling_ = false;
   travel_ended_step_ = t;
-  if (travel_mode_ != MotionMode::kFrontier) visited_.push_back(travel_target_);
+  if (travel_mode_ != MotionMode::kFrontier &&
+      (nearest || (pose_.position() - travel_target_).norm() <=
+                      o_.transit_visited_radius))
+    visited_.push_back(travel_target_);
 }
 
 // The travel path of sub-step s from the robot's pose: skeleton routing
@@ -516,12 +524,12 @@ bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
   } catch (const Error& e) {
     log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
               ": no " + to_string(travel_mode_) + " path: " + e.message());
-    end_travel(t);
+    end_travel(t, true);
     return false;
   }
   if (a.length <= 1e-6) {
     // Already at the drivable point nearest to the target.
-    end_travel(t);
+    end_travel(t, true);
     return false;
   }
   sub->mode = travel_mode_;
@@ -646,6 +654,10 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
         e.type == PathEventType::kBlocked)
       last_end_ = e.type;
   }
+  // Cut before unknown space (path_advect.h rule 13): no wall, so no stop
+  // to turn round or route at; the robot goes on the same way once the
+  // map has grown.
+  if (plan.path.unknown_stop) last_end_ = PathEventType::kEnd;
   if (plan.mode == MotionMode::kSkeleton ||
       plan.mode == MotionMode::kGeodesic || plan.mode == MotionMode::kFrontier)
     last_end_ = PathEventType::kEnd;
@@ -716,12 +728,14 @@ void Explorer::prepare() {
   advect_.robot_radius = robot_.base_radius;
   advect_.step = advect_step_length(o_);
   advect_.angular_speed = robot_.max_angular_speed;
+  advect_.unknown_blocks = o_.unknown_blocks;
   advect_.validate();
   transit_.speed = advect_.speed;
   transit_.robot_radius = advect_.robot_radius;
   transit_.arrive_distance = o_.arrive_distance;
   transit_.step = advect_.step;
   transit_.angular_speed = robot_.max_angular_speed;
+  transit_.unknown_blocks = o_.unknown_blocks;
   transit_.validate();
   stages_.robot = robot_;
   stages_.camera = camera_;
@@ -1192,6 +1206,7 @@ void Explorer::write_outputs() {
     p.stop_gain = o_.stop_gain;
     p.skeleton_weight = o_.skeleton_weight;
     p.skeleton_band = o_.skeleton_band;
+    p.unknown_blocks = o_.unknown_blocks;
     p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;

@@ -49,14 +49,26 @@ FloorMap drivable_map(const FloorMap& map, const ContactTest& contact,
     }
   const Eigen::Vector2i s = g.world_to_cell(start);
   if (!contact.touches(g.cell_center(s.x(), s.y()))) return out;
+  // The window: no nearer to a wall than the robot stands (so that the
+  // path leaves the wall instead of running along it).
+  const Obstacles obstacles(space);
+  const double window_reach = 2.0 * contact.radius() + 2.0 * g.resolution;
+  const double c0 =
+      std::min(obstacles.clearance(start, start, window_reach), contact.radius());
+  // Just wide enough to get clear: the missing clearance plus two cells.
   const int w =
-      static_cast<int>(std::ceil(2.0 * contact.radius() / g.resolution)) + 1;
+      static_cast<int>(std::ceil((contact.radius() - c0) / g.resolution)) + 2;
   const auto free = static_cast<std::uint8_t>(SpaceClass::kFree);
   for (int j = std::max(0, s.y() - w); j <= std::min(g.height - 1, s.y() + w);
        ++j)
     for (int i = std::max(0, s.x() - w); i <= std::min(g.width - 1, s.x() + w);
-         ++i)
-      if (space.classes().at(i, j) == free) out.cells.at(i, j) = kCellFree;
+         ++i) {
+      if (space.classes().at(i, j) != free) continue;
+      const Eigen::Vector2d c = g.cell_center(i, j);
+      if (obstacles.clearance(c, c, window_reach) >= c0 - 1e-9 ||
+          (i == s.x() && j == s.y()))
+        out.cells.at(i, j) = kCellFree;
+    }
   return out;
 }
 
@@ -197,14 +209,40 @@ std::vector<Eigen::Vector2d> skeleton_cell_path(const FloorMap& drivable,
   return path;
 }
 
+// Rule 0 (unknown_blocks): `map` with its unknown cells occupied, except
+// those whose square the disc of `radius` at `robot` overlaps (free: the
+// robot stands there).
+FloorMap known_space_map(const FloorMap& map, const Eigen::Vector2d& robot,
+                         double radius) {
+  FloorMap out = map;
+  const FreeSpace space(map);
+  const GridGeometry& g = map.cells.geometry();
+  const auto unknown = static_cast<std::uint8_t>(SpaceClass::kUnknown);
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      if (space.classes().at(i, j) != unknown) continue;
+      const Eigen::Vector2d lo =
+          g.origin + Eigen::Vector2d(i, j) * g.resolution;
+      const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(g.resolution);
+      out.cells.at(i, j) = point_box_distance(robot, lo, hi) < radius
+                               ? kCellFree
+                               : kCellOccupied;
+    }
+  return out;
+}
+
 // plan_transit (skeleton == nullptr) and plan_skeleton_path.
-AdvectedPath plan_drivable_path(const FloorMap& map, const Pose2D& start,
+AdvectedPath plan_drivable_path(const FloorMap& input, const Pose2D& start,
                                 const Eigen::Vector2d& target,
                                 const SkeletonCorridor* skeleton,
                                 double start_time, double sub_step,
                                 int start_frame, const TransitOptions& o) {
   o.validate();
   const Eigen::Vector2d p0 = start.position();
+  const FloorMap known = o.unknown_blocks
+                             ? known_space_map(input, p0, o.robot_radius)
+                             : FloorMap();
+  const FloorMap& map = o.unknown_blocks ? known : input;
   const FreeSpace space(map);
   if (space.classify(p0) != SpaceClass::kFree)
     throw Error("--pose", "the start " + fmt_point(p0) +
@@ -275,8 +313,14 @@ AdvectedPath plan_drivable_path(const FloorMap& map, const Pose2D& start,
         return kInf;
       return skel[static_cast<std::size_t>(c.y()) * g.width + c.x()];
     };
+    // (One cell diagonal of slack: d is the distance of a point's cell, so
+    // a straight jump between two points of equal d may cross cells a
+    // fraction of a cell farther; without it the first jump from a robot
+    // off the skeleton goes to the next cell centre, in any direction.)
     const double band =
-        skeleton ? std::max({skeleton->band, skel_at(a), skel_at(b)}) : kInf;
+        skeleton ? std::max({skeleton->band, skel_at(a), skel_at(b)}) +
+                       std::sqrt(2.0) * g.resolution
+                 : kInf;
     for (int k = 0; k <= n; ++k) {
       const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k) / n);
       if (space.classify(q) != SpaceClass::kFree) return false;

@@ -7,12 +7,19 @@
 // in radians; times in seconds of the field clock.
 //
 // The rule, exactly:
+//  0. Known space (TransitOptions::unknown_blocks, the default): the map's
+//     unknown cells are taken as occupied, except those whose square the
+//     start disc overlaps, which are taken as free (the robot stands
+//     there); rules 1-7 then run on that map.
 //  1. Drivable cells: the cells of ReachableSpace (route_plan.h) from the
 //     start, i.e. known-free cells whose centre disc of robot_radius touches
 //     no occupied cell, 8-connected to the robot. When the start cell is
 //     not clear itself (the robot stands nearer than its radius to a wall),
-//     the known-free cells within 2 radius + 1 cell of it are drivable too,
-//     so that the path can leave the wall.
+//     the known-free cells within (radius - c0) + 2 cells of it (c0 the
+//     robot's clearance; a square window) whose centre is no nearer to an
+//     occupied cell than the robot is (exact clearance) are drivable too,
+//     and the start cell itself, so that the path leaves the wall at once
+//     instead of running along it.
 //  2. Goal: the drivable cell centre nearest (Euclidean) to the target
 //     (ties: the lower row-major cell index).
 //  3. Path: the geodesic shortest path from the robot to the goal through
@@ -58,6 +65,11 @@ struct TransitOptions {
   // rad/s, the base's turn-rate limit: after rule 6 the poses are re-timed
   // by limit_turn_rate (turn_rate.h) from the start yaw; <= 0: off.
   double angular_speed = 40.0 * 3.14159265358979323846 / 180.0;
+  // Rule 0: the robot disc stays in known space (path_advect.h rule 13):
+  // the map's unknown cells count as occupied, except those the start
+  // disc overlaps. false: unknown cells are only not drivable for the
+  // centre (rule 1) and the shortcuts (rule 4).
+  bool unknown_blocks = true;
   // Throws ts::Error("--<option>", ...) unless speed > 0, robot_radius >=
   // 0, arrive_distance >= 0, 0 < step <= 1, all finite.
   void validate() const;
@@ -87,8 +99,10 @@ AdvectedPath plan_transit(const FloorMap& map, const Pose2D& start,
 //      skeleton is preferred to a cut 0.1 m away from it. Ties: lower cell
 //      index first (deterministic).
 //  4'. Shortcuts as rule 4, and in addition every sampled point q of a
-//      jump [a, b] keeps d(q) <= max(band, d(a), d(b)), so that smoothing
-//      never leaves the skeleton's band.
+//      jump [a, b] keeps d(q) <= max(band, d(a), d(b)) + sqrt(2) cells
+//      (d is a cell's distance: the slack lets a jump between points of
+//      equal d cross cells a fraction farther), so that smoothing never
+//      leaves the skeleton's band.
 //  7'. The event is `skeleton_route` (target = the target).
 // An empty skeleton is an error (nothing to follow: use plan_transit).
 struct SkeletonCorridor {
