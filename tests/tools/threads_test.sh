@@ -81,7 +81,9 @@ same_across_threads metrics.json -- eval --scene "$R/scene" --run "$R" -o "$O/me
 same_across_threads field.png -- render "$S/seq.tfield" --map "$S/floor.yaml" -o "$O/field.png"
 
 # OMP_NUM_THREADS=1 holds TBB (Embree's BVH build in scan-sim) to one thread
-# too: the process never has a second thread (sampled every 20 ms). Not
+# too. Sampled every 20 ms: without the cap TBB's workers, once started,
+# stay until exit (most samples show 2-3 threads); with it at most a
+# transient one at start or exit may be caught (2 samples allowed). Not
 # under AddressSanitizer (scripts/test --sanitize), whose leak check at exit
 # runs a thread of its own.
 if ldd "$TS_BIN/scan-sim" | grep -q libasan; then finish; fi
@@ -89,13 +91,16 @@ rm -rf "$O/scans"
 OMP_NUM_THREADS=1 "$TS_BIN/scan-sim" -q --scene "$R/scene" --trajectory "$R/camera.tum" \
   -o "$O/scans" >/dev/null &
 pid=$!
-peak=0
+multi=0 samples=0
 while kill -0 $pid 2>/dev/null; do
   t=$(awk '/^Threads:/ {print $2}' /proc/$pid/status 2>/dev/null)
-  [ -n "$t" ] && [ "$t" -gt "$peak" ] && peak=$t
+  if [ -n "$t" ]; then
+    samples=$((samples + 1))
+    [ "$t" -gt 1 ] && multi=$((multi + 1))
+  fi
   sleep 0.02
 done
 wait $pid || fail "scan-sim under OMP_NUM_THREADS=1"
-[ "$peak" -eq 1 ] || fail "scan-sim ran $peak threads with OMP_NUM_THREADS=1"
-pass "scan-sim with OMP_NUM_THREADS=1: peak $peak thread(s)"
+[ "$multi" -le 2 ] || fail "scan-sim ran more than one thread in $multi of $samples samples with OMP_NUM_THREADS=1"
+pass "scan-sim with OMP_NUM_THREADS=1: more than one thread in $multi of $samples samples"
 finish
