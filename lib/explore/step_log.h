@@ -116,6 +116,9 @@ struct StepLogParams {
   double harvested_radius = 0.5;  // route-plan --harvested-radius
   int traj_samples = 10;
   int traj_candidates = 10;
+  // The run was stopped by a signal (stop_reason "interrupted"): steps.mk
+  // says INTERRUPTED := 1 and the replay Makefile refuses the log.
+  bool interrupted = false;
 };
 
 class StepLog {
