@@ -34,6 +34,23 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kWindowMargin = 4;
 // Bisection of a blocked segment stops at this length (metres).
 constexpr double kCutTolerance = 1e-4;
+
+// The largest fraction u in [0, 1) (to kCutTolerance metres, bisection)
+// such that a + u (q - a) is still `safe`, for a segment whose end q is
+// not (rules 8 and 13 cut a blocked segment there); `unsafe` (optional)
+// receives the first unsafe fraction found.
+template <typename Safe>
+double last_safe_fraction(const Eigen::Vector2d& a, const Eigen::Vector2d& q,
+                          Safe safe, double* unsafe = nullptr) {
+  double lo = 0.0, hi = 1.0;
+  const double len = (q - a).norm();
+  while ((hi - lo) * len > kCutTolerance) {
+    const double mid = 0.5 * (lo + hi);
+    (safe(a + mid * (q - a)) ? lo : hi) = mid;
+  }
+  if (unsafe) *unsafe = hi;
+  return lo;
+}
 // Path clearance is reported up to this distance (metres).
 constexpr double kClearanceReach = 1.0;
 
@@ -404,12 +421,8 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
       line.push_back({q, s_q});
       return true;
     }
-    double lo = 0.0, hi = 1.0;
-    const double len = (q - a.p).norm();
-    while ((hi - lo) * len > kCutTolerance) {
-      const double mid = 0.5 * (lo + hi);
-      (safe(a.p + mid * (q - a.p)) ? lo : hi) = mid;
-    }
+    double hi = 1.0;
+    const double lo = last_safe_fraction(a.p, q, safe, &hi);
     const Eigen::Vector2d cut = a.p + lo * (q - a.p);
     if (lo > 0.0) line.push_back({cut, a.s + lo * (s_q - a.s)});
     blocked = true;
@@ -607,12 +620,8 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
         b.s > a.s ? Eigen::Vector2d(a.p + (s_b - a.s) / (b.s - a.s) * (b.p - a.p))
                   : b.p;
     if (known_clear(a.p, q)) continue;
-    double lo = 0.0, hi = 1.0;
-    const double len = (q - a.p).norm();
-    while ((hi - lo) * len > kCutTolerance) {
-      const double mid = 0.5 * (lo + hi);
-      (known_clear(a.p, a.p + mid * (q - a.p)) ? lo : hi) = mid;
-    }
+    const double lo = last_safe_fraction(
+        a.p, q, [&](const Eigen::Vector2d& x) { return known_clear(a.p, x); });
     s_end = a.s + lo * (s_b - a.s);
     end_type = PathEventType::kBlocked;
     unknown_cut = true;

@@ -359,13 +359,22 @@ TEST(PathAdvect, BlockedPathsAreCutBeforeTheRadius) {
   EXPECT_GT(q.length, p.length + 0.05) << describe(q);
 }
 
-TEST(PathAdvect, UnknownSpaceAheadIsFlagged) {
-  // The corridor was scanned up to x = 1 only.
+// The straight corridor with the cells whose centre satisfies `unknown`
+// (and that are free) set to unknown: what the robot has not seen yet.
+template <typename Pred>
+FloorMap corridor_with_unknown(Pred unknown) {
   FloorMap map = testing::straight_corridor();
   for (int j = 0; j < map.cells.height(); ++j)
     for (int i = 0; i < map.cells.width(); ++i)
-      if (map.cells.cell_center(i, j).x() > 1.0)
+      if (map.cells.at(i, j) == kCellFree && unknown(map.cells.cell_center(i, j)))
         map.cells.at(i, j) = kCellUnknown;
+  return map;
+}
+
+TEST(PathAdvect, UnknownSpaceAheadIsFlagged) {
+  // The corridor was scanned up to x = 1 only.
+  const FloorMap map =
+      corridor_with_unknown([](const Eigen::Vector2d& c) { return c.x() > 1.0; });
   const TensorField seq = constant_sequence(key_frame_of(map));
   PathAdvectOptions o;
   o.angular_speed = 0.0;  // rules 1-11 on the nominal clock
@@ -394,12 +403,9 @@ TEST(PathAdvect, UnknownSpaceAheadIsFlagged) {
 // where the disc would touch them, and ends with a blocked event whose
 // target is unknown; without the rule (the paper's) it runs on.
 TEST(PathAdvect, TheDiscStaysInKnownSpace) {
-  FloorMap map = testing::straight_corridor();
+  const FloorMap map =
+      corridor_with_unknown([](const Eigen::Vector2d& c) { return c.x() > 1.0; });
   const GridGeometry& g = map.cells.geometry();
-  for (int j = 0; j < map.cells.height(); ++j)
-    for (int i = 0; i < map.cells.width(); ++i)
-      if (map.cells.cell_center(i, j).x() > 1.0)
-        map.cells.at(i, j) = kCellUnknown;
   const TensorField seq = constant_sequence(key_frame_of(map));
   PathAdvectOptions o;
   o.angular_speed = 0.0;
@@ -432,13 +438,8 @@ TEST(PathAdvect, TheDiscStaysInKnownSpace) {
   // Unknown beside the path (y > 0.35 from x = 0.7 on): the centre never
   // enters it, the disc of a robot at y = 0.1 would; the camera is sent
   // there (an enters_unknown event at an unknown point).
-  FloorMap side = testing::straight_corridor();
-  for (int j = 0; j < side.cells.height(); ++j)
-    for (int i = 0; i < side.cells.width(); ++i) {
-      const Eigen::Vector2d c = side.cells.cell_center(i, j);
-      if (c.x() > 0.7 && c.y() > 0.35 && side.cells.at(i, j) == kCellFree)
-        side.cells.at(i, j) = kCellUnknown;
-    }
+  const FloorMap side = corridor_with_unknown(
+      [](const Eigen::Vector2d& c) { return c.x() > 0.7 && c.y() > 0.35; });
   const TensorField side_seq = constant_sequence(key_frame_of(side));
   const Pose2D low{0.3, 0.1, 0.0};
   const AdvectedPath r = advect_path(side_seq, side, low, nullptr, o);
@@ -458,12 +459,8 @@ TEST(PathAdvect, TheDiscStaysInKnownSpace) {
   EXPECT_EQ(last_event(mid).type, PathEventType::kEnd) << describe(mid);
 
   // The cells under the robot's own disc do not count (it stands there).
-  FloorMap under = testing::straight_corridor();
-  for (int j = 0; j < under.cells.height(); ++j)
-    for (int i = 0; i < under.cells.width(); ++i)
-      if ((under.cells.cell_center(i, j) - Eigen::Vector2d(0.0, 0.0))
-              .norm() < 0.2)
-        under.cells.at(i, j) = kCellUnknown;
+  const FloorMap under = corridor_with_unknown(
+      [](const Eigen::Vector2d& c) { return c.norm() < 0.2; });
   const TensorField under_seq = constant_sequence(key_frame_of(under));
   const AdvectedPath u =
       advect_path(under_seq, under, {0.0, 0.0, 0.0}, nullptr, o);
