@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   cli.add_option("--run", o.run, "Run folder written by explore")->required();
   cli.add_option("-o,--output", o.output, "Metrics to write (.json)")
       ->required();
+  cli.add_option("--missed", o.missed,
+                 "Also write the centres of the ground-truth voxels neither "
+                 "coverage rate counts (.ply; map-free ones first)");
   cli.add_option("--robot-height", o.robot_height,
                  "Top of the ground-truth band (m); 0: the scene's "
                  "robot_height");

@@ -155,6 +155,14 @@ int main(int argc, char** argv) {
                "in the paper; its share of the motion is reported)");
   cli.add_option("--frontier-min-cells", r.frontier_min_cells,
                  "Frontier clusters of fewer cells are ignored");
+  cli.add_flag("!--no-view-net", r.view_net,
+               "When the stop rule fires with no floor frontier left, stop "
+               "instead of driving to the reachable point of most point gain "
+               "(>= the stop gain) to look at what the skeleton cannot see "
+               "(not in the paper; counted as view_fires)");
+  cli.add_option("--view-spacing", r.view_spacing,
+                 "View net: spacing of its candidate points on the reachable "
+                 "floor (m)");
   cli.add_option("--stop-gain", r.stop_gain,
                  "Termination rule: stop when every accessible edge has mean "
                  "gain below this (§4.2: 0.01)");

@@ -238,8 +238,8 @@ GroundTruthSurface ground_truth_surface(const TriangleMesh& mesh,
   return truth;
 }
 
-CoverageRates surface_coverage(const octomap::OcTree& map,
-                               const GroundTruthSurface& truth) {
+std::vector<VoxelState> coverage_states(const octomap::OcTree& map,
+                                        const GroundTruthSurface& truth) {
   if (std::abs(map.getResolution() - truth.resolution) > 1e-9)
     throw Error("", "the map's resolution " +
                         format_double(map.getResolution()) +
@@ -248,31 +248,49 @@ CoverageRates surface_coverage(const octomap::OcTree& map,
   const std::size_t n = truth.voxels.size();
   if (truth.normal_steps.size() != n)
     throw Error("", "the ground-truth surface has no normal steps");
-  auto occupied = [&](const Eigen::Vector3i& v) {
+  // The leaf holding lattice voxel v, or nullptr (unknown or off the tree).
+  auto leaf = [&](const Eigen::Vector3i& v) -> const octomap::OcTreeNode* {
     const int a = v.x() + kKeyOffset, b = v.y() + kKeyOffset,
               c = v.z() + kKeyOffset;
     if (a < 0 || b < 0 || c < 0 || a > 65535 || b > 65535 || c > 65535)
-      return false;
-    const octomap::OcTreeNode* node = map.search(octomap::OcTreeKey(a, b, c));
+      return nullptr;
+    return map.search(octomap::OcTreeKey(a, b, c));
+  };
+  auto occupied = [&](const Eigen::Vector3i& v) {
+    const octomap::OcTreeNode* node = leaf(v);
     return node != nullptr && map.isNodeOccupied(node);
   };
-  // Per-voxel flags (1 strict, 2 normal only), then a serial count: the
-  // same answer on any number of threads (OcTree::search is read-only).
-  std::vector<std::uint8_t> seen(n, 0);
+  // Per-voxel states, each written by one thread: the same answer on any
+  // number of threads (OcTree::search is read-only).
+  std::vector<VoxelState> states(n, VoxelState::kMissedUnknown);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::ptrdiff_t q = 0; q < static_cast<std::ptrdiff_t>(n); ++q) {
     const Eigen::Vector3i& v = truth.voxels[q];
     const Eigen::Vector3i& d = truth.normal_steps[q];
     if (occupied(v))
-      seen[q] = 1;
+      states[q] = VoxelState::kStrict;
     else if (occupied(v + d) || occupied(v - d))
-      seen[q] = 2;
+      states[q] = VoxelState::kNormalOnly;
+    else if (leaf(v) != nullptr)
+      states[q] = VoxelState::kMissedFree;
   }
+  return states;
+}
+
+CoverageRates surface_coverage(const octomap::OcTree& map,
+                               const GroundTruthSurface& truth) {
+  return count_coverage(coverage_states(map, truth));
+}
+
+CoverageRates count_coverage(const std::vector<VoxelState>& states) {
   CoverageRates rates;
-  rates.strict.total = rates.normal.total = n;
-  for (std::uint8_t s : seen) {
-    rates.strict.observed += s == 1;
-    rates.normal.observed += s != 0;
+  rates.strict.total = rates.normal.total = states.size();
+  for (VoxelState s : states) {
+    rates.strict.observed += s == VoxelState::kStrict;
+    rates.normal.observed +=
+        s == VoxelState::kStrict || s == VoxelState::kNormalOnly;
+    rates.missed_free += s == VoxelState::kMissedFree;
+    rates.missed_unknown += s == VoxelState::kMissedUnknown;
   }
   return rates;
 }

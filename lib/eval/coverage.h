@@ -96,7 +96,33 @@ struct CoverageCount {
 struct CoverageRates {
   CoverageCount strict;  // the voxel itself occupied (the headline rate)
   CoverageCount normal;  // it or a neighbour along its normal step occupied
+  // The voxels neither rate counts, split by what the map says of the voxel
+  // itself: free (a ray passed through it: the lattice, the sensor noise or
+  // a later grazing ray cleared it) or unknown (no ray reached it: a view
+  // the run never took). missed_free + missed_unknown = normal.total -
+  // normal.observed.
+  std::size_t missed_free = 0;
+  std::size_t missed_unknown = 0;
 };
+
+// What the map says of one ground-truth voxel, in the order of the rules
+// above: strict (occupied itself), normal only (a neighbour along its
+// normal step occupied), missed free (a leaf that is not occupied, nor
+// either normal neighbour), missed unknown (no leaf, neither neighbour).
+enum class VoxelState : unsigned char {
+  kStrict,
+  kNormalOnly,
+  kMissedFree,
+  kMissedUnknown
+};
+
+// The state of every voxel of `truth` (same order) in `map`. Throws as
+// surface_coverage does.
+std::vector<VoxelState> coverage_states(const octomap::OcTree& map,
+                                        const GroundTruthSurface& truth);
+
+// The rates of a state vector (coverage_states).
+CoverageRates count_coverage(const std::vector<VoxelState>& states);
 
 // Both coverage counts of `map` against `truth` (rules above; one pass, the
 // same answer on any number of threads). normal.observed >= strict.observed,

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -13,6 +14,7 @@
 #include "eval/path_metrics.h"
 #include "io/mesh.h"
 #include "io/octomap_io.h"
+#include "io/point_cloud.h"
 #include "io/scene_info.h"
 #include "io/timeline_csv.h"
 #include "io/tum_trajectory.h"
@@ -83,6 +85,8 @@ void EvalOptions::validate() const {
   if (scene.empty()) throw Error("--scene", "is required");
   if (run.empty()) throw Error("--run", "is required");
   if (output.empty()) throw Error("--output", "is required");
+  if (!missed.empty() && file_extension(missed) != ".ply")
+    throw Error("--missed", "must name a .ply file");
   if (!std::isfinite(robot_height) || robot_height < 0.0)
     throw Error("--robot-height", "must be >= 0 (0: the scene's)");
   if (!(resample_dt > 0.0) || !std::isfinite(resample_dt))
@@ -113,7 +117,13 @@ std::string evaluate_run(const EvalOptions& o) {
     if (!exists(f)) throw Error(f, "missing from the run folder");
   check_not_input(o.output, {scene_json, scene_mesh, map_path, mesh_path,
                              path_path, camera_path, timeline_path});
+  if (!o.missed.empty())
+    check_not_input(o.missed, {scene_json, scene_mesh, map_path, mesh_path,
+                               path_path, camera_path, timeline_path,
+                               o.output});
   AtomicFile out(o.output);  // a bad output folder fails before the work
+  std::optional<AtomicFile> missed_out;
+  if (!o.missed.empty()) missed_out.emplace(o.missed);
 
   const TriangleMesh truth_mesh = read_mesh(scene_mesh);
   const OctreeFile map = read_octree(map_path);
@@ -137,12 +147,13 @@ std::string evaluate_run(const EvalOptions& o) {
   } catch (const Error& e) {
     throw Error(scene_json, e.what());
   }
-  CoverageRates cov;
+  std::vector<VoxelState> states;
   try {
-    cov = surface_coverage(*map.tree, truth);
+    states = coverage_states(*map.tree, truth);
   } catch (const Error& e) {
     throw Error(map_path, e.what());
   }
+  const CoverageRates cov = count_coverage(states);
 
   const PathMetrics pm = path_metrics(path, o.resample_dt, path_path);
   // Completeness over the reference inside the ground-truth voxels.
@@ -178,6 +189,10 @@ std::string evaluate_run(const EvalOptions& o) {
   cn["rate"] = cov.normal.rate();
   cn["observed_voxels"] = cov.normal.observed;
   cn["ground_truth_voxels"] = cov.normal.total;
+  // The voxels neither rate counts, by the map's state of the voxel itself.
+  Json& cm = j["coverage_missed"];
+  cm["free_voxels"] = cov.missed_free;
+  cm["unknown_voxels"] = cov.missed_unknown;
   Json& p = j["path"];
   p["poses"] = pm.poses;
   p["travel_m"] = pm.travel_m;
@@ -241,8 +256,23 @@ std::string evaluate_run(const EvalOptions& o) {
   ms["trajectory"] = time_stats(rows, &TimelineRow::trajectory_ms);
   ms["other"] = time_stats(rows, &TimelineRow::other_ms);
 
+  if (missed_out) {
+    // The centres of the missed voxels (floor frame, m), free ones first.
+    PointList points;
+    for (VoxelState want :
+         {VoxelState::kMissedFree, VoxelState::kMissedUnknown})
+      for (std::size_t q = 0; q < states.size(); ++q)
+        if (states[q] == want)
+          points.push_back(
+              ((truth.voxels[q].cast<double>().array() + 0.5) * r)
+                  .matrix()
+                  .cast<float>());
+    write_ply(missed_out->stream(), points);
+  }
+
   const std::string text = j.dump();
   out.stream() << text << '\n';
+  if (missed_out) missed_out->commit();
   out.commit();
   return text;
 }

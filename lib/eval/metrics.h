@@ -28,6 +28,10 @@ struct EvalOptions {
   std::string scene;   // scene-gen folder (or its scene.json)
   std::string run;     // run folder
   std::string output;  // metrics.json
+  // Optional point cloud (.ply, binary) of the centres of the ground-truth
+  // voxels neither coverage rate counts (floor frame, m): the missed ones
+  // the map holds as free first, then the unknown ones. Empty: none.
+  std::string missed;
   // Top of the ground-truth band, metres; 0: the scene's robot_height (its
   // floor map's band). The band's bottom is the scene's epsilon.
   double robot_height = 0.0;

@@ -302,6 +302,20 @@ class Explorer {
   std::vector<Eigen::Vector2d> frontier_given_up_;
   std::vector<std::pair<Eigen::Vector2d, int>> frontier_waits_;
   bool frontier_unobservable_ = false;
+  // The view net (explore.h, 2.): the candidate points and their gains of
+  // time step view_step_ (computed on the step's entropy volume at the
+  // first call of the step), the targets given up, and the target being
+  // driven to with the step the robot first stood within arrive_distance of
+  // it (-1: not yet).
+  int view_step_ = -1;
+  std::vector<Eigen::Vector2d> view_points_;
+  std::vector<double> view_gains_;
+  std::vector<Eigen::Vector2d> view_given_up_;
+  bool view_travel_ = false;  // the frontier-mode travel aims at a view
+  bool has_view_target_ = false;
+  Eigen::Vector2d view_target_ = Eigen::Vector2d::Zero();
+  int view_arrived_step_ = -1;
+  bool view_target(int t, Eigen::Vector2d* target);
   // One contact test per step (the floor map of the step) and the robot's
   // reachable space, rebuilt only when the robot stands in a cell outside
   // the cached one (from a cell inside it, the flood fill gives the same
@@ -489,6 +503,83 @@ bool Explorer::give_up_frontier(const Eigen::Vector2d& target) {
   return false;
 }
 
+constexpr double kViewGiveUpRadius = 0.5;  // m
+
+// The view net's target at step t (explore.h, 2.): false when no point of
+// the lattice has gain >= stop_gain.
+bool Explorer::view_target(int t, Eigen::Vector2d* target) {
+  // Give up the current target when the robot has stood at it since an
+  // earlier step (its scans of a whole step were taken there) and the
+  // gain stayed: what is left cannot be seen from there.
+  if (has_view_target_ && view_arrived_step_ < 0 &&
+      (pose_.position() - view_target_).norm() <= o_.arrive_distance)
+    view_arrived_step_ = t;
+  if (view_step_ != t) {
+    view_step_ = t;
+    view_points_.clear();
+    const ReachableSpace& reach = reachable();
+    const Grid2D<std::uint8_t>& cells = reach.cells();
+    // Every k-th cell of the world lattice (not of the map's grid, whose
+    // origin moves as the map grows), so that the candidates stay put.
+    const int k = std::max(
+        1, static_cast<int>(std::lround(o_.view_spacing / cells.resolution())));
+    auto on_lattice = [&](double c) {
+      const long w = static_cast<long>(std::floor(c / cells.resolution()));
+      return ((w % k) + k) % k == 0;
+    };
+    for (int j = 0; j < cells.height(); ++j)
+      for (int i = 0; i < cells.width(); ++i) {
+        if (!cells.at(i, j)) continue;
+        const Eigen::Vector2d p = cells.cell_center(i, j);
+        if (on_lattice(p.x()) && on_lattice(p.y()) && inside_scene(p))
+          view_points_.push_back(p);
+      }
+    view_gains_ = view_gains(*stages_.gain, intrinsics_, view_points_);
+  }
+  if (has_view_target_ && view_arrived_step_ >= 0 && t > view_arrived_step_) {
+    double left = 0.0;
+    for (std::size_t q = 0; q < view_points_.size(); ++q)
+      if ((view_points_[q] - view_target_).norm() <= kViewGiveUpRadius)
+        left = std::max(left, view_gains_[q]);
+    if (left >= o_.stop_gain) {
+      view_given_up_.push_back(view_target_);
+      ++summary_.view_given_up;
+    }
+    has_view_target_ = false;
+    view_arrived_step_ = -1;
+  }
+  double best = -1.0;
+  Eigen::Vector2d best_p = Eigen::Vector2d::Zero();
+  for (std::size_t q = 0; q < view_points_.size(); ++q) {
+    if (view_gains_[q] < o_.stop_gain) continue;
+    bool given_up = false;
+    for (const Eigen::Vector2d& g : view_given_up_)
+      if ((view_points_[q] - g).norm() <= kViewGiveUpRadius) given_up = true;
+    if (given_up) continue;
+    const double score =
+        view_gains_[q] / (1.0 + (view_points_[q] - pose_.position()).norm());
+    if (score > best) {  // ties: the first in lattice order
+      best = score;
+      best_p = view_points_[q];
+    }
+  }
+  if (best < 0.0) {
+    has_view_target_ = false;
+    return false;
+  }
+  if (!has_view_target_ || (best_p - view_target_).norm() > 1e-9) {
+    has_view_target_ = true;
+    view_target_ = best_p;
+    view_arrived_step_ = -1;
+    ++summary_.view_targets;
+    log_debug("step " + std::to_string(t) + ": view target (" +
+              format_double(best_p.x()) + ", " + format_double(best_p.y()) +
+              ")");
+  }
+  *target = view_target_;
+  return true;
+}
+
 // A travel's target counts as visited (transit_goal, the skeleton target
 // rule) when the robot ended within transit_visited_radius of it, or
 // `nearest`: it got as near as it can (no path, or a path of no length).
@@ -530,6 +621,20 @@ bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
               ": no " + to_string(travel_mode_) + " path: " + e.message());
     end_travel(t, true);
     return false;
+  }
+  if (a.length <= 1e-6 && travel_mode_ == MotionMode::kFrontier &&
+      view_travel_ &&
+      (pose_.position() - travel_target_).norm() <= o_.arrive_distance) {
+    // At a view target: the robot waits there (the transit path of no
+    // length), so that traj-opt turns the camera to what is left.
+    sub->mode = MotionMode::kWait;
+    sub->transit = true;
+    sub->skeleton = false;
+    sub->transit_target = travel_target_;
+    sub->routed = false;
+    plan->mode = MotionMode::kWait;
+    plan->path = std::move(a);
+    return true;
   }
   if (a.length <= 1e-6) {
     // Already at the drivable point nearest to the target.
@@ -904,7 +1009,14 @@ bool Explorer::time_step(int t) {
       FrontierReport fr = frontier(true);
       if (fr.has_nearest && o_.frontier_net && give_up_frontier(fr.nearest))
         fr = frontier(true);
-      if (!fr.has_nearest || !o_.frontier_net) {
+      Eigen::Vector2d view = Eigen::Vector2d::Zero();
+      const bool has_view = !fr.has_nearest && o_.frontier_net &&
+                            o_.view_net && view_target(t, &view);
+      if (has_view) {
+        ++summary_.view_fires;
+        fr.nearest = view;
+      }
+      if ((!fr.has_nearest && !has_view) || !o_.frontier_net) {
         terminate = true;
         frontier_left_ = fr.has_nearest;
         frontier_unobservable_ =
@@ -913,12 +1025,15 @@ bool Explorer::time_step(int t) {
         subs.push_back(std::move(sub));
         break;
       }
-      ++summary_.frontier_fires;
+      if (!has_view) ++summary_.frontier_fires;
+      view_travel_ = has_view;
       if (!travelling_ || travel_mode_ != MotionMode::kFrontier)
         log_debug("step " + std::to_string(t) + " sub-step " +
                   std::to_string(s) + ": the stop rule fired with " +
                   std::to_string(fr.frontier_cells) +
-                  " reachable frontier cells left: to (" +
+                  " reachable frontier cells left" +
+                  (has_view ? std::string(", a view target") : "") +
+                  ": to (" +
                   format_double(fr.nearest.x()) + ", " +
                   format_double(fr.nearest.y()) + ")");
       travelling_ = true;
@@ -1338,6 +1453,8 @@ void ExploreOptions::validate() const {
   require(std::isfinite(skeleton_band) && skeleton_band >= 0,
           "--skeleton-band", "must be >= 0 metres");
   require(frontier_min_cells >= 1, "--frontier-min-cells", "must be >= 1");
+  require(std::isfinite(view_spacing) && view_spacing > 0, "--view-spacing",
+          "must be > 0 metres");
   require(std::isfinite(stop_gain) && stop_gain >= 0, "--stop-gain",
           "must be >= 0");
   require(transit_max_steps >= 1, "--transit-max-steps",
@@ -1403,7 +1520,10 @@ std::string ExploreSummary::to_json() const {
                  {"skeleton_routes", skeleton_routes},
                  {"geodesic_transits", geodesic_transits},
                  {"frontier_fires", frontier_fires},
-                 {"frontier_given_up", frontier_given_up}};
+                 {"frontier_given_up", frontier_given_up},
+                 {"view_fires", view_fires},
+                 {"view_targets", view_targets},
+                 {"view_given_up", view_given_up}};
   return j.dump(2);
 }
 

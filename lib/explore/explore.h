@@ -86,6 +86,23 @@
 //     given up (unknown cells within 0.5 m of it no longer count); a run
 //     whose only frontier left was given up stops with "stop rule with
 //     unobservable frontier left", not terminated.
+//     The view net (part of the same safety net, view_net on by default):
+//     the paper ends the run when "no information can be gained any more
+//     from any point of the topological skeleton" (§7); a nook the
+//     skeleton cannot see into (a bookshelf, the gap behind a television,
+//     a corner behind a bed) is then never looked at, although the robot
+//     could drive where it can be seen. So when the rule fires and no
+//     floor frontier is left, the point gain of info-gain (the best view
+//     quality over the robot's candidate views) is evaluated on a lattice
+//     of view_spacing over the reachable floor (once per time step, on the
+//     step's map). A point whose gain is >= stop_gain (the paper's
+//     threshold, applied to points instead of edge means) is a view
+//     target; the robot drives the geodesic path (mode "frontier") to the
+//     one of largest gain / (1 + distance), and waits there (mode "wait")
+//     so that traj-opt turns the camera to it. A target the robot has
+//     stood at since the previous time step while it still has gain is
+//     given up (gain within 0.5 m of it no longer counts). Counted as
+//     view_fires / view_targets / view_given_up in the run's report.
 //     Motion a base can execute (item 4): every path starts with an
 //     in-place turn from the robot's heading and slows down in curves, so
 //     that the heading never turns faster than the robot profile's
@@ -193,6 +210,8 @@ struct ExploreOptions {
   // Honest termination's safety net (see 2. above; not in the paper).
   bool frontier_net = true;
   int frontier_min_cells = 1;  // frontier clusters smaller are ignored
+  bool view_net = true;        // view targets when no frontier is left
+  double view_spacing = 0.25;  // m, lattice of the view net's candidates
   double stop_gain = 0.01;     // §4.2 termination threshold on edge gain
   double transit_radius = 1.5;   // m, R of the local exhaustion test
   double arrive_distance = 0.5;  // m, transit ends this near the target
@@ -264,6 +283,10 @@ struct ExploreSummary {
                              // reachable frontier left
   int frontier_given_up = 0;  // frontier targets the robot stood at for 5
                               // sub-steps without seeing them
+  int view_fires = 0;     // sub-steps where the graph rule fired with no
+                          // frontier but a view target left
+  int view_targets = 0;   // distinct view targets driven to
+  int view_given_up = 0;  // view targets given up (gain left after a step)
 
   // One JSON object (without wall-clock figures, so that re-runs print the
   // same text; they are in run.json and on stderr).

@@ -57,6 +57,11 @@ RoutePlan route_at(GainState& s, const TopologyGraph& graph,
   return plan_route(graph, floor, pose, o);
 }
 
+std::vector<double> view_gains(GainState& s, const CameraIntrinsics& camera,
+                               const std::vector<Eigen::Vector2d>& points) {
+  return point_gains(*s.volume, camera, s.views, points);
+}
+
 bool graph_has_gains(const TopologyGraph& graph) {
   for (const TopoEdge& e : graph.edges)
     if (e.mean_gain >= 0.0) return true;

@@ -64,6 +64,11 @@ RoutePlan route_at(GainState& state, const TopologyGraph& graph,
                    const std::vector<Eigen::Vector2d>& harvested,
                    double harvested_radius);
 bool graph_has_gains(const TopologyGraph& graph);
+// info-gain's point gain (the best view quality over the candidate views,
+// in [0, 1]) of every floor point (metres, same order), on the volume of
+// the last refresh_gain_volume.
+std::vector<double> view_gains(GainState& state, const CameraIntrinsics& camera,
+                               const std::vector<Eigen::Vector2d>& points);
 
 // --- explore_camera.cpp ----------------------------------------------------
 std::shared_ptr<CameraState> make_camera_state(const RobotProfile& robot,

@@ -124,10 +124,23 @@ std::vector<Pose3D> view_poses(const std::vector<GainView>& views,
 double point_gain(const EntropyVolume& volume, const CameraIntrinsics& camera,
                   const std::vector<GainView>& views,
                   const Eigen::Vector2d& p) {
-  if (views.empty()) throw Error("", "point_gain needs at least one view");
-  return best_view_qualities(volume, camera,
-                             view_poses(views, p, volume.options().floor_z),
-                             views.size())[0];
+  return point_gains(volume, camera, views, {p})[0];
+}
+
+std::vector<double> point_gains(const EntropyVolume& volume,
+                                const CameraIntrinsics& camera,
+                                const std::vector<GainView>& views,
+                                const std::vector<Eigen::Vector2d>& points) {
+  if (views.empty()) throw Error("", "the point gain needs at least one view");
+  if (points.empty()) return {};
+  const double floor_z = volume.options().floor_z;
+  std::vector<Pose3D> poses;
+  poses.reserve(points.size() * views.size());
+  for (const Eigen::Vector2d& p : points) {
+    const std::vector<Pose3D> v = view_poses(views, p, floor_z);
+    poses.insert(poses.end(), v.begin(), v.end());
+  }
+  return best_view_qualities(volume, camera, poses, views.size());
 }
 
 InfoGainSummary compute_info_gain(const EntropyVolume& volume,
@@ -151,15 +164,7 @@ InfoGainSummary compute_info_gain(const EntropyVolume& volume,
     }
     s.samples += static_cast<int>(edge.samples.size());
   }
-  const double floor_z = volume.options().floor_z;
-  std::vector<Pose3D> poses;
-  poses.reserve(points.size() * views.size());
-  for (const Eigen::Vector2d& p : points) {
-    const std::vector<Pose3D> v = view_poses(views, p, floor_z);
-    poses.insert(poses.end(), v.begin(), v.end());
-  }
-  const std::vector<double> gain =
-      best_view_qualities(volume, camera, poses, views.size());
+  const std::vector<double> gain = point_gains(volume, camera, views, points);
   s.edges = static_cast<int>(graph->edges.size());
   s.unique_points = static_cast<int>(points.size());
   s.views_per_point = static_cast<int>(views.size());

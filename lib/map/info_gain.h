@@ -91,6 +91,14 @@ double mean_edge_gain(const std::vector<double>& sample_gain);
 double point_gain(const EntropyVolume& volume, const CameraIntrinsics& camera,
                   const std::vector<GainView>& views, const Eigen::Vector2d& p);
 
+// point_gain of every point (same order), all views of all points scored
+// in one parallel pass (best_view_qualities); deterministic. None for no
+// points.
+std::vector<double> point_gains(const EntropyVolume& volume,
+                                const CameraIntrinsics& camera,
+                                const std::vector<GainView>& views,
+                                const std::vector<Eigen::Vector2d>& points);
+
 struct InfoGainSummary {
   int edges = 0;
   int samples = 0;        // over all edges (shared end points counted each)

@@ -9,6 +9,7 @@
 
 #include "eval/coverage.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
@@ -271,6 +272,40 @@ TEST(Coverage, StrictCountsExactlyTheOccupiedSurfaceVoxels) {
   const CoverageRates free = surface_coverage(map_with({}, wall), gt);
   EXPECT_EQ(free.strict.observed, 0u);
   EXPECT_EQ(free.normal.observed, 0u);
+  // The missed voxels split by the map's state of the voxel itself: the
+  // wall's 29 x 29 are free, the rest unknown.
+  EXPECT_EQ(free.missed_free, 29u * 29u);
+  EXPECT_EQ(free.missed_unknown, total - 29u * 29u);
+  // Hits one voxel in front of the dots: normal only, so missed neither
+  // way; the other wall voxels are unknown.
+  const CoverageRates fr = surface_coverage(map_with(front), gt);
+  EXPECT_EQ(fr.missed_free, 0u);
+  EXPECT_EQ(fr.missed_unknown, total - n);
+  // Hit and free voxels mixed: the states say which is which, per voxel.
+  std::vector<Eigen::Vector3i> wall_free;
+  for (const Eigen::Vector3i& v : wall)
+    if (std::find(dots.begin(), dots.end(), v) == dots.end())
+      wall_free.push_back(v);
+  const std::vector<VoxelState> states =
+      coverage_states(map_with(dots, wall_free), gt);
+  ASSERT_EQ(states.size(), total);
+  std::size_t strict = 0, missed_free = 0;
+  for (std::size_t q = 0; q < states.size(); ++q) {
+    const bool on_wall = gt.voxels[q].x() == 0 && gt.voxels[q].y() >= 1 &&
+                         gt.voxels[q].y() <= 29;
+    if (states[q] == VoxelState::kStrict) ++strict;
+    if (states[q] == VoxelState::kMissedFree) {
+      ++missed_free;
+      EXPECT_TRUE(on_wall);
+    }
+    if (!on_wall) EXPECT_EQ(states[q], VoxelState::kMissedUnknown);
+  }
+  EXPECT_EQ(strict, n);
+  EXPECT_EQ(missed_free, 29u * 29u - n);
+  const CoverageRates mixed = count_coverage(states);
+  EXPECT_EQ(mixed.strict.observed, n);
+  EXPECT_EQ(mixed.missed_free + mixed.missed_unknown,
+            mixed.normal.total - mixed.normal.observed);
 
   // Everything: full coverage; the map's resolution must match.
   const CoverageRates all = surface_coverage(map_with(gt.voxels), gt);

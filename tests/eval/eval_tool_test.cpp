@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/mesh.h"
+#include "io/point_cloud.h"
 #include "io/robot_profile.h"
 #include "io/scene_info.h"
 #include "io/timeline_csv.h"
@@ -212,9 +213,27 @@ TEST(EvalTool, MetricsOfTheRun) {
   const testing::CommandResult no_icp =
       run_tool("eval", "--scene " + quote(f.scene) + " --run " + quote(f.run) +
                            " --no-icp --sample-spacing 0.04 -q -o " +
-                           quote(f.dir.file("n.json")));
+                           quote(f.dir.file("n.json")) + " --missed " +
+                           quote(f.dir.file("missed.ply")));
   ASSERT_EQ(no_icp.status, 0);
-  EXPECT_TRUE(nlohmann::json::parse(no_icp.out)["icp"].is_null());
+  const nlohmann::json n = nlohmann::json::parse(no_icp.out);
+  EXPECT_TRUE(n["icp"].is_null());
+  // The missed voxels: those neither rate counts, split by the map's state;
+  // --missed writes their centres, one point each.
+  const std::size_t missed_free = n["coverage_missed"]["free_voxels"];
+  const std::size_t missed_unknown = n["coverage_missed"]["unknown_voxels"];
+  EXPECT_EQ(missed_free + missed_unknown,
+            n["coverage_normal_tolerance"]["ground_truth_voxels"]
+                    .get<std::size_t>() -
+                n["coverage_normal_tolerance"]["observed_voxels"]
+                    .get<std::size_t>());
+  EXPECT_GT(missed_unknown, 100u);  // one turn on the spot
+  const PointList missed = read_point_cloud(f.dir.file("missed.ply"));
+  EXPECT_EQ(missed.size(), missed_free + missed_unknown);
+  for (const Eigen::Vector3f& p : missed) {  // centres inside the band
+    EXPECT_GT(p.z(), 0.05f);
+    EXPECT_LT(p.z(), 1.5f + 0.025f);
+  }
 }
 
 // A copy of the run folder without the scans, with one file changed.
@@ -314,6 +333,7 @@ TEST(EvalTool, BadInput) {
   EXPECT_EQ(run_tool("eval", "--run " + quote(f.run) + " -o x.json").status, 2);
   EXPECT_EQ(eval(f.run, "--resample-dt 0").status, 2);
   EXPECT_EQ(eval(f.run, "--icp-frames 0").status, 2);
+  EXPECT_EQ(eval(f.run, "--missed missed.txt").status, 2);
   // The Chebyshev tolerance option is gone (both rates are always given).
   EXPECT_EQ(eval(f.run, "--coverage-tolerance 1").status, 2);
   EXPECT_FALSE(file_exists(out));
