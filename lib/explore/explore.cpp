@@ -548,7 +548,7 @@ bool Explorer::view_target(int t, Eigen::Vector2d* target) {
     has_view_target_ = false;
     view_arrived_step_ = -1;
   }
-  double best = -1.0;
+  double best = -1.0, best_gain = 0.0;
   Eigen::Vector2d best_p = Eigen::Vector2d::Zero();
   for (std::size_t q = 0; q < view_points_.size(); ++q) {
     if (view_gains_[q] < o_.stop_gain) continue;
@@ -560,6 +560,7 @@ bool Explorer::view_target(int t, Eigen::Vector2d* target) {
         view_gains_[q] / (1.0 + (view_points_[q] - pose_.position()).norm());
     if (score > best) {  // ties: the first in lattice order
       best = score;
+      best_gain = view_gains_[q];
       best_p = view_points_[q];
     }
   }
@@ -574,7 +575,8 @@ bool Explorer::view_target(int t, Eigen::Vector2d* target) {
     ++summary_.view_targets;
     log_debug("step " + std::to_string(t) + ": view target (" +
               format_double(best_p.x()) + ", " + format_double(best_p.y()) +
-              ")");
+              "), point gain " + format_double(best_gain) + " of " +
+              std::to_string(view_points_.size()) + " candidates");
   }
   *target = view_target_;
   return true;
@@ -1089,6 +1091,27 @@ bool Explorer::time_step(int t) {
           travel_mode_ = MotionMode::kGeodesic;
           found = transit_goal(graph, &edge, &travel_target_);
         }
+        if (!found && !too_near && o_.transit == "skeleton") {
+          // The best edge's target was seen (the robot was near it, or a
+          // travel ended near it) and no other target is left: its gain
+          // stayed while the robot was there, so it cannot be scanned from
+          // the skeleton (§4.3's round trip that gains nothing). It is
+          // harvested, as a target arrived at is; without this the field
+          // circles for good while that gain keeps the stop rule off.
+          bool known = false;
+          for (const Eigen::Vector2d& h : harvested_)
+            if ((h - sub.route.target).norm() <= 1e-9) known = true;
+          if (!known) {
+            harvested_.push_back(sub.route.target);
+            ++summary_.seen_harvests;
+            log_debug("step " + std::to_string(t) + " sub-step " +
+                      std::to_string(s) + ": " + why +
+                      ", nowhere new to go: the gain at (" +
+                      format_double(sub.route.target.x()) + ", " +
+                      format_double(sub.route.target.y()) +
+                      ") is harvested");
+          }
+        }
         if (!found && too_near) {
           // Nowhere new to go: just get clear of the wall, by the routing
           // in use, to the robot's own position (the drivable point nearest
@@ -1521,6 +1544,7 @@ std::string ExploreSummary::to_json() const {
                  {"geodesic_transits", geodesic_transits},
                  {"frontier_fires", frontier_fires},
                  {"frontier_given_up", frontier_given_up},
+                 {"seen_harvests", seen_harvests},
                  {"view_fires", view_fires},
                  {"view_targets", view_targets},
                  {"view_given_up", view_given_up}};

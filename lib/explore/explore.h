@@ -71,7 +71,11 @@
 //     target the robot arrived at (ended within arrive_distance of it) as
 //     0 (RoutePlanOptions::harvested), for the branch and for the stop
 //     rule: the robot was there and the gain stayed, so it cannot be
-//     scanned from the skeleton.
+//     scanned from the skeleton. So is the route's target when a trigger
+//     fires, that target was seen (the robot within transit_radius of it,
+//     or a travel ended within transit_visited_radius of it) and no other
+//     target is left (seen_harvests): otherwise a gain the skeleton cannot
+//     reduce keeps the stop rule off while the field circles.
 //     Honest termination (issue 13 item 2): when the §4.2 rule fires, the
 //     run only terminates if no reachable floor cell borders unknown space
 //     inside the scene (lib/plan/frontier.h; the scene's extent is its
@@ -283,6 +287,7 @@ struct ExploreSummary {
                              // reachable frontier left
   int frontier_given_up = 0;  // frontier targets the robot stood at for 5
                               // sub-steps without seeing them
+  int seen_harvests = 0;  // targets harvested when seen and nowhere new
   int view_fires = 0;     // sub-steps where the graph rule fired with no
                           // frontier but a view target left
   int view_targets = 0;   // distinct view targets driven to

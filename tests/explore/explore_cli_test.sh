@@ -11,7 +11,8 @@ OUT="$WORK/run"
 for opt in --scene --robot --log-steps --force --interp --no-global-routing \
            --no-topo-control --fixed-camera --no-smoothing --time-step \
            --sub-steps --scan-rate --max-steps --max-time --transit \
-           --stop-gain --no-frontier-net --skeleton-weight; do
+           --stop-gain --no-frontier-net --no-view-net --view-spacing \
+           --skeleton-weight; do
   grep -q -- "$opt" "$WORK/help.txt" || fail "--help lacks $opt"
 done
 # The help says which routing is not the paper's.
@@ -31,6 +32,7 @@ expect_error $T 2 "$OUT" -- --transit straight -o "$OUT"
 expect_error $T 2 "$OUT" -- --stop-gain -0.1 -o "$OUT"
 expect_error $T 2 "$OUT" -- --skeleton-band -1 -o "$OUT"
 expect_error $T 2 "$OUT" -- --frontier-min-cells 0 -o "$OUT"
+expect_error $T 2 "$OUT" -- --view-spacing 0 -o "$OUT"
 
 # A scene (scene-gen) and what can be wrong with it.
 "$TS_BIN/scene-gen" --preset small --seed 7 -o "$WORK/scene" >/dev/null ||

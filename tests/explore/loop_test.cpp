@@ -73,6 +73,13 @@ void check_run(const LoopRun& r) {
     ASSERT_TRUE(modes.contains(m)) << m;
   EXPECT_EQ(modes["geodesic"]["sub_steps"].get<int>(), 0);
   EXPECT_EQ(r.summary["motion"]["geodesic_transits"].get<int>(), 0);
+  // The safety nets' counters: a view target is driven to only after the
+  // rule fired with it left, and given up at most once.
+  const nlohmann::json& motion = r.summary["motion"];
+  EXPECT_LE(motion["view_targets"].get<int>(), motion["view_fires"].get<int>());
+  EXPECT_LE(motion["view_given_up"].get<int>(),
+            motion["view_targets"].get<int>());
+  EXPECT_GE(motion["seen_harvests"].get<int>(), 0);
   // The robot disc keeps clear of the ground truth's occupied cells.
   ASSERT_GT(r.path.size(), 10u);
   const testing::PathClearance worst = testing::path_clearance(r.truth, r.path);
