@@ -40,6 +40,14 @@ int main(int argc, char** argv) {
   cli.add_option("--missed", o.missed,
                  "Also write the centres of the ground-truth voxels neither "
                  "coverage rate counts (.ply; map-free ones first)");
+  cli.add_option("--robot", o.robot,
+                 "Robot profile (name or path) whose camera poses decide which "
+                 "voxels are observable; default: the run's (run.json), else "
+                 "fetch");
+  bool no_observable = false;
+  cli.add_flag("--no-observable", no_observable,
+               "Skip coverage_observable (the strict rate over the voxels "
+               "some camera pose of the robot can see)");
   cli.add_option("--robot-height", o.robot_height,
                  "Top of the ground-truth band (m); 0: the scene's "
                  "robot_height");
@@ -63,6 +71,7 @@ int main(int argc, char** argv) {
       argc, argv,
       [&] {
         o.icp = !no_icp;
+        o.observable = !no_observable;
         o.validate();
       },
       [&] {

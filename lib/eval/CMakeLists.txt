@@ -3,6 +3,10 @@ ts_module(eval PUBLIC ts_core ts_io ts_map PRIVATE nlohmann_json::nlohmann_json)
 target_sources(ts_eval PRIVATE metrics.cpp)
 # area-uniform mesh samples, ground-truth surface voxels and coverage
 target_sources(ts_eval PRIVATE surface_samples.cpp coverage.cpp)
+# which ground-truth voxels the robot's camera can see (Embree rays of sim,
+# the robot's reachable floor of plan)
+target_sources(ts_eval PRIVATE observable.cpp)
+target_link_libraries(ts_eval PRIVATE ts_sim ts_plan)
 # path metrics: travel, time, mean absolute angular acceleration
 target_sources(ts_eval PRIVATE path_metrics.cpp)
 # mesh accuracy / completeness (nanoflann k-d tree, exact triangle distance)

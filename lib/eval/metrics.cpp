@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <fstream>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,9 @@
 #include "eval/coverage.h"
 #include "eval/path_metrics.h"
 #include "io/mesh.h"
+#include "io/camera_profile.h"
+#include "io/robot_profile.h"
+#include "io/floor_map.h"
 #include "io/octomap_io.h"
 #include "io/point_cloud.h"
 #include "io/scene_info.h"
@@ -96,6 +100,7 @@ void EvalOptions::validate() const {
   if (!(mesh.threshold > 0.0) || !std::isfinite(mesh.threshold))
     throw Error("--threshold", "must be > 0 m");
   icp_options.validate();
+  observable_options.validate();
 }
 
 std::string evaluate_run(const EvalOptions& o) {
@@ -130,6 +135,27 @@ std::string evaluate_run(const EvalOptions& o) {
   const TriangleMesh fused = read_mesh(mesh_path);
   const std::vector<StampedPose> path = read_tum(path_path);
   const std::vector<StampedPose> camera = read_tum(camera_path);
+  // The robot: given, or the run's (run.json, which explore writes last).
+  std::string robot_name = o.robot;
+  if (robot_name.empty() && exists(o.run + "/run.json")) {
+    try {
+      std::ifstream in(o.run + "/run.json");
+      const Json r = Json::parse(in);
+      if (r.contains("robot") && r["robot"].is_string())
+        robot_name = r["robot"].get<std::string>();
+    } catch (const std::exception&) {
+      throw Error(o.run + "/run.json", "not a JSON run summary");
+    }
+  }
+  if (robot_name.empty()) robot_name = "fetch";
+  std::optional<RobotProfile> robot;
+  std::optional<CameraProfile> camera_profile;
+  std::optional<FloorMap> truth_floor;
+  if (o.observable) {
+    robot = load_robot_profile(robot_name);
+    camera_profile = load_camera_profile(robot->camera);
+    truth_floor = read_floor_map(resolve_beside(scene_json, scene.floor_map_file));
+  }
   const Timeline timeline = read_timeline(timeline_path);
   const bool with_scans = o.icp && is_dir(scans_path);
   std::optional<ScanLog> scans;
@@ -154,6 +180,16 @@ std::string evaluate_run(const EvalOptions& o) {
     throw Error(map_path, e.what());
   }
   const CoverageRates cov = count_coverage(states);
+  std::optional<Observability> seen;
+  if (o.observable) {
+    try {
+      seen = observable_voxels(truth_mesh, truth, *truth_floor, *robot,
+                               *camera_profile, sv.start,
+                               o.observable_options);
+    } catch (const Error& e) {
+      throw Error(scene_json, e.what());
+    }
+  }
 
   const PathMetrics pm = path_metrics(path, o.resample_dt, path_path);
   // Completeness over the reference inside the ground-truth voxels.
@@ -189,6 +225,20 @@ std::string evaluate_run(const EvalOptions& o) {
   cn["rate"] = cov.normal.rate();
   cn["observed_voxels"] = cov.normal.observed;
   cn["ground_truth_voxels"] = cov.normal.total;
+  // Strict over the voxels some camera pose of the robot can see (an extra
+  // figure beside the headline rate; observable.h).
+  if (seen) {
+    const CoverageCount oc = observable_coverage(states, *seen);
+    Json& co = j["coverage_observable"];
+    co["rate"] = oc.rate();
+    co["observed_voxels"] = oc.observed;
+    co["observable_voxels"] = oc.total;
+    co["robot"] = robot_name;
+    co["base_positions"] = seen->base_positions;
+    co["camera_centres"] = seen->camera_centres;
+  } else {
+    j["coverage_observable"] = nullptr;
+  }
   // The voxels neither rate counts, by the map's state of the voxel itself.
   Json& cm = j["coverage_missed"];
   cm["free_voxels"] = cov.missed_free;

@@ -21,6 +21,7 @@
 
 #include "eval/icp_rmse.h"
 #include "eval/mesh_metrics.h"
+#include "eval/observable.h"
 
 namespace ts {
 
@@ -35,6 +36,12 @@ struct EvalOptions {
   // Top of the ground-truth band, metres; 0: the scene's robot_height (its
   // floor map's band). The band's bottom is the scene's epsilon.
   double robot_height = 0.0;
+  // The robot profile (name or path) whose camera poses decide which
+  // voxels are observable (observable.h); empty: the run's run.json
+  // "robot", else "fetch".
+  std::string robot;
+  bool observable = true;  // compute coverage_observable (observable.h)
+  ObservableOptions observable_options;
   double resample_dt = 0.4;  // s, angular acceleration (path_metrics.h)
   MeshCompareOptions mesh;
   bool icp = true;  // measure the ICP RMSE when the run has scans/

@@ -1312,6 +1312,7 @@ void Explorer::write_outputs() {
     e.scene = scene_dir;
     e.run = run_->temp();
     e.output = run_->file("metrics.json");
+    e.robot = o_.robot;
     e.provenance = provenance_;
     // The metrics name the folders as they will be, not the temporary ones.
     nlohmann::json metrics = nlohmann::json::parse(evaluate_run(e));

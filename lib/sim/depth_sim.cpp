@@ -131,6 +131,31 @@ DepthSimulator::DepthSimulator(const TriangleMesh& mesh,
   impl_->triangles = mesh.triangles.size();
 }
 
+double DepthSimulator::first_hit(const Eigen::Vector3d& o,
+                                 const Eigen::Vector3d& d,
+                                 double max_distance) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(o.x());
+  rh.ray.org_y = static_cast<float>(o.y());
+  rh.ray.org_z = static_cast<float>(o.z());
+  rh.ray.dir_x = static_cast<float>(d.x());
+  rh.ray.dir_y = static_cast<float>(d.y());
+  rh.ray.dir_z = static_cast<float>(d.z());
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = static_cast<float>(max_distance);
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.time = 0.0f;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    return std::numeric_limits<double>::infinity();
+  return rh.ray.tfar;
+}
+
 DepthSimulator::~DepthSimulator() = default;
 DepthSimulator::DepthSimulator(DepthSimulator&&) noexcept = default;
 DepthSimulator& DepthSimulator::operator=(DepthSimulator&&) noexcept = default;

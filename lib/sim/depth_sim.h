@@ -74,6 +74,12 @@ class DepthSimulator {
   std::vector<float> render_metres(const Pose3D& camera_to_world,
                                    const FrameNoise& noise) const;
 
+  // The distance (metres) along each ray (origin o, unit direction d, world
+  // frame) to its first hit of the mesh within (0, max_distance]; +inf for
+  // none. Both faces count, as in render. Thread-safe.
+  double first_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                   double max_distance) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

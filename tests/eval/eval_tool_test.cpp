@@ -228,6 +228,25 @@ TEST(EvalTool, MetricsOfTheRun) {
                 n["coverage_normal_tolerance"]["observed_voxels"]
                     .get<std::size_t>());
   EXPECT_GT(missed_unknown, 100u);  // one turn on the spot
+  // Strict over the voxels Fetch's camera can see (the run has no
+  // run.json: the default robot): part of the ground truth, and every
+  // strict-observed voxel but a handful among them.
+  const nlohmann::json& co = n["coverage_observable"];
+  EXPECT_EQ(co["robot"], "fetch");
+  const std::size_t observable = co["observable_voxels"];
+  EXPECT_LE(observable, n["coverage"]["ground_truth_voxels"].get<std::size_t>());
+  EXPECT_GT(observable, n["coverage"]["ground_truth_voxels"].get<std::size_t>() / 2);
+  EXPECT_LE(co["observed_voxels"].get<std::size_t>(),
+            n["coverage"]["observed_voxels"].get<std::size_t>());
+  EXPECT_GE(co["observed_voxels"].get<double>(),
+            0.99 * n["coverage"]["observed_voxels"].get<double>());
+  EXPECT_GT(co["base_positions"].get<int>(), 10);
+  const testing::CommandResult quick =
+      run_tool("eval", "--scene " + quote(f.scene) + " --run " + quote(f.run) +
+                           " --no-icp --no-observable --sample-spacing 0.04 "
+                           "-q -o " + quote(f.dir.file("q.json")));
+  ASSERT_EQ(quick.status, 0);
+  EXPECT_TRUE(nlohmann::json::parse(quick.out)["coverage_observable"].is_null());
   const PointList missed = read_point_cloud(f.dir.file("missed.ply"));
   EXPECT_EQ(missed.size(), missed_free + missed_unknown);
   for (const Eigen::Vector3f& p : missed) {  // centres inside the band
