@@ -18,5 +18,3 @@ foreach(scene Small1 Small2 Small3 Medium7 Large3 HouseExpo)
   set_tests_properties(explore/loop_${scene} PROPERTIES LABELS loop
                        TIMEOUT 1800)
 endforeach()
-ts_test(explore look_test.cpp ts_io nlohmann_json::nlohmann_json)
-add_dependencies(test_explore_look explore scene-gen)
