@@ -158,8 +158,11 @@ int main(int argc, char** argv) {
   cli.add_flag("!--no-view-net", r.view_net,
                "When the stop rule fires with no floor frontier left, stop "
                "instead of driving to the reachable point of most point gain "
-               "(>= the stop gain) to look at what the skeleton cannot see "
+               "(>= --view-gain) to look at what the skeleton cannot see "
                "(not in the paper; counted as view_fires)");
+  cli.add_option("--view-gain", r.view_gain,
+                 "View net: the point gain (best view quality, 0-1) a view "
+                 "target needs");
   cli.add_option("--view-spacing", r.view_spacing,
                  "View net: spacing of its candidate points on the reachable "
                  "floor (m)");

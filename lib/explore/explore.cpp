@@ -506,7 +506,7 @@ bool Explorer::give_up_frontier(const Eigen::Vector2d& target) {
 constexpr double kViewGiveUpRadius = 0.5;  // m
 
 // The view net's target at step t (explore.h, 2.): false when no point of
-// the lattice has gain >= stop_gain.
+// the lattice has gain >= view_gain.
 bool Explorer::view_target(int t, Eigen::Vector2d* target) {
   // Give up the current target when the robot has stood at it since an
   // earlier step (its scans of a whole step were taken there) and the
@@ -541,7 +541,7 @@ bool Explorer::view_target(int t, Eigen::Vector2d* target) {
     for (std::size_t q = 0; q < view_points_.size(); ++q)
       if ((view_points_[q] - view_target_).norm() <= kViewGiveUpRadius)
         left = std::max(left, view_gains_[q]);
-    if (left >= o_.stop_gain) {
+    if (left >= o_.view_gain) {
       view_given_up_.push_back(view_target_);
       ++summary_.view_given_up;
     }
@@ -551,7 +551,7 @@ bool Explorer::view_target(int t, Eigen::Vector2d* target) {
   double best = -1.0, best_gain = 0.0;
   Eigen::Vector2d best_p = Eigen::Vector2d::Zero();
   for (std::size_t q = 0; q < view_points_.size(); ++q) {
-    if (view_gains_[q] < o_.stop_gain) continue;
+    if (view_gains_[q] < o_.view_gain) continue;
     bool given_up = false;
     for (const Eigen::Vector2d& g : view_given_up_)
       if ((view_points_[q] - g).norm() <= kViewGiveUpRadius) given_up = true;
@@ -1479,6 +1479,8 @@ void ExploreOptions::validate() const {
   require(frontier_min_cells >= 1, "--frontier-min-cells", "must be >= 1");
   require(std::isfinite(view_spacing) && view_spacing > 0, "--view-spacing",
           "must be > 0 metres");
+  require(std::isfinite(view_gain) && view_gain > 0 && view_gain <= 1,
+          "--view-gain", "must lie in (0, 1]");
   require(std::isfinite(stop_gain) && stop_gain >= 0, "--stop-gain",
           "must be >= 0");
   require(transit_max_steps >= 1, "--transit-max-steps",

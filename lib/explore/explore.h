@@ -99,13 +99,14 @@
 //     floor frontier is left, the point gain of info-gain (the best view
 //     quality over the robot's candidate views) is evaluated on a lattice
 //     of view_spacing over the reachable floor (once per time step, on the
-//     step's map). A point whose gain is >= stop_gain (the paper's
-//     threshold, applied to points instead of edge means) is a view
+//     step's map). A point whose gain is >= view_gain (0.05: a point's
+//     gain is the best of its views, not a mean along an edge, and the
+//     paper's 0.01 there sends the robot after single voxels) is a view
 //     target; the robot drives the geodesic path (mode "frontier") to the
 //     one of largest gain / (1 + distance), and waits there (mode "wait")
 //     so that traj-opt turns the camera to it. A target the robot has
 //     stood at since the previous time step while it still has gain is
-//     given up (gain within 0.5 m of it no longer counts). Counted as
+//     given up (gain >= view_gain within 0.5 m of it no longer counts). Counted as
 //     view_fires / view_targets / view_given_up in the run's report.
 //     Motion a base can execute (item 4): every path starts with an
 //     in-place turn from the robot's heading and slows down in curves, so
@@ -216,6 +217,7 @@ struct ExploreOptions {
   int frontier_min_cells = 1;  // frontier clusters smaller are ignored
   bool view_net = true;        // view targets when no frontier is left
   double view_spacing = 0.25;  // m, lattice of the view net's candidates
+  double view_gain = 0.05;     // point gain a view target needs
   double stop_gain = 0.01;     // §4.2 termination threshold on edge gain
   double transit_radius = 1.5;   // m, R of the local exhaustion test
   double arrive_distance = 0.5;  // m, transit ends this near the target

@@ -33,6 +33,7 @@ expect_error $T 2 "$OUT" -- --stop-gain -0.1 -o "$OUT"
 expect_error $T 2 "$OUT" -- --skeleton-band -1 -o "$OUT"
 expect_error $T 2 "$OUT" -- --frontier-min-cells 0 -o "$OUT"
 expect_error $T 2 "$OUT" -- --view-spacing 0 -o "$OUT"
+expect_error $T 2 "$OUT" -- --view-gain 0 -o "$OUT"
 
 # A scene (scene-gen) and what can be wrong with it.
 "$TS_BIN/scene-gen" --preset small --seed 7 -o "$WORK/scene" >/dev/null ||
