@@ -39,6 +39,20 @@ find_package(OpenMP REQUIRED)
 
 include(cmake/tensorscan.cmake)
 
+# libFuzzer harnesses of every reader (fuzz/, docs/fuzzing.md), into
+# <build>/fuzz/. Needs clang; use a tree of its own (scripts/fuzz uses
+# build-fuzz/): every library is instrumented for coverage and built with
+# AddressSanitizer and UBSan, which a normal build must not be.
+option(TS_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+if(TS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TS_FUZZ=ON needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(lib)
 add_subdirectory(apps)
 
@@ -47,4 +61,7 @@ option(TS_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 if(TS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
