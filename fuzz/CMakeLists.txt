@@ -8,9 +8,15 @@ set(TS_FUZZ_HARNESSES
   topology_json route_json path_events_json scene_json metrics_json
   house_expo constraints_csv timeline_csv depth_image pcd ply octree mesh)
 
+# The reader table (fuzz_readers.cpp), shared with tests/io's regression
+# test of the saved findings.
+add_library(ts_fuzz_readers STATIC fuzz_readers.cpp)
+target_link_libraries(ts_fuzz_readers PUBLIC ts_io ${OCTOMAP_LIBRARIES})
+
 foreach(h ${TS_FUZZ_HARNESSES})
-  add_executable(fuzz_${h} ${h}_fuzz.cpp)
-  target_link_libraries(fuzz_${h} PRIVATE ts_io)
+  add_executable(fuzz_${h} harness.cpp)
+  target_compile_definitions(fuzz_${h} PRIVATE TS_FUZZ_READER="${h}")
+  target_link_libraries(fuzz_${h} PRIVATE ts_fuzz_readers)
   target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${h} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
     ${PROJECT_BINARY_DIR}/fuzz)

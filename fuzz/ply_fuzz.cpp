@@ -1,7 +1,0 @@
-// libFuzzer harness: PLY point clouds (fuzz/fuzz_support.h).
-#include "io/point_cloud.h"
-
-#include "fuzz_support.h"
-
-using namespace ts;
-TS_FUZZ_STREAM(read_ply(in, src))
