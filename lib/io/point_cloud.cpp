@@ -1,5 +1,6 @@
 #include "io/point_cloud.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -133,6 +134,11 @@ PointList read_pcd(std::istream& in, const std::string& source) {
     fields[k].type = types[k];
     fields[k].count = counts.empty() ? 1 : counts[k];
   }
+  // Counts beyond 2^31 are refused before any multiplication (no overflow).
+  const long kMaxCount = 2147483647L;
+  for (const long c : {width, height, points_announced})
+    if (c > kMaxCount)
+      throw Error(source, "the PCD header announces more than 2^31 - 1 points");
   if (points_announced < 0) {
     if (width < 0 || height < 0)
       throw Error(source,
@@ -165,14 +171,22 @@ PointList read_pcd(std::istream& in, const std::string& source) {
     }
     values_per_point += f.count;
     bytes_per_point += f.size * f.count;
+    // A point record of at most 1 MiB: a header cannot make the reader
+    // allocate more per point than a real cloud needs (no overflow either).
+    if (bytes_per_point > (1 << 20))
+      throw Error(source, "a PCD point record of more than 1 MiB (FIELDS x "
+                          "SIZE x COUNT)");
   }
   for (int a = 0; a < 3; ++a)
     if (value_index[a] < 0)
       throw Error(source,
                   std::string("the PCD file has no field '") + "xyz"[a] + "'");
 
+  // The header's count is only a claim until the data holds the points:
+  // reserve at most 2^20 points up front, the vector grows from there.
   PointList points;
-  points.reserve(static_cast<std::size_t>(points_announced));
+  points.reserve(static_cast<std::size_t>(
+      std::min<long>(points_announced, 1L << 20)));
   if (data == "ascii") {
     long read = 0;
     while (read < points_announced && std::getline(in, line)) {
@@ -367,7 +381,13 @@ PointList read_ply(std::istream& in, const std::string& source) {
           throw Error(source, std::string("the PLY vertex element has no "
                                           "property '") +
                                   "xyz"[a] + "'");
-    if (is_vertex) points.reserve(static_cast<std::size_t>(e.count));
+    // An element without properties holds no bytes: nothing to read (its
+    // count, however large, must not spin the loop below).
+    if (!is_vertex && e.properties.empty()) continue;
+    // The count is a claim until the data holds the vertices (see read_pcd).
+    if (is_vertex)
+      points.reserve(
+          static_cast<std::size_t>(std::min<long>(e.count, 1L << 20)));
     char buf[8];
     for (long i = 0; i < e.count; ++i) {
       const std::string what =
