@@ -1,6 +1,6 @@
 # Every file format, one file per format (docs/formats.md).
 ts_module(io
-  SOURCES tfield.cpp floor_map.cpp tum_trajectory.cpp camera_intrinsics.cpp
+  SOURCES tfield.cpp floor_map.cpp image_guard.cpp tum_trajectory.cpp camera_intrinsics.cpp
           depth_image.cpp point_cloud.cpp octomap_io.cpp format_table.cpp
           scan_log.cpp mesh_assimp.cpp mesh_write.cpp artifact_info.cpp
           scene_info.cpp house_expo.cpp

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/parse.h"
+#include "io/image_guard.h"
 #include "io/open_input.h"
 
 namespace ts {
@@ -82,6 +83,13 @@ std::vector<unsigned char> read_bytes(std::istream& in,
 DepthImage decode(const std::vector<unsigned char>& bytes, Container container,
                   const std::string& source, const std::string& expected) {
   const std::string kind = container_name(container);
+  // Size and data length before OpenCV allocates the decoded image
+  // (io/image_guard.h).
+  try {
+    guard_image_bytes(bytes, source);
+  } catch (const Error& e) {
+    throw Error(source, "cannot decode the " + kind + ": " + e.what());
+  }
   cv::Mat mat;
   try {
     mat = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);

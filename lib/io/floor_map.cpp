@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/parse.h"
+#include "io/image_guard.h"
 #include "io/open_input.h"
 
 namespace ts {
@@ -91,11 +92,6 @@ void check_meta(const MapYaml& meta, const std::string& source) {
 
 // --------------------------------------------------------------- images ----
 
-std::uint32_t be32(const std::uint8_t* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) |
-         (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]};
-}
-
 std::uint32_t crc32(const std::uint8_t* data, std::size_t n) {
   // The CRC-32 of PNG chunks (ISO 3309, reflected polynomial 0xEDB88320).
   static const auto table = [] {
@@ -126,19 +122,19 @@ void check_png(const std::vector<std::uint8_t>& b, const std::string& source) {
       throw Error(source, "PNG is truncated: it ends at byte " +
                               std::to_string(b.size()) +
                               " before its IEND chunk");
-    const std::uint32_t length = be32(&b[pos]);
+    const std::uint32_t length = read_be32(&b[pos]);
     const std::string type(reinterpret_cast<const char*>(&b[pos + 4]), 4);
     if (length > 0x7fffffffu || pos + 12 + length > b.size())
       throw Error(source, "PNG is truncated: chunk '" + type + "' at byte " +
                               std::to_string(pos) + " runs past the end (" +
                               std::to_string(b.size()) + " bytes)");
-    if (crc32(&b[pos + 4], 4 + length) != be32(&b[pos + 8 + length]))
+    if (crc32(&b[pos + 4], 4 + length) != read_be32(&b[pos + 8 + length]))
       throw Error(source, "PNG is corrupt: CRC mismatch in chunk '" + type +
                               "' at byte " + std::to_string(pos));
     if (first) {
       if (type != "IHDR" || length != 13)
         throw Error(source, "PNG is corrupt: the first chunk is not IHDR");
-      const std::uint32_t w = be32(&b[pos + 8]), h = be32(&b[pos + 12]);
+      const std::uint32_t w = read_be32(&b[pos + 8]), h = read_be32(&b[pos + 12]);
       if (w == 0 || h == 0)
         throw Error(source, "PNG has an implausible size " + std::to_string(w) +
                                 "x" + std::to_string(h));
@@ -151,23 +147,6 @@ void check_png(const std::vector<std::uint8_t>& b, const std::string& source) {
     if (type == "IEND") return;
     pos += 12 + length;
   }
-}
-
-// Reads one PNM header token, skipping blanks and '#' comments.
-bool pnm_token(const std::vector<std::uint8_t>& b, std::size_t& pos,
-               std::string& token) {
-  token.clear();
-  while (pos < b.size()) {
-    if (b[pos] == '#') {
-      while (pos < b.size() && b[pos] != '\n') ++pos;
-    } else if (std::isspace(b[pos])) {
-      ++pos;
-    } else {
-      break;
-    }
-  }
-  while (pos < b.size() && std::isdigit(b[pos])) token.push_back(b[pos++]);
-  return !token.empty();
 }
 
 // Binary PGM: the header's size and maxval must agree with the data.
@@ -310,6 +289,15 @@ Grid2D<std::int8_t> decode_map_image(const std::vector<std::uint8_t>& bytes,
     check_png(bytes, source);
   else if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == '5')
     check_pgm(bytes, source);
+  // Size and data length of any container before OpenCV allocates the
+  // decoded image (io/image_guard.h); containers the guard cannot size are
+  // not handed to OpenCV at all.
+  if (sniff_image(bytes) == ImageContainer::kOther)
+    throw Error(source, "cannot decode the map image (" +
+                            std::to_string(bytes.size()) +
+                            " bytes; expected a PNG, PGM/PPM/PBM, BMP, TIFF "
+                            "or JPEG)");
+  guard_image_bytes(bytes, source);
 
   cv::Mat img;
   try {

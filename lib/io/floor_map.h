@@ -48,8 +48,9 @@ struct FloorMap {
 // raw) defaults to trinary. A "# provenance: ..." comment fills provenance.
 MapYaml read_map_yaml(std::istream& in, const std::string& source);
 
-// Decodes the encoded image bytes (PGM, PNG, ... as OpenCV reads them; 8-bit
-// gray, gray+alpha, RGB or RGBA) with negate, thresholds and mode of `meta`,
+// Decodes the encoded image bytes (PNG, PGM/PPM/PBM, BMP, TIFF or JPEG, as
+// OpenCV reads them, once io/image_guard.h has checked the header's size
+// against the data; 8-bit gray, gray+alpha, RGB or RGBA) with negate, thresholds and mode of `meta`,
 // exactly as ROS 1 map_server's image loader does: per pixel the mean of the
 // colour bytes (alpha included in trinary mode), 255 - mean if negated, then
 // occ = (255 - mean) / 255 against the thresholds. The grid takes `meta`'s
