@@ -23,3 +23,4 @@ target_sources(test_io_fuzz_regressions PRIVATE
   ${PROJECT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
 target_include_directories(test_io_fuzz_regressions PRIVATE
   ${PROJECT_SOURCE_DIR}/fuzz)
+ts_test(io image_guard_test.cpp ts_io opencv_core opencv_imgcodecs)
