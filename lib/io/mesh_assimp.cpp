@@ -5,12 +5,16 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <cstring>
+#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <vector>
 
 #include "core/error.h"
 #include "io/mesh.h"
 #include "io/open_input.h"
+#include "io/ply_check.h"
 
 namespace ts {
 
@@ -69,10 +73,28 @@ TriangleMesh to_mesh(const aiScene* scene, const Assimp::Importer& importer,
   return mesh;
 }
 
+// assimp's PLY loader is not safe on malformed files (it reads past its
+// buffer on a header without end_header, among others): a PLY is walked
+// with our own parser first (io/ply_check.h). `head` are the file's first
+// bytes; the whole file is read from `in` only for a PLY.
+bool is_ply(const char* head, std::size_t size) {
+  return size >= 4 && std::memcmp(head, "ply", 3) == 0 &&
+         (head[3] == '\n' || head[3] == '\r');
+}
+
 }  // namespace
 
 TriangleMesh read_mesh(const std::string& path) {
-  open_input(path);  // the shared wording for missing files and folders
+  {
+    std::ifstream in = open_input(path);  // the shared wording for missing files
+    char head[4] = {0, 0, 0, 0};
+    in.read(head, 4);
+    if (is_ply(head, static_cast<std::size_t>(in.gcount()))) {
+      in.clear();
+      in.seekg(0);
+      check_ply_structure(in, path);
+    }
+  }
   Assimp::Importer importer;
   configure(importer);
   return to_mesh(importer.ReadFile(path, kImportFlags), importer, path);
@@ -84,6 +106,10 @@ TriangleMesh read_mesh(std::istream& in, const std::string& hint,
                                 std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(source, "read error");
   if (bytes.empty()) throw Error(source, "empty mesh file");
+  if (is_ply(bytes.data(), bytes.size())) {
+    std::istringstream ply(std::string(bytes.begin(), bytes.end()));
+    check_ply_structure(ply, source);
+  }
   Assimp::Importer importer;
   configure(importer);
   return to_mesh(importer.ReadFileFromMemory(bytes.data(), bytes.size(),

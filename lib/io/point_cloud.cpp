@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "io/open_input.h"
+#include "io/ply_check.h"
 
 // Binary PCD is written in the host byte order and binary PLY here is
 // little-endian; both are read and written with memcpy, which is only right
@@ -291,13 +292,17 @@ long load_count(const char* bytes, int size) {
   }
 }
 
-}  // namespace
 
-PointList read_ply(std::istream& in, const std::string& source) {
+// The PLY header up to and including end_header: its elements in order;
+// `binary` tells binary_little_endian from ascii.
+std::vector<PlyElement> read_ply_header(std::istream& in,
+                                        const std::string& source,
+                                        bool& binary) {
   std::string line;
   if (!std::getline(in, line) || trim(line) != "ply")
     throw Error(source, "not a PLY file (the first line must be 'ply')");
-  bool binary = false, have_format = false;
+  binary = false;
+  bool have_format = false;
   std::vector<PlyElement> elements;
   std::size_t number = 1;
   while (true) {
@@ -352,6 +357,93 @@ PointList read_ply(std::istream& in, const std::string& source) {
     }
   }
   if (!have_format) throw Error(source, "the PLY header has no format line");
+  return elements;
+}
+
+// A binary integer of `size` bytes (list lengths and indices); `is_signed`
+// for the signed types of 4 bytes (int, int32), which is how vertex indices
+// are stored.
+long load_integer(const char* bytes, int size, bool is_signed) {
+  if (size == 4 && is_signed) {
+    std::int32_t v;
+    std::memcpy(&v, bytes, 4);
+    return v;
+  }
+  if (size == 4) {
+    std::uint32_t v;
+    std::memcpy(&v, bytes, 4);
+    return static_cast<long>(v);
+  }
+  return load_count(bytes, size);
+}
+
+}  // namespace
+
+void check_ply_structure(std::istream& in, const std::string& source) {
+  bool binary = false;
+  const std::vector<PlyElement> elements = read_ply_header(in, source, binary);
+  long vertices = -1;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  for (const PlyElement& e : elements) {
+    if (e.properties.empty()) continue;  // holds no bytes
+    const bool face = e.name == "face";
+    char buf[8];
+    for (long i = 0; i < e.count; ++i) {
+      const std::string what =
+          e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
+      for (const PlyProperty& p : e.properties) {
+        // The corner indices of a face must name vertices of the file.
+        const bool indices = face && p.list &&
+                             (p.name == "vertex_indices" ||
+                              p.name == "vertex_index") &&
+                             !p.value.floating;
+        long items = 1;
+        std::string t;
+        if (p.list) {
+          if (binary) {
+            read_exact(in, buf, p.count.size, source, what);
+            items = load_count(buf, p.count.size);
+          } else {
+            if (!(in >> t))
+              throw Error(source, "truncated: the data ends inside " + what);
+            items = parse_int(t, source, what + " list length");
+          }
+          if (items < 0) throw Error(source, what + ": negative list length");
+        }
+        for (long m = 0; m < items; ++m) {
+          long index = 0;
+          if (binary) {
+            read_exact(in, buf, p.value.size, source, what);
+            if (indices) index = load_integer(buf, p.value.size, true);
+          } else {
+            if (!(in >> t))
+              throw Error(source, "truncated: the data ends inside " + what);
+            if (p.value.floating) {
+              char* end = nullptr;
+              std::strtod(t.c_str(), &end);
+              if (end != t.c_str() + t.size())
+                throw Error(source, what + ": expected a number for " +
+                                        p.name + ", got '" + t + "'");
+            } else {
+              index = parse_int(t, source, what + " " + p.name);
+            }
+          }
+          if (indices && (index < 0 || index >= vertices))
+            throw Error(source, what + ": vertex index " +
+                                    std::to_string(index) + " outside 0.." +
+                                    std::to_string(vertices - 1));
+        }
+      }
+    }
+  }
+}
+
+namespace {
+
+PointList read_ply_points(std::istream& in, const std::string& source) {
+  bool binary = false;
+  const std::vector<PlyElement> elements = read_ply_header(in, source, binary);
 
   PointList points;
   for (const PlyElement& e : elements) {
@@ -439,6 +531,12 @@ PointList read_ply(std::istream& in, const std::string& source) {
     if (is_vertex) return points;
   }
   throw Error(source, "the PLY file has no vertex element");
+}
+
+}  // namespace
+
+PointList read_ply(std::istream& in, const std::string& source) {
+  return read_ply_points(in, source);
 }
 
 PointList read_point_cloud(const std::string& path) {
