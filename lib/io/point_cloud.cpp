@@ -410,6 +410,9 @@ void check_ply_structure(std::istream& in, const std::string& source) {
             items = parse_int(t, source, what + " list length");
           }
           if (items < 0) throw Error(source, what + ": negative list length");
+          // assimp's triangulation aborts (an assertion) on empty faces.
+          if (indices && items == 0)
+            throw Error(source, what + ": a face without corners");
         }
         for (long m = 0; m < items; ++m) {
           long index = 0;
