@@ -123,8 +123,12 @@ ImageHeader bmp_header(const std::vector<std::uint8_t>& b,
                        const std::string& source) {
   ImageHeader h;
   h.container = ImageContainer::kBmp;
-  if (b.size() < 30) throw Error(source, "BMP header is truncated");
+  // File header (14 bytes), then the info header: 12 bytes (OS/2) or at
+  // least 40 (Windows), whose fields below must lie inside the buffer.
+  if (b.size() < 18) throw Error(source, "BMP header is truncated");
   const std::uint32_t info = le32(&b[14]);
+  if (b.size() < (info < 40 ? 26u : 54u))
+    throw Error(source, "BMP header is truncated");
   if (info < 40) {  // the old 12-byte OS/2 header: 16-bit sizes
     h.width = le16(&b[18]);
     h.height = le16(&b[20]);
