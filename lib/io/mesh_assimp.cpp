@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "io/mesh.h"
 #include "io/open_input.h"
 #include "io/ply_check.h"
@@ -75,11 +77,16 @@ TriangleMesh to_mesh(const aiScene* scene, const Assimp::Importer& importer,
 
 // assimp's PLY loader is not safe on malformed files (it reads past its
 // buffer on a header without end_header, among others): a PLY is walked
-// with our own parser first (io/ply_check.h). `head` are the file's first
-// bytes; the whole file is read from `in` only for a PLY.
-bool is_ply(const char* head, std::size_t size) {
-  return size >= 4 && std::memcmp(head, "ply", 3) == 0 &&
-         (head[3] == '\n' || head[3] == '\r');
+// with our own parser first (io/ply_check.h). assimp takes the PLY loader
+// for the extension (hint) "ply" in any case, whatever the content, and
+// for content starting with "ply" in any case; so do we.
+bool looks_ply(const std::string& extension, const char* head,
+               std::size_t size) {
+  std::string ext;
+  for (char c : extension) ext.push_back(static_cast<char>(std::tolower(c)));
+  if (ext == "ply" || ext == ".ply") return true;
+  return size >= 3 && std::tolower(head[0]) == 'p' &&
+         std::tolower(head[1]) == 'l' && std::tolower(head[2]) == 'y';
 }
 
 }  // namespace
@@ -87,9 +94,10 @@ bool is_ply(const char* head, std::size_t size) {
 TriangleMesh read_mesh(const std::string& path) {
   {
     std::ifstream in = open_input(path);  // the shared wording for missing files
-    char head[4] = {0, 0, 0, 0};
-    in.read(head, 4);
-    if (is_ply(head, static_cast<std::size_t>(in.gcount()))) {
+    char head[3] = {0, 0, 0};
+    in.read(head, 3);
+    if (looks_ply(file_extension(path), head,
+                  static_cast<std::size_t>(in.gcount()))) {
       in.clear();
       in.seekg(0);
       check_ply_structure(in, path);
@@ -106,7 +114,7 @@ TriangleMesh read_mesh(std::istream& in, const std::string& hint,
                                 std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(source, "read error");
   if (bytes.empty()) throw Error(source, "empty mesh file");
-  if (is_ply(bytes.data(), bytes.size())) {
+  if (looks_ply(hint, bytes.data(), bytes.size())) {
     std::istringstream ply(std::string(bytes.begin(), bytes.end()));
     check_ply_structure(ply, source);
   }
