@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -89,6 +90,53 @@ bool looks_ply(const std::string& extension, const char* head,
          std::tolower(head[1]) == 'l' && std::tolower(head[2]) == 'y';
 }
 
+bool looks_off(const std::string& extension, const char* head,
+               std::size_t size) {
+  std::string ext;
+  for (char c : extension) ext.push_back(static_cast<char>(std::tolower(c)));
+  if (ext == "off" || ext == ".off") return true;
+  return size >= 3 && std::memcmp(head, "OFF", 3) == 0;
+}
+
+// assimp's OFF loader allocates the vertex and face arrays from the
+// header's counts before it reads them (a 40-byte file announcing 10^9
+// vertices cost 12 GB; found by fuzzing). Each vertex takes at least 6
+// bytes ("0 0 0\n") and each face at least 2, so counts the file cannot
+// hold are refused first.
+void check_off_counts(const char* bytes, std::size_t size,
+                      const std::string& source) {
+  std::istringstream in(std::string(bytes, size));
+  std::string token;
+  long counts[2] = {-1, -1};
+  int found = 0;
+  bool first = true;
+  while (found < 2 && in >> token) {
+    if (token[0] == '#') {  // a comment to the end of the line
+      std::getline(in, token);
+      continue;
+    }
+    if (first && token.size() >= 3 &&
+        token.compare(token.size() - 3, 3, "OFF") == 0) {
+      first = false;
+      continue;
+    }
+    first = false;
+    char* end = nullptr;
+    const long v = std::strtol(token.c_str(), &end, 10);
+    if (end != token.c_str() + token.size() || v < 0)
+      throw Error(source, "OFF header: expected vertex and face counts, got '" +
+                              token + "'");
+    counts[found++] = v;
+  }
+  if (found < 2) throw Error(source, "OFF header: no vertex and face counts");
+  const double needed = 6.0 * counts[0] + 2.0 * counts[1];
+  if (needed > static_cast<double>(size))
+    throw Error(source, "OFF file is truncated: " + std::to_string(counts[0]) +
+                            " vertices and " + std::to_string(counts[1]) +
+                            " faces cannot fit in " + std::to_string(size) +
+                            " bytes");
+}
+
 }  // namespace
 
 TriangleMesh read_mesh(const std::string& path) {
@@ -96,11 +144,17 @@ TriangleMesh read_mesh(const std::string& path) {
     std::ifstream in = open_input(path);  // the shared wording for missing files
     char head[3] = {0, 0, 0};
     in.read(head, 3);
-    if (looks_ply(file_extension(path), head,
-                  static_cast<std::size_t>(in.gcount()))) {
+    const std::size_t got = static_cast<std::size_t>(in.gcount());
+    if (looks_ply(file_extension(path), head, got)) {
       in.clear();
       in.seekg(0);
       check_ply_structure(in, path);
+    } else if (looks_off(file_extension(path), head, got)) {
+      in.clear();
+      in.seekg(0);
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      check_off_counts(text.data(), text.size(), path);
     }
   }
   Assimp::Importer importer;
@@ -117,6 +171,8 @@ TriangleMesh read_mesh(std::istream& in, const std::string& hint,
   if (looks_ply(hint, bytes.data(), bytes.size())) {
     std::istringstream ply(std::string(bytes.begin(), bytes.end()));
     check_ply_structure(ply, source);
+  } else if (looks_off(hint, bytes.data(), bytes.size())) {
+    check_off_counts(bytes.data(), bytes.size(), source);
   }
   Assimp::Importer importer;
   configure(importer);

@@ -214,3 +214,32 @@ TEST(ReadMesh, Errors) {
 
 }  // namespace
 }  // namespace ts
+
+namespace ts {
+namespace {
+
+// The checks before assimp (fuzz findings, docs/fuzzing.md): valid OFF and
+// PLY meshes pass them with their triangles, headers the data cannot back
+// are refused with ts::Error.
+TEST(ReadMesh, OffAndPlyChecksPassValidFilesAndRefuseLyingHeaders) {
+  std::istringstream off("OFF\n# a comment\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                         "3 0 1 2\n3 0 2 3\n");
+  EXPECT_EQ(read_mesh(off, "off", "memory").triangle_count(), 2u);
+  std::istringstream big("OFF\n1000 1 0\n0 0 0\n");
+  EXPECT_THROW(read_mesh(big, "off", "memory"), Error);
+
+  const std::string ply_head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
+  std::istringstream ply(ply_head + "3 0 1 2\n");
+  EXPECT_EQ(read_mesh(ply, "ply", "memory").triangle_count(), 1u);
+  std::istringstream outside(ply_head + "3 0 1 3\n");
+  EXPECT_THROW(read_mesh(outside, "ply", "memory"), Error);
+  std::istringstream empty_face(ply_head + "0\n");
+  EXPECT_THROW(read_mesh(empty_face, "ply", "memory"), Error);
+}
+
+}  // namespace
+}  // namespace ts
