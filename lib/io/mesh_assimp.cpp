@@ -5,12 +5,19 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <vector>
 
 #include "core/error.h"
+#include "core/parse.h"
 #include "io/mesh.h"
 #include "io/open_input.h"
+#include "io/ply_check.h"
 
 namespace ts {
 
@@ -69,10 +76,87 @@ TriangleMesh to_mesh(const aiScene* scene, const Assimp::Importer& importer,
   return mesh;
 }
 
+// assimp's PLY loader is not safe on malformed files (it reads past its
+// buffer on a header without end_header, among others): a PLY is walked
+// with our own parser first (io/ply_check.h). assimp takes the PLY loader
+// for the extension (hint) "ply" in any case, whatever the content, and
+// for content starting with "ply" in any case; so do we.
+bool looks_ply(const std::string& extension, const char* head,
+               std::size_t size) {
+  std::string ext;
+  for (char c : extension) ext.push_back(static_cast<char>(std::tolower(c)));
+  if (ext == "ply" || ext == ".ply") return true;
+  return size >= 3 && std::tolower(head[0]) == 'p' &&
+         std::tolower(head[1]) == 'l' && std::tolower(head[2]) == 'y';
+}
+
+bool looks_off(const std::string& extension, const char* head,
+               std::size_t size) {
+  std::string ext;
+  for (char c : extension) ext.push_back(static_cast<char>(std::tolower(c)));
+  if (ext == "off" || ext == ".off") return true;
+  return size >= 3 && std::memcmp(head, "OFF", 3) == 0;
+}
+
+// assimp's OFF loader allocates the vertex and face arrays from the
+// header's counts before it reads them (a 40-byte file announcing 10^9
+// vertices cost 12 GB; found by fuzzing). Each vertex takes at least 6
+// bytes ("0 0 0\n") and each face at least 2, so counts the file cannot
+// hold are refused first.
+void check_off_counts(const char* bytes, std::size_t size,
+                      const std::string& source) {
+  std::istringstream in(std::string(bytes, size));
+  std::string token;
+  long counts[2] = {-1, -1};
+  int found = 0;
+  bool first = true;
+  while (found < 2 && in >> token) {
+    if (token[0] == '#') {  // a comment to the end of the line
+      std::getline(in, token);
+      continue;
+    }
+    if (first && token.size() >= 3 &&
+        token.compare(token.size() - 3, 3, "OFF") == 0) {
+      first = false;
+      continue;
+    }
+    first = false;
+    char* end = nullptr;
+    const long v = std::strtol(token.c_str(), &end, 10);
+    if (end != token.c_str() + token.size() || v < 0)
+      throw Error(source, "OFF header: expected vertex and face counts, got '" +
+                              token + "'");
+    counts[found++] = v;
+  }
+  if (found < 2) throw Error(source, "OFF header: no vertex and face counts");
+  const double needed = 6.0 * counts[0] + 2.0 * counts[1];
+  if (needed > static_cast<double>(size))
+    throw Error(source, "OFF file is truncated: " + std::to_string(counts[0]) +
+                            " vertices and " + std::to_string(counts[1]) +
+                            " faces cannot fit in " + std::to_string(size) +
+                            " bytes");
+}
+
 }  // namespace
 
 TriangleMesh read_mesh(const std::string& path) {
-  open_input(path);  // the shared wording for missing files and folders
+  {
+    std::ifstream in = open_input(path);  // the shared wording for missing files
+    char head[3] = {0, 0, 0};
+    in.read(head, 3);
+    const std::size_t got = static_cast<std::size_t>(in.gcount());
+    if (looks_ply(file_extension(path), head, got)) {
+      in.clear();
+      in.seekg(0);
+      check_ply_structure(in, path);
+    } else if (looks_off(file_extension(path), head, got)) {
+      in.clear();
+      in.seekg(0);
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      check_off_counts(text.data(), text.size(), path);
+    }
+  }
   Assimp::Importer importer;
   configure(importer);
   return to_mesh(importer.ReadFile(path, kImportFlags), importer, path);
@@ -84,6 +168,12 @@ TriangleMesh read_mesh(std::istream& in, const std::string& hint,
                                 std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(source, "read error");
   if (bytes.empty()) throw Error(source, "empty mesh file");
+  if (looks_ply(hint, bytes.data(), bytes.size())) {
+    std::istringstream ply(std::string(bytes.begin(), bytes.end()));
+    check_ply_structure(ply, source);
+  } else if (looks_off(hint, bytes.data(), bytes.size())) {
+    check_off_counts(bytes.data(), bytes.size(), source);
+  }
   Assimp::Importer importer;
   configure(importer);
   return to_mesh(importer.ReadFileFromMemory(bytes.data(), bytes.size(),

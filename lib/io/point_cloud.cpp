@@ -1,5 +1,6 @@
 #include "io/point_cloud.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "io/open_input.h"
+#include "io/ply_check.h"
 
 // Binary PCD is written in the host byte order and binary PLY here is
 // little-endian; both are read and written with memcpy, which is only right
@@ -133,6 +135,11 @@ PointList read_pcd(std::istream& in, const std::string& source) {
     fields[k].type = types[k];
     fields[k].count = counts.empty() ? 1 : counts[k];
   }
+  // Counts beyond 2^31 are refused before any multiplication (no overflow).
+  const long kMaxCount = 2147483647L;
+  for (const long c : {width, height, points_announced})
+    if (c > kMaxCount)
+      throw Error(source, "the PCD header announces more than 2^31 - 1 points");
   if (points_announced < 0) {
     if (width < 0 || height < 0)
       throw Error(source,
@@ -165,14 +172,22 @@ PointList read_pcd(std::istream& in, const std::string& source) {
     }
     values_per_point += f.count;
     bytes_per_point += f.size * f.count;
+    // A point record of at most 1 MiB: a header cannot make the reader
+    // allocate more per point than a real cloud needs (no overflow either).
+    if (bytes_per_point > (1 << 20))
+      throw Error(source, "a PCD point record of more than 1 MiB (FIELDS x "
+                          "SIZE x COUNT)");
   }
   for (int a = 0; a < 3; ++a)
     if (value_index[a] < 0)
       throw Error(source,
                   std::string("the PCD file has no field '") + "xyz"[a] + "'");
 
+  // The header's count is only a claim until the data holds the points:
+  // reserve at most 2^20 points up front, the vector grows from there.
   PointList points;
-  points.reserve(static_cast<std::size_t>(points_announced));
+  points.reserve(static_cast<std::size_t>(
+      std::min<long>(points_announced, 1L << 20)));
   if (data == "ascii") {
     long read = 0;
     while (read < points_announced && std::getline(in, line)) {
@@ -277,13 +292,17 @@ long load_count(const char* bytes, int size) {
   }
 }
 
-}  // namespace
 
-PointList read_ply(std::istream& in, const std::string& source) {
+// The PLY header up to and including end_header: its elements in order;
+// `binary` tells binary_little_endian from ascii.
+std::vector<PlyElement> read_ply_header(std::istream& in,
+                                        const std::string& source,
+                                        bool& binary) {
   std::string line;
   if (!std::getline(in, line) || trim(line) != "ply")
     throw Error(source, "not a PLY file (the first line must be 'ply')");
-  bool binary = false, have_format = false;
+  binary = false;
+  bool have_format = false;
   std::vector<PlyElement> elements;
   std::size_t number = 1;
   while (true) {
@@ -338,6 +357,96 @@ PointList read_ply(std::istream& in, const std::string& source) {
     }
   }
   if (!have_format) throw Error(source, "the PLY header has no format line");
+  return elements;
+}
+
+// A binary integer of `size` bytes (list lengths and indices); `is_signed`
+// for the signed types of 4 bytes (int, int32), which is how vertex indices
+// are stored.
+long load_integer(const char* bytes, int size, bool is_signed) {
+  if (size == 4 && is_signed) {
+    std::int32_t v;
+    std::memcpy(&v, bytes, 4);
+    return v;
+  }
+  if (size == 4) {
+    std::uint32_t v;
+    std::memcpy(&v, bytes, 4);
+    return static_cast<long>(v);
+  }
+  return load_count(bytes, size);
+}
+
+}  // namespace
+
+void check_ply_structure(std::istream& in, const std::string& source) {
+  bool binary = false;
+  const std::vector<PlyElement> elements = read_ply_header(in, source, binary);
+  long vertices = -1;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  for (const PlyElement& e : elements) {
+    if (e.properties.empty()) continue;  // holds no bytes
+    const bool face = e.name == "face";
+    char buf[8];
+    for (long i = 0; i < e.count; ++i) {
+      const std::string what =
+          e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
+      for (const PlyProperty& p : e.properties) {
+        // The corner indices of a face must name vertices of the file.
+        const bool indices = face && p.list &&
+                             (p.name == "vertex_indices" ||
+                              p.name == "vertex_index") &&
+                             !p.value.floating;
+        long items = 1;
+        std::string t;
+        if (p.list) {
+          if (binary) {
+            read_exact(in, buf, p.count.size, source, what);
+            items = load_count(buf, p.count.size);
+          } else {
+            if (!(in >> t))
+              throw Error(source, "truncated: the data ends inside " + what);
+            items = parse_int(t, source, what + " list length");
+          }
+          if (items < 0) throw Error(source, what + ": negative list length");
+          // assimp's triangulation aborts (an assertion) on empty faces.
+          if (indices && items == 0)
+            throw Error(source, what + ": a face without corners");
+        }
+        for (long m = 0; m < items; ++m) {
+          long index = 0;
+          if (binary) {
+            read_exact(in, buf, p.value.size, source, what);
+            if (indices) index = load_integer(buf, p.value.size, true);
+          } else {
+            if (!(in >> t))
+              throw Error(source, "truncated: the data ends inside " + what);
+            if (p.value.floating) {
+              char* end = nullptr;
+              std::strtod(t.c_str(), &end);
+              if (end != t.c_str() + t.size())
+                throw Error(source, what + ": expected a number for " +
+                                        p.name + ", got '" + t + "'");
+            } else {
+              index = parse_int(t, source, what + " " + p.name);
+            }
+          }
+          if (indices && (index < 0 || index >= vertices))
+            throw Error(source, what + ": vertex index " +
+                                    std::to_string(index) + " outside 0.." +
+                                    std::to_string(vertices - 1));
+        }
+      }
+    }
+  }
+}
+
+namespace {
+
+PointList read_ply_points(std::istream& in, const std::string& source) {
+  bool binary = false;
+  const std::vector<PlyElement> elements = read_ply_header(in, source, binary);
 
   PointList points;
   for (const PlyElement& e : elements) {
@@ -367,7 +476,13 @@ PointList read_ply(std::istream& in, const std::string& source) {
           throw Error(source, std::string("the PLY vertex element has no "
                                           "property '") +
                                   "xyz"[a] + "'");
-    if (is_vertex) points.reserve(static_cast<std::size_t>(e.count));
+    // An element without properties holds no bytes: nothing to read (its
+    // count, however large, must not spin the loop below).
+    if (!is_vertex && e.properties.empty()) continue;
+    // The count is a claim until the data holds the vertices (see read_pcd).
+    if (is_vertex)
+      points.reserve(
+          static_cast<std::size_t>(std::min<long>(e.count, 1L << 20)));
     char buf[8];
     for (long i = 0; i < e.count; ++i) {
       const std::string what =
@@ -419,6 +534,12 @@ PointList read_ply(std::istream& in, const std::string& source) {
     if (is_vertex) return points;
   }
   throw Error(source, "the PLY file has no vertex element");
+}
+
+}  // namespace
+
+PointList read_ply(std::istream& in, const std::string& source) {
+  return read_ply_points(in, source);
 }
 
 PointList read_point_cloud(const std::string& path) {
