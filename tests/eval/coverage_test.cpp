@@ -298,7 +298,9 @@ TEST(Coverage, StrictCountsExactlyTheOccupiedSurfaceVoxels) {
       ++missed_free;
       EXPECT_TRUE(on_wall);
     }
-    if (!on_wall) EXPECT_EQ(states[q], VoxelState::kMissedUnknown);
+    if (!on_wall) {
+      EXPECT_EQ(states[q], VoxelState::kMissedUnknown);
+    }
   }
   EXPECT_EQ(strict, n);
   EXPECT_EQ(missed_free, 29u * 29u - n);
