@@ -101,6 +101,9 @@ int main(int argc, char** argv) {
                  "Robot profile (fetch: eye-in-hand; turtlebot: fixed "
                  "camera) or .json path");
   cli.add_option("--camera", r.camera, "Camera profile (default: the robot's)");
+  cli.add_option("--planner", r.planner,
+                 "Who chooses the path: tensor (the paper's loop) or a "
+                 "baseline: frontier (Yamauchi 1997)");
   cli.add_flag("--force", r.force, "Replace an existing run folder / log");
   cli.add_option("--log-steps", r.log_steps,
                  "Folder for every time step's stage inputs and outputs (the "

@@ -1,5 +1,5 @@
 # The closed loop (Algorithm 1) composed from all modules above.
-ts_module(explore PUBLIC ts_core ts_io ts_map ts_field ts_topo ts_plan
+ts_module(explore PUBLIC ts_core ts_io ts_map ts_field ts_topo ts_plan ts_baseline
                   ts_camera ts_sim ts_recon ts_eval
                   PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 target_sources(ts_explore PRIVATE explore.cpp)

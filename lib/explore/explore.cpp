@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 
+#include "baseline/planner.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -307,6 +308,9 @@ class Explorer {
   // the cached one (from a cell inside it, the flood fill gives the same
   // component: the cache is exact).
   std::unique_ptr<ContactTest> contact_;
+  // The baseline that chooses the path instead of the field (--planner;
+  // null: the tensor loop).
+  std::unique_ptr<BaselinePlanner> baseline_;
   mutable std::unique_ptr<ReachableSpace> reach_;
   mutable bool reach_whole_ = false;
   const ReachableSpace& reachable() const;
@@ -324,6 +328,8 @@ class Explorer {
     MotionMode mode = MotionMode::kField;
     AdvectedPath path;  // no poses: the robot waits
   };
+  bool plan_baseline(int t, int s, const TensorField& seq, double dt,
+                     SubStepFiles* sub, SubPlan* plan);
   bool plan_travel(int t, int s, const TopologyGraph& graph,
                    const TensorField& seq, double dt, SubStepFiles* sub,
                    SubPlan* plan);
@@ -502,6 +508,47 @@ void Explorer::end_travel(int t, bool nearest) {
   if (nearest || d <= o_.transit_visited_radius)
     visited_.push_back(travel_target_);
   if (d <= o_.arrive_distance + 1e-9) harvested_.push_back(travel_target_);
+}
+
+// The baseline's path of sub-step s (--planner other than tensor): the one
+// point where a baseline replaces the field's choice. False: the baseline
+// has nothing left to explore (the run terminates).
+bool Explorer::plan_baseline(int t, int s, const TensorField& seq, double dt,
+                             SubStepFiles* sub, SubPlan* plan) {
+  PlannerInput in;
+  in.map = &floor_;
+  in.reach = &reachable();
+  in.tree = tree_.get();
+  in.floor_z = projection_.floor_z;
+  in.epsilon = projection_.epsilon;
+  in.robot_height = projection_.robot_height;
+  in.pose = pose_;
+  in.inside_scene = [this](const Eigen::Vector2d& p) { return inside_scene(p); };
+  in.step = t;
+  in.sub_step = s;
+  in.first_sub_step = s == o_.effective_start_frame();
+  in.start_time = seq.times[static_cast<std::size_t>(s)];
+  in.sub_step_length = dt;
+  in.transit = transit_;
+  PlannerStep step = baseline_->plan(in);
+  if (!step.note.empty())
+    log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+              ": " + to_string(baseline_->kind()) + ": " + step.note);
+  if (step.done) {
+    frontier_unobservable_ = step.given_up_left;
+    return false;
+  }
+  plan->mode = step.mode;
+  plan->path = std::move(step.path);
+  if (plan->path.poses.empty()) {
+    plan->path.poses = {{in.start_time, Pose3D::from_2d(pose_)}};
+    plan->mode = MotionMode::kWait;
+  }
+  sub->mode = plan->mode;
+  sub->routed = false;
+  turning_ = false;
+  last_routed_ = false;
+  return true;
 }
 
 // The travel path of sub-step s from the robot's pose: skeleton routing
@@ -751,6 +798,14 @@ void Explorer::prepare() {
   stages_.measure =
       make_measure_state(scene_.mesh, scene_.start, o_.octree.resolution,
                          projection_.epsilon, robot_.height, o_.tsdf);
+  PlannerKind planner = PlannerKind::kTensor;
+  parse_planner(o_.planner, &planner);
+  if (planner != PlannerKind::kTensor) {
+    PlannerSettings settings;
+    settings.seed = o_.seed;
+    baseline_ = make_planner(planner, settings);
+  }
+  summary_.planner = o_.planner;
   summary_.output = o_.output;
   summary_.log_steps = o_.log_steps;
   summary_.scene = scene_.description;
@@ -878,8 +933,10 @@ bool Explorer::time_step(int t) {
   start = Clock::now();
   TopologyGraph graph_raw;  // before info-gain, for the step log
   if (log_) graph_raw = graph;
-  score_graph(*stages_.gain, intrinsics_, graph);
-  graph = json_round_trip(graph);
+  if (!baseline_) {  // the gains steer the tensor loop only
+    score_graph(*stages_.gain, intrinsics_, graph);
+    graph = json_round_trip(graph);
+  }
   PathAdvector advector(seq, floor_, advect_);
   std::vector<StampedPose> base;  // the executed path of the step
   std::vector<StampedPose> base_written;  // as planned (path.tum's lines)
@@ -894,6 +951,19 @@ bool Explorer::time_step(int t) {
     sub.sub_step = s;
     sub.pose = pose_;
     sub.harvested = harvested_;
+    if (baseline_) {  // --planner: the baseline chooses the path
+      const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
+      SubPlan plan;
+      if (!plan_baseline(t, s, seq, dt, &sub, &plan)) {
+        terminate = true;
+        subs.push_back(std::move(sub));
+        break;
+      }
+      execute(plan, t_end, &sub, &base, &base_written, &base_modes, &events,
+              &row.motion);
+      subs.push_back(std::move(sub));
+      continue;
+    }
     sub.route = route_at(*stages_.gain, graph, floor_, pose_, harvested_,
                          o_.arrive_distance);
     const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
@@ -1268,6 +1338,7 @@ ExploreSummary Explorer::run(const std::atomic<bool>* stop) {
   progress.finish();
   summary_.robot_time_s = tau_;
   summary_.travel_m = path_length(path_);
+  if (baseline_) summary_.planner_counters = baseline_->counters();
   if (!rows_.empty()) {
     summary_.coverage = rows_.back().coverage;
     summary_.coverage_normal = rows_.back().coverage_normal;
@@ -1337,6 +1408,14 @@ void ExploreOptions::validate() const {
           "--skeleton-weight", "must be >= 0 per metre");
   require(std::isfinite(skeleton_band) && skeleton_band >= 0,
           "--skeleton-band", "must be >= 0 metres");
+  {
+    PlannerKind kind;
+    std::string names;
+    for (const std::string& n : planner_names())
+      names += (names.empty() ? "" : ", ") + n;
+    require(parse_planner(planner, &kind), "--planner",
+            "must be one of " + names + ", got '" + planner + "'");
+  }
   require(frontier_min_cells >= 1, "--frontier-min-cells", "must be >= 1");
   require(std::isfinite(stop_gain) && stop_gain >= 0, "--stop-gain",
           "must be >= 0");
@@ -1370,6 +1449,12 @@ std::string ExploreSummary::to_json() const {
       log_steps.empty() ? nlohmann::json() : nlohmann::json(log_steps);
   j["scene"] = scene;
   j["robot"] = robot;
+  j["planner"] = planner;
+  {
+    nlohmann::json counters = nlohmann::json::object();
+    for (const auto& [name, n] : planner_counters) counters[name] = n;
+    j["planner_counters"] = counters;
+  }
   j["stop_reason"] = stop_reason;
   j["terminated"] = terminated;
   j["steps"] = steps;

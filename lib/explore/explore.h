@@ -118,6 +118,7 @@
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/plan_types.h"
@@ -140,6 +141,13 @@ struct ExploreOptions {
   std::uint64_t scene_seed = 7;
   bool has_start = false;  // --start given (required for a bare mesh)
   Pose2D start;            // floor frame, metres / radians
+
+  // Who chooses the robot's path (issue 16, lib/baseline/planner.h):
+  // "tensor" (the paper's loop above) or a baseline ("frontier"). A
+  // baseline replaces routing and advection at every sub-step; the field
+  // is still built (its degenerate points are reported), the edge gains
+  // are not scored.
+  std::string planner = "tensor";
 
   std::string robot = "fetch";  // robot profile name or path
   std::string camera;           // camera profile; empty: the robot's
@@ -235,6 +243,9 @@ struct ExploreSummary {
   std::string log_steps;  // the step log folder, or ""
   std::string scene;      // what was explored ("built-in medium seed 7")
   std::string robot;
+  std::string planner;  // ExploreOptions::planner
+  // The baseline's counters (BaselinePlanner::counters; empty for tensor).
+  std::vector<std::pair<std::string, int>> planner_counters;
   std::string stop_reason;  // "terminated", "step budget", "time budget",
                             // "wall-clock budget", "stuck", "interrupted",
                             // "stop rule with frontier left" (frontier net

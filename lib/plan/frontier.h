@@ -49,4 +49,29 @@ FrontierReport find_frontier(
     const std::function<bool(const Eigen::Vector2d&)>& inside_scene,
     int min_cells = 1);
 
+// The frontier clusters themselves, for planners that choose among them
+// (the frontier-exploration baseline, lib/baseline/frontier_planner.h):
+// rules 1-3 above, and per cluster the geodesic distance from the robot
+// over the reachable cells: Dijkstra from the robot's cell (8-connected, a
+// side step costs one resolution, a diagonal sqrt(2), neighbours in a
+// fixed order; the robot's own cell starts the search even when it is not
+// reachable, as rule 4). Clusters in the row-major order of their first
+// cell (deterministic), members in the order they were found.
+struct FrontierCluster {
+  std::vector<Eigen::Vector2d> cells;  // member cell centres, metres
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  // mean of the cells
+  // The member cell nearest to the centroid (Euclidean; ties: the earlier
+  // member): a reachable point in the middle of the cluster.
+  Eigen::Vector2d middle = Eigen::Vector2d::Zero();
+  // The member cell of least geodesic distance (ties: the earlier member)
+  // and that distance in metres (+infinity: no member is reached).
+  Eigen::Vector2d nearest = Eigen::Vector2d::Zero();
+  double distance = 0.0;
+};
+std::vector<FrontierCluster> frontier_clusters(
+    const FloorMap& map, const ReachableSpace& reach,
+    const Eigen::Vector2d& robot,
+    const std::function<bool(const Eigen::Vector2d&)>& inside_scene,
+    int min_cells = 1);
+
 }  // namespace ts
