@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# explore --planner: a name not in the list is a usage error (exit 2, no
+# run folder); a short frontier run records its planner in run.json and the
+# JSON summary, and a tensor run (the default) says tensor.
+source "$TS_LIB_SH"
+T=explore
+OUT="$WORK/run"
+
+"$TS_BIN/$T" --help >"$WORK/help.txt" 2>&1 || fail "--help exit $?"
+grep -q -- "--planner" "$WORK/help.txt" || fail "--help lacks --planner"
+expect_error $T 2 "$OUT" -- --planner straight -o "$OUT"
+
+"$TS_BIN/$T" -q --planner frontier --preset small --scene-seed 1 \
+  --max-steps 2 -o "$WORK/f" >"$WORK/f.json" || fail "frontier run exit $?"
+[ "$(jq -r .planner "$WORK/f/run.json")" = frontier ] || fail "run.json planner"
+[ "$(jq -r .planner "$WORK/f.json")" = frontier ] || fail "summary planner"
+jq -e '.planner_counters.goals >= 1' "$WORK/f.json" >/dev/null ||
+  fail "no frontier goal chosen"
+jq -e '.motion.modes.frontier.sub_steps >= 1' "$WORK/f.json" >/dev/null ||
+  fail "no frontier motion counted"
+"$TS_BIN/$T" -q --preset small --scene-seed 1 --max-steps 1 -o "$WORK/t" \
+  >"$WORK/t.json" || fail "tensor run exit $?"
+[ "$(jq -r .planner "$WORK/t.json")" = tensor ] || fail "default planner"
+jq -e '.planner_counters == {}' "$WORK/t.json" >/dev/null ||
+  fail "tensor has planner counters"
+finish
