@@ -1,0 +1,46 @@
+# Scene sets of the benchmark workflow (bench/Snakefile, scripts/bench).
+# A scene id names how scene-gen makes it:
+#   <preset>-<seed>     scene-gen --preset <preset> --seed <seed>
+#   houseexpo-<name>    scene-gen --house-expo tests/data/real/house_expo/<name>.json
+#   map-<name>          scene-gen --floor-map of the repository's map <name>
+#                       (bench/Snakefile MAPS: willow = tests/data/real/willow)
+# `presets` expands to <preset>-<seed> for every listed preset and seed.
+# Variants: every planner (explore --planner) and, for the tensor planner,
+# every ablation (explore's switch of that name; interp-linear is
+# --interp linear). Seeds are explore's depth-noise seeds.
+
+quick:
+  # 2 small scenes x every planner, one seed: the workflow's own test
+  # (tests/bench_workflow); about 5 min with -j2 on this 2-core machine.
+  scenes: [small-1, small-2]
+  planners: [tensor, frontier]
+  ablations: []
+  seeds: [0]
+
+standard:
+  # What fits in about an hour with -j2 here: the three small test scenes,
+  # every planner and every tensor ablation, two noise seeds.
+  scenes: [small-1, small-2, small-3]
+  planners: [tensor, frontier]
+  ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
+              no-smoothing]
+  seeds: [0, 1]
+
+full:
+  # For a cluster (scripts/bench full --slurm): >= 100 scenes, procedural
+  # presets x seeds plus the repository's HouseExpo plan and map_server
+  # maps extruded into scenes, every planner and ablation, three seeds.
+  presets:
+    small: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
+            19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
+            35]
+    medium: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
+             19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34]
+    large: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
+            19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30]
+  # (the map_server test maps are too small for the robot: not used)
+  scenes: [houseexpo-0004d52d, map-willow]
+  planners: [tensor, frontier]
+  ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
+              no-smoothing]
+  seeds: [0, 1, 2]
