@@ -22,6 +22,7 @@ add_subdirectory(recon)
 add_subdirectory(eval)
 add_subdirectory(explore)
 add_subdirectory(tools)
+add_subdirectory(workflow)
 
 if(TS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

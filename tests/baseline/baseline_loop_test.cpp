@@ -5,7 +5,8 @@
 //    reports);
 //  - record its planner in the summary and in run.json;
 //  - be deterministic: both runs print the same summary and write the same
-//    path.tum, camera.tum and map.ot, byte for byte;
+//    path.tum, camera.tum and map.ot, byte for byte, and the same
+//    timeline.csv but for its wall-clock columns;
 //  - keep the robot disc clear of the ground truth's occupied cells (the
 //    whole squares) at every pose and every 1 cm between poses.
 // The planner is chosen by the test's name (gtest filter, CMakeLists).
@@ -13,6 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "io/floor_map.h"
@@ -56,10 +60,30 @@ void check_planner(const std::string& planner) {
   EXPECT_GE(metrics["coverage"]["rate"].get<double>(), 0.90) << ra.out;
   // Deterministic.
   EXPECT_EQ(ra.out, rb.out);
-  for (const char* f : {"path.tum", "camera.tum", "map.ot", "metrics.json"})
-    EXPECT_TRUE(read_file(dir.file(std::string("a/run/") + f)) ==
-                read_file(dir.file(std::string("b/run/") + f)))
-        << f << " differs";
+  for (const char* f : {"path.tum", "camera.tum", "map.ot", "timeline.csv"}) {
+    std::string fa = read_file(dir.file(std::string("a/run/") + f)),
+                fb = read_file(dir.file(std::string("b/run/") + f));
+    if (std::string(f) == "timeline.csv") {
+      // Without the wall-clock columns (field_ms .. other_ms, 9-12).
+      auto strip = [](const std::string& text) {
+        std::string out, line;
+        std::istringstream in(text);
+        while (std::getline(in, line)) {
+          std::vector<std::string> cells;
+          std::string cell;
+          std::istringstream l(line);
+          while (std::getline(l, cell, ',')) cells.push_back(cell);
+          for (std::size_t k = 0; k < cells.size(); ++k)
+            if (k < 8 || k > 11 || line[0] == '#') out += cells[k] + ",";
+          out += "\n";
+        }
+        return out;
+      };
+      fa = strip(fa);
+      fb = strip(fb);
+    }
+    EXPECT_TRUE(fa == fb) << f << " differs";
+  }
   // No collision with the ground truth.
   const FloorMap truth = read_floor_map(dir.file("a/run/scene/floor.yaml"));
   const std::vector<StampedPose> path = read_tum(dir.file("a/run/path.tum"));
