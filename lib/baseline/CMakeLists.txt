@@ -6,3 +6,11 @@ ts_module(baseline PUBLIC ts_core ts_io ts_map ts_plan)
 target_sources(ts_baseline PRIVATE planner.cpp)
 # frontier exploration (Yamauchi 1997; ROS explore_lite)
 target_sources(ts_baseline PRIVATE frontier_planner.cpp)
+# harmonic potential exploration (Shade & Newman 2011): Laplace solved by
+# CHOLMOD (SuiteSparse) through Eigen's CholmodSupport, as lib/field's
+# reference solve
+target_sources(ts_baseline PRIVATE harmonic_planner.cpp)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(ts_baseline PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ts_baseline PRIVATE ${CHOLMOD_LIBRARY})

@@ -9,17 +9,8 @@ namespace ts {
 
 std::vector<FrontierCluster> FrontierPlanner::clusters(const PlannerInput& in,
                                                        bool skip) const {
-  const ReachableSpace reach(column_, *column_contact_, in.pose.position());
-  return frontier_clusters(
-      column_, reach, in.pose.position(),
-      [&](const Eigen::Vector2d& p) {
-        if (in.inside_scene && !in.inside_scene(p)) return false;
-        if (skip)
-          for (const Eigen::Vector2d& q : given_up_)
-            if ((p - q).norm() <= o_.give_up_radius) return false;
-        return true;
-      },
-      o_.min_cells);
+  return maps_.clusters(in, skip ? given_up_ : std::vector<Eigen::Vector2d>(),
+                        o_.give_up_radius, o_.min_cells);
 }
 
 void FrontierPlanner::give_up() {
@@ -75,19 +66,7 @@ bool FrontierPlanner::choose_goal(const PlannerInput& in, PlannerStep* out) {
 PlannerStep FrontierPlanner::plan(const PlannerInput& in) {
   PlannerStep out;
   out.mode = MotionMode::kFrontier;
-  if (in.step != view_step_ || !contact_) {
-    view_ = with_robot_floor(*in.map, in.pose.position(),
-                             in.transit.robot_radius + o_.blind_margin);
-    contact_ = std::make_unique<ContactTest>(view_, in.transit.robot_radius);
-    column_ = in.tree ? with_robot_floor(
-                            column_known_floor(*in.map, *in.tree, in.floor_z,
-                                               in.epsilon, in.robot_height),
-                            in.pose.position(),
-                            in.transit.robot_radius + o_.column_blind_margin)
-                      : view_;
-    column_contact_ = std::make_unique<ContactTest>(column_, in.transit.robot_radius);
-    view_step_ = in.step;
-  }
+  maps_.update(in);
   // Rule 4: patience at the goal, and no progress.
   if (has_goal_ && (in.pose.position() - goal_).norm() <=
                        in.transit.arrive_distance + 1e-9 &&
@@ -105,7 +84,7 @@ PlannerStep FrontierPlanner::plan(const PlannerInput& in) {
     AdvectedPath path;
     bool ok = true;
     try {
-      path = plan_transit(view_, in.pose, goal_, in.start_time,
+      path = plan_transit(maps_.view(), in.pose, goal_, in.start_time,
                           in.sub_step_length, in.sub_step, in.transit);
     } catch (const Error& e) {
       ok = false;

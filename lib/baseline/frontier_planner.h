@@ -89,12 +89,7 @@ class FrontierPlanner : public BaselinePlanner {
   void give_up();
 
   FrontierPlannerOptions o_;
-  // Rule 1's map of the current time step and its contact test.
-  int view_step_ = -1;
-  FloorMap view_;  // the loop's map with the robot's floor (paths)
-  std::unique_ptr<ContactTest> contact_;
-  FloorMap column_;  // rule 1's column-known map
-  std::unique_ptr<ContactTest> column_contact_;
+  ExplorationMaps maps_{o_.blind_margin, o_.column_blind_margin};
   bool has_goal_ = false;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   int goal_step_ = 0;   // the time step the goal was chosen

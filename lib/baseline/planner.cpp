@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "baseline/frontier_planner.h"
+#include "baseline/harmonic_planner.h"
+#include "plan/turn_rate.h"
 #include "core/error.h"
 
 namespace ts {
@@ -18,6 +20,7 @@ struct Named {
 constexpr Named kPlanners[] = {
     {PlannerKind::kTensor, "tensor"},
     {PlannerKind::kFrontier, "frontier"},
+    {PlannerKind::kHarmonic, "harmonic"},
 };
 }  // namespace
 
@@ -81,12 +84,97 @@ FloorMap column_known_floor(const FloorMap& map, const octomap::OcTree& tree,
   return out;
 }
 
+bool ExplorationMaps::update(const PlannerInput& in) {
+  if (in.step == step_ && column_contact_) return false;
+  const double r = in.transit.robot_radius;
+  view_ = with_robot_floor(*in.map, in.pose.position(), r + blind_margin_);
+  column_ = in.tree ? with_robot_floor(
+                          column_known_floor(*in.map, *in.tree, in.floor_z,
+                                             in.epsilon, in.robot_height),
+                          in.pose.position(), r + column_blind_margin_)
+                    : view_;
+  column_contact_ = std::make_unique<ContactTest>(column_, r);
+  step_ = in.step;
+  return true;
+}
+
+std::vector<FrontierCluster> ExplorationMaps::clusters(
+    const PlannerInput& in, const std::vector<Eigen::Vector2d>& given_up,
+    double give_up_radius, int min_cells) const {
+  const ReachableSpace reach(column_, *column_contact_, in.pose.position());
+  return frontier_clusters(
+      column_, reach, in.pose.position(),
+      [&](const Eigen::Vector2d& p) {
+        if (in.inside_scene && !in.inside_scene(p)) return false;
+        for (const Eigen::Vector2d& q : given_up)
+          if ((p - q).norm() <= give_up_radius) return false;
+        return true;
+      },
+      min_cells);
+}
+
+AdvectedPath timed_path(const std::vector<Eigen::Vector2d>& in,
+                        const Pose2D& start, double start_time,
+                        double sub_step_length, int start_frame,
+                        const TransitOptions& transit) {
+  AdvectedPath out;
+  out.start_frame = start_frame;
+  out.start_time = start_time;
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> arc;
+  for (const Eigen::Vector2d& p : in) {
+    if (!points.empty() && (p - points.back()).norm() < 1e-9) continue;
+    arc.push_back(points.empty() ? 0.0
+                                 : arc.back() + (p - points.back()).norm());
+    points.push_back(p);
+  }
+  if (points.empty()) points.push_back(start.position()), arc.push_back(0.0);
+  const double s_exec = transit.speed * sub_step_length;
+  out.sub_step_end = points.size() - 1;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    if (arc[k] == s_exec) {
+      out.sub_step_end = k;
+      break;
+    }
+    if (arc[k] < s_exec && s_exec < arc[k + 1]) {
+      const double u = (s_exec - arc[k]) / (arc[k + 1] - arc[k]);
+      points.insert(points.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                    points[k] + u * (points[k + 1] - points[k]));
+      arc.insert(arc.begin() + static_cast<std::ptrdiff_t>(k + 1), s_exec);
+      out.sub_step_end = k + 1;
+      break;
+    }
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    double yaw = start.yaw;
+    if (k + 1 < points.size()) {
+      const Eigen::Vector2d d = points[k + 1] - points[k];
+      yaw = std::atan2(d.y(), d.x());
+    } else if (k > 0) {
+      const Eigen::Vector2d d = points[k] - points[k - 1];
+      yaw = std::atan2(d.y(), d.x());
+    }
+    StampedPose p;
+    p.time = k == out.sub_step_end && s_exec <= arc.back() && k > 0
+                 ? start_time + sub_step_length
+                 : start_time + arc[k] / transit.speed;
+    p.pose = Pose3D::from_2d({points[k].x(), points[k].y(), yaw});
+    out.poses.push_back(p);
+  }
+  out.length = arc.back();
+  out.duration = out.poses.back().time - out.poses.front().time;
+  limit_turn_rate(&out, start.yaw, transit.angular_speed, sub_step_length);
+  return out;
+}
+
 std::unique_ptr<BaselinePlanner> make_planner(PlannerKind kind,
                                               const PlannerSettings& settings) {
   (void)settings;
   switch (kind) {
     case PlannerKind::kFrontier:
       return std::make_unique<FrontierPlanner>();
+    case PlannerKind::kHarmonic:
+      return std::make_unique<HarmonicPlanner>();
     case PlannerKind::kTensor:
       break;
   }

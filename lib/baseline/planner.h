@@ -8,6 +8,7 @@
 // advect. Each baseline has a header of its own stating its algorithm and
 // source:
 //   frontier  frontier_planner.h  (Yamauchi 1997; ROS explore_lite)
+//   harmonic  harmonic_planner.h  (Shade & Newman 2011)
 // Positions in metres, floor frame; times in seconds of the field clock.
 
 #include <Eigen/Core>
@@ -21,6 +22,7 @@
 #include "core/plan_types.h"
 #include "core/pose.h"
 #include "io/floor_map.h"
+#include "plan/frontier.h"
 #include "plan/path_advect.h"
 #include "plan/route_plan.h"
 #include "plan/transit.h"
@@ -34,9 +36,10 @@ namespace ts {
 enum class PlannerKind {
   kTensor,    // the paper's loop (explore's own code, no baseline object)
   kFrontier,  // frontier_planner.h
+  kHarmonic,  // harmonic_planner.h
 };
 const char* to_string(PlannerKind kind);
-// "tensor", "frontier"; false for any other name.
+// "tensor", "frontier", "harmonic"; false for any other name.
 bool parse_planner(const std::string& name, PlannerKind* kind);
 // Every planner name, in the order above (help texts, the workflow).
 std::vector<std::string> planner_names();
@@ -110,6 +113,49 @@ FloorMap with_robot_floor(const FloorMap& map, const Eigen::Vector2d& robot,
 FloorMap column_known_floor(const FloorMap& map, const octomap::OcTree& tree,
                             double floor_z, double epsilon,
                             double robot_height);
+
+// The maps a baseline plans on, rebuilt at every new time step (update):
+//  - `view`: the loop's floor map with the robot's own floor (with_robot_
+//    floor, radius base + blind_margin): paths are planned on it;
+//  - `column`: the column-known map (column_known_floor, or `view` without
+//    a tree) with the robot's floor of radius base + column_blind_margin:
+//    its frontier is what is left to see (frontier_planner.h rule 1 says
+//    why), with its contact test.
+// clusters() gives its frontier clusters (plan/frontier.h
+// frontier_clusters) from the robot, without the unknown cells within
+// give_up_radius of a given-up point and outside the scene.
+class ExplorationMaps {
+ public:
+  ExplorationMaps(double blind_margin, double column_blind_margin)
+      : blind_margin_(blind_margin),
+        column_blind_margin_(column_blind_margin) {}
+  // True when the maps were rebuilt (a new time step).
+  bool update(const PlannerInput& in);
+  const FloorMap& view() const { return view_; }
+  const FloorMap& column() const { return column_; }
+  std::vector<FrontierCluster> clusters(
+      const PlannerInput& in, const std::vector<Eigen::Vector2d>& given_up,
+      double give_up_radius, int min_cells) const;
+
+ private:
+  double blind_margin_, column_blind_margin_;
+  int step_ = -1;
+  FloorMap view_, column_;
+  std::unique_ptr<ContactTest> column_contact_;
+};
+
+// A base path through `points` (metres; points[0] the robot's position,
+// spaced at most a few centimetres) as explore executes it, the way
+// plan_transit (plan/transit.h rule 6) times its paths: one pose per point,
+// yaw the direction of the segment leaving it (the last: the one reaching
+// it; a single point keeps start.yaw), time start_time + arc / speed, plus
+// a pose exactly at start_time + sub_step_length (sub_step_end) when the
+// path is that long; then re-timed by limit_turn_rate (plan/turn_rate.h)
+// from start.yaw at transit.angular_speed.
+AdvectedPath timed_path(const std::vector<Eigen::Vector2d>& points,
+                        const Pose2D& start, double start_time,
+                        double sub_step_length, int start_frame,
+                        const TransitOptions& transit);
 
 // A new planner of `kind` (not kTensor: explore runs that itself; throws
 // ts::Error("--planner", ...)).
