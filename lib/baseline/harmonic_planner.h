@@ -13,7 +13,10 @@
 // The rule, exactly (one call per sub-step of explore's loop):
 //  1. Frontier: the clusters of the column-known floor map
 //     (ExplorationMaps of baseline/planner.h, as frontier_planner.h rule 1,
-//     given-up points excluded). None reached from the robot: done.
+//     given-up points excluded), remembering the floor the robot stood
+//     next to (ExplorationMaps `remember`: phi's zero set would otherwise
+//     be the unseen ring around the robot). None reached from the robot:
+//     done.
 //  2. Domain D: the cells whose centre the robot disc can take, on the
 //     loop's floor map with the robot's own floor (ExplorationMaps::view)
 //     whose unknown cells count as occupied (the disc stays in known free
@@ -78,7 +81,7 @@ class HarmonicPlanner : public BaselinePlanner {
   Eigen::Vector2d gradient_at(const Eigen::Vector2d& p) const;
 
   HarmonicPlannerOptions o_;
-  ExplorationMaps maps_{o_.blind_margin, o_.column_blind_margin};
+  ExplorationMaps maps_{o_.blind_margin, o_.column_blind_margin, true};
   GridGeometry grid_;
   std::vector<double> phi_;
   std::vector<std::uint8_t> goal_, domain_;

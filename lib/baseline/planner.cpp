@@ -93,6 +93,27 @@ bool ExplorationMaps::update(const PlannerInput& in) {
                                              in.epsilon, in.robot_height),
                           in.pose.position(), r + column_blind_margin_)
                     : view_;
+  if (remember_ && in.tree) {
+    // Lattice keys: maps of successive steps share one lattice (map-
+    // project snaps the origin to the resolution).
+    Grid2D<std::int8_t>& c = column_.cells;
+    const double res = c.resolution();
+    auto key = [&](int i, int j) {
+      const Eigen::Vector2d p = c.cell_center(i, j);
+      return std::make_pair(std::lround(std::floor(p.x() / res)),
+                            std::lround(std::floor(p.y() / res)));
+    };
+    const double reach = r + column_blind_margin_;
+    for (int j = 0; j < c.height(); ++j)
+      for (int i = 0; i < c.width(); ++i) {
+        if (in.map->cells.at(i, j) != kCellFree) continue;
+        const auto k = key(i, j);
+        if ((c.cell_center(i, j) - in.pose.position()).norm() <= reach)
+          visited_.insert(k);
+        if (c.at(i, j) == kCellUnknown && visited_.count(k))
+          c.at(i, j) = kCellFree;
+      }
+  }
   column_contact_ = std::make_unique<ContactTest>(column_, r);
   step_ = in.step;
   return true;

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -126,9 +127,15 @@ FloorMap column_known_floor(const FloorMap& map, const octomap::OcTree& tree,
 // give_up_radius of a given-up point and outside the scene.
 class ExplorationMaps {
  public:
-  ExplorationMaps(double blind_margin, double column_blind_margin)
+  // `remember`: a cell that was once inside the robot's column floor disc
+  // stays free in `column` at later steps (the robot stood next to it: a
+  // planner that heads for the nearest unseen column would otherwise
+  // chase the unseen ring around itself, which moves with it).
+  ExplorationMaps(double blind_margin, double column_blind_margin,
+                  bool remember = false)
       : blind_margin_(blind_margin),
-        column_blind_margin_(column_blind_margin) {}
+        column_blind_margin_(column_blind_margin),
+        remember_(remember) {}
   // True when the maps were rebuilt (a new time step).
   bool update(const PlannerInput& in);
   const FloorMap& view() const { return view_; }
@@ -139,6 +146,8 @@ class ExplorationMaps {
 
  private:
   double blind_margin_, column_blind_margin_;
+  bool remember_ = false;
+  std::set<std::pair<long, long>> visited_;  // lattice cells (remember)
   int step_ = -1;
   FloorMap view_, column_;
   std::unique_ptr<ContactTest> column_contact_;
