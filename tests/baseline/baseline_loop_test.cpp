@@ -96,6 +96,7 @@ void check_planner(const std::string& planner) {
 }
 
 TEST(BaselineLoop, Frontier) { check_planner("frontier"); }
+TEST(BaselineLoop, Harmonic) { check_planner("harmonic"); }
 
 }  // namespace
 }  // namespace ts
