@@ -13,7 +13,7 @@ quick:
   # 2 small scenes x every planner, one seed: the workflow's own test
   # (tests/bench_workflow); about 5 min with -j2 on this 2-core machine.
   scenes: [small-1, small-2]
-  planners: [tensor, frontier]
+  planners: [tensor, frontier, harmonic]
   ablations: []
   seeds: [0]
 
@@ -29,7 +29,7 @@ standard:
 full:
   # For a cluster (scripts/bench full --slurm): >= 100 scenes, procedural
   # presets x seeds plus the repository's HouseExpo plan and map_server
-  # maps extruded into scenes, every planner and ablation, three seeds.
+  # map extruded into scenes, every planner and ablation, three seeds.
   presets:
     small: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
             19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34,
@@ -40,7 +40,7 @@ full:
             19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30]
   # (the map_server test maps are too small for the robot: not used)
   scenes: [houseexpo-0004d52d, map-willow]
-  planners: [tensor, frontier]
+  planners: [tensor, frontier, harmonic]
   ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
               no-smoothing]
   seeds: [0, 1, 2]

@@ -21,7 +21,11 @@ def check(ok, what):
 
 
 def rows_of(out):
-    with open(os.path.join(out, "results.csv")) as f:
+    path = os.path.join(out, "results.csv")
+    if not os.path.exists(path):
+        print("check_results: no %s" % path, file=sys.stderr)
+        sys.exit(1)
+    with open(path) as f:
         return list(csv.DictReader(f))
 
 
@@ -29,7 +33,7 @@ out = sys.argv[1]
 rows = rows_of(out)
 pairs = sorted((r["scene"], r["variant"]) for r in rows)
 want = sorted((s, v) for s in ("small-1", "small-2")
-              for v in ("tensor", "frontier"))
+              for v in ("tensor", "frontier", "harmonic"))
 check(pairs == want, "runs %s, expected %s" % (pairs, want))
 for r in rows:
     c = float(r["coverage"])
@@ -39,7 +43,8 @@ for r in rows:
           "travel / plan_ms of %s %s" % (r["scene"], r["variant"]))
 md = open(os.path.join(out, "results.md")).read()
 check("## Planners (the paper's Table 3)" in md, "results.md lacks the table")
-check("| frontier |" in md and "| tensor |" in md, "results.md lacks a planner")
+for v in ("tensor", "frontier", "harmonic"):
+    check("| %s |" % v in md, "results.md lacks planner " + v)
 check("reproduce" in md, "results.md states no claim")
 for png in ("coverage_vs_time.png", "bars.png"):
     p = os.path.join(out, "figures", png)
