@@ -18,13 +18,14 @@ quick:
   seeds: [0]
 
 standard:
-  # What fits in about an hour with -j2 here: the three small test scenes,
-  # every planner and every tensor ablation, two noise seeds.
+  # What fits in about an hour with -j2 here (the machine shared with other
+  # builds): the three small test scenes, tensor, frontier and every tensor
+  # ablation, one noise seed: 21 runs. (The CIs are then over the scenes.)
   scenes: [small-1, small-2, small-3]
   planners: [tensor, frontier]
   ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
               no-smoothing]
-  seeds: [0, 1]
+  seeds: [0]
 
 full:
   # For a cluster (scripts/bench full --slurm): >= 100 scenes, procedural
