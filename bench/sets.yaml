@@ -13,7 +13,7 @@ quick:
   # 2 small scenes x every planner, one seed: the workflow's own test
   # (tests/bench_workflow); about 5 min with -j2 on this 2-core machine.
   scenes: [small-1, small-2]
-  planners: [tensor, frontier, harmonic]
+  planners: [tensor, frontier, harmonic, potential]
   ablations: []
   seeds: [0]
 
@@ -41,7 +41,7 @@ full:
             19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30]
   # (the map_server test maps are too small for the robot: not used)
   scenes: [houseexpo-0004d52d, map-willow]
-  planners: [tensor, frontier, harmonic]
+  planners: [tensor, frontier, harmonic, potential]
   ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
               no-smoothing]
   seeds: [0, 1, 2]

@@ -6,6 +6,8 @@ ts_module(baseline PUBLIC ts_core ts_io ts_map ts_plan)
 target_sources(ts_baseline PRIVATE planner.cpp)
 # frontier exploration (Yamauchi 1997; ROS explore_lite)
 target_sources(ts_baseline PRIVATE frontier_planner.cpp)
+# potential field with random-walk escapes (Khatib 1986)
+target_sources(ts_baseline PRIVATE potential_planner.cpp)
 # harmonic potential exploration (Shade & Newman 2011): Laplace solved by
 # CHOLMOD (SuiteSparse) through Eigen's CholmodSupport, as lib/field's
 # reference solve

@@ -6,6 +6,7 @@
 
 #include "baseline/frontier_planner.h"
 #include "baseline/harmonic_planner.h"
+#include "baseline/potential_planner.h"
 #include "plan/turn_rate.h"
 #include "core/error.h"
 
@@ -21,6 +22,7 @@ constexpr Named kPlanners[] = {
     {PlannerKind::kTensor, "tensor"},
     {PlannerKind::kFrontier, "frontier"},
     {PlannerKind::kHarmonic, "harmonic"},
+    {PlannerKind::kPotential, "potential"},
 };
 }  // namespace
 
@@ -190,12 +192,14 @@ AdvectedPath timed_path(const std::vector<Eigen::Vector2d>& in,
 
 std::unique_ptr<BaselinePlanner> make_planner(PlannerKind kind,
                                               const PlannerSettings& settings) {
-  (void)settings;
   switch (kind) {
     case PlannerKind::kFrontier:
       return std::make_unique<FrontierPlanner>();
     case PlannerKind::kHarmonic:
       return std::make_unique<HarmonicPlanner>();
+    case PlannerKind::kPotential:
+      return std::make_unique<PotentialPlanner>(PotentialPlannerOptions{},
+                                                settings.seed);
     case PlannerKind::kTensor:
       break;
   }

@@ -9,6 +9,7 @@
 // source:
 //   frontier  frontier_planner.h  (Yamauchi 1997; ROS explore_lite)
 //   harmonic  harmonic_planner.h  (Shade & Newman 2011)
+//   potential potential_planner.h (Khatib 1986, random-walk escapes)
 // Positions in metres, floor frame; times in seconds of the field clock.
 
 #include <Eigen/Core>
@@ -38,9 +39,10 @@ enum class PlannerKind {
   kTensor,    // the paper's loop (explore's own code, no baseline object)
   kFrontier,  // frontier_planner.h
   kHarmonic,  // harmonic_planner.h
+  kPotential, // potential_planner.h
 };
 const char* to_string(PlannerKind kind);
-// "tensor", "frontier", "harmonic"; false for any other name.
+// "tensor", "frontier", "harmonic", "potential"; false for any other name.
 bool parse_planner(const std::string& name, PlannerKind* kind);
 // Every planner name, in the order above (help texts, the workflow).
 std::vector<std::string> planner_names();

@@ -144,7 +144,7 @@ struct ExploreOptions {
 
   // Who chooses the robot's path (issue 16, lib/baseline/planner.h):
   // "tensor" (the paper's loop above) or a baseline ("frontier",
-  // "harmonic"). A
+  // "harmonic", "potential"). A
   // baseline replaces routing and advection at every sub-step; the field
   // is still built (its degenerate points are reported), the edge gains
   // are not scored.

@@ -11,10 +11,11 @@ target_link_libraries(test_baseline_loop PRIVATE ts_testing GTest::gtest_main
 set_target_properties(test_baseline_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(test_baseline_loop explore)
-foreach(planner Frontier Harmonic)
+foreach(planner Frontier Harmonic Potential)
   add_test(NAME baseline/loop_${planner}
            COMMAND test_baseline_loop --gtest_filter=BaselineLoop.${planner})
   set_tests_properties(baseline/loop_${planner} PROPERTIES LABELS loop
                        TIMEOUT 1200)
 endforeach()
 ts_test(baseline harmonic_planner_test.cpp ts_baseline)
+ts_test(baseline potential_planner_test.cpp ts_baseline)

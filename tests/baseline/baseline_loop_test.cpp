@@ -97,6 +97,7 @@ void check_planner(const std::string& planner) {
 
 TEST(BaselineLoop, Frontier) { check_planner("frontier"); }
 TEST(BaselineLoop, Harmonic) { check_planner("harmonic"); }
+TEST(BaselineLoop, Potential) { check_planner("potential"); }
 
 }  // namespace
 }  // namespace ts

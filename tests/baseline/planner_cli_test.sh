@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # explore --planner: a name not in the list is a usage error (exit 2, no
-# run folder); short frontier and harmonic runs record its planner in run.json and the
+# run folder); short frontier, harmonic and potential runs record its planner in run.json and the
 # JSON summary, and a tensor run (the default) says tensor.
 source "$TS_LIB_SH"
 T=explore
@@ -25,6 +25,11 @@ jq -e '.planner_counters.solves >= 1' "$WORK/h.json" >/dev/null ||
   fail "no potential solved"
 jq -e '.motion.modes.field.metres > 0' "$WORK/h.json" >/dev/null ||
   fail "no harmonic motion counted"
+"$TS_BIN/$T" -q --planner potential --preset small --scene-seed 1 \
+  --max-steps 2 -o "$WORK/p" >"$WORK/p.json" || fail "potential run exit $?"
+[ "$(jq -r .planner "$WORK/p/run.json")" = potential ] || fail "run.json planner"
+jq -e '.planner_counters | has("escapes")' "$WORK/p.json" >/dev/null ||
+  fail "escapes not counted"
 "$TS_BIN/$T" -q --preset small --scene-seed 1 --max-steps 1 -o "$WORK/t" \
   >"$WORK/t.json" || fail "tensor run exit $?"
 [ "$(jq -r .planner "$WORK/t.json")" = tensor ] || fail "default planner"
