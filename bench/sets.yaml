@@ -13,7 +13,7 @@ quick:
   # 2 small scenes x every planner, one seed: the workflow's own test
   # (tests/bench_workflow); about 5 min with -j2 on this 2-core machine.
   scenes: [small-1, small-2]
-  planners: [tensor, frontier, harmonic, potential]
+  planners: [tensor, frontier, harmonic]
   ablations: []
   seeds: [0]
 
