@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -12,7 +14,11 @@
 #include "eval/coverage.h"
 #include "eval/path_metrics.h"
 #include "io/mesh.h"
+#include "io/camera_profile.h"
+#include "io/robot_profile.h"
+#include "io/floor_map.h"
 #include "io/octomap_io.h"
+#include "io/point_cloud.h"
 #include "io/scene_info.h"
 #include "io/timeline_csv.h"
 #include "io/tum_trajectory.h"
@@ -83,6 +89,8 @@ void EvalOptions::validate() const {
   if (scene.empty()) throw Error("--scene", "is required");
   if (run.empty()) throw Error("--run", "is required");
   if (output.empty()) throw Error("--output", "is required");
+  if (!missed.empty() && file_extension(missed) != ".ply")
+    throw Error("--missed", "must name a .ply file");
   if (!std::isfinite(robot_height) || robot_height < 0.0)
     throw Error("--robot-height", "must be >= 0 (0: the scene's)");
   if (!(resample_dt > 0.0) || !std::isfinite(resample_dt))
@@ -92,6 +100,7 @@ void EvalOptions::validate() const {
   if (!(mesh.threshold > 0.0) || !std::isfinite(mesh.threshold))
     throw Error("--threshold", "must be > 0 m");
   icp_options.validate();
+  observable_options.validate();
 }
 
 std::string evaluate_run(const EvalOptions& o) {
@@ -113,13 +122,40 @@ std::string evaluate_run(const EvalOptions& o) {
     if (!exists(f)) throw Error(f, "missing from the run folder");
   check_not_input(o.output, {scene_json, scene_mesh, map_path, mesh_path,
                              path_path, camera_path, timeline_path});
+  if (!o.missed.empty())
+    check_not_input(o.missed, {scene_json, scene_mesh, map_path, mesh_path,
+                               path_path, camera_path, timeline_path,
+                               o.output});
   AtomicFile out(o.output);  // a bad output folder fails before the work
+  std::optional<AtomicFile> missed_out;
+  if (!o.missed.empty()) missed_out.emplace(o.missed);
 
   const TriangleMesh truth_mesh = read_mesh(scene_mesh);
   const OctreeFile map = read_octree(map_path);
   const TriangleMesh fused = read_mesh(mesh_path);
   const std::vector<StampedPose> path = read_tum(path_path);
   const std::vector<StampedPose> camera = read_tum(camera_path);
+  // The robot: given, or the run's (run.json, which explore writes last).
+  std::string robot_name = o.robot;
+  if (robot_name.empty() && exists(o.run + "/run.json")) {
+    try {
+      std::ifstream in(o.run + "/run.json");
+      const Json r = Json::parse(in);
+      if (r.contains("robot") && r["robot"].is_string())
+        robot_name = r["robot"].get<std::string>();
+    } catch (const std::exception&) {
+      throw Error(o.run + "/run.json", "not a JSON run summary");
+    }
+  }
+  if (robot_name.empty()) robot_name = "fetch";
+  std::optional<RobotProfile> robot;
+  std::optional<CameraProfile> camera_profile;
+  std::optional<FloorMap> truth_floor;
+  if (o.observable) {
+    robot = load_robot_profile(robot_name);
+    camera_profile = load_camera_profile(robot->camera);
+    truth_floor = read_floor_map(resolve_beside(scene_json, scene.floor_map_file));
+  }
   const Timeline timeline = read_timeline(timeline_path);
   const bool with_scans = o.icp && is_dir(scans_path);
   std::optional<ScanLog> scans;
@@ -137,11 +173,22 @@ std::string evaluate_run(const EvalOptions& o) {
   } catch (const Error& e) {
     throw Error(scene_json, e.what());
   }
-  CoverageRates cov;
+  std::vector<VoxelState> states;
   try {
-    cov = surface_coverage(*map.tree, truth);
+    states = coverage_states(*map.tree, truth);
   } catch (const Error& e) {
     throw Error(map_path, e.what());
+  }
+  const CoverageRates cov = count_coverage(states);
+  std::optional<Observability> seen;
+  if (o.observable) {
+    try {
+      seen = observable_voxels(truth_mesh, truth, *truth_floor, *robot,
+                               *camera_profile, sv.start,
+                               o.observable_options);
+    } catch (const Error& e) {
+      throw Error(scene_json, e.what());
+    }
   }
 
   const PathMetrics pm = path_metrics(path, o.resample_dt, path_path);
@@ -178,6 +225,24 @@ std::string evaluate_run(const EvalOptions& o) {
   cn["rate"] = cov.normal.rate();
   cn["observed_voxels"] = cov.normal.observed;
   cn["ground_truth_voxels"] = cov.normal.total;
+  // Strict over the voxels some camera pose of the robot can see (an extra
+  // figure beside the headline rate; observable.h).
+  if (seen) {
+    const CoverageCount oc = observable_coverage(states, *seen);
+    Json& co = j["coverage_observable"];
+    co["rate"] = oc.rate();
+    co["observed_voxels"] = oc.observed;
+    co["observable_voxels"] = oc.total;
+    co["robot"] = robot_name;
+    co["base_positions"] = seen->base_positions;
+    co["camera_centres"] = seen->camera_centres;
+  } else {
+    j["coverage_observable"] = nullptr;
+  }
+  // The voxels neither rate counts, by the map's state of the voxel itself.
+  Json& cm = j["coverage_missed"];
+  cm["free_voxels"] = cov.missed_free;
+  cm["unknown_voxels"] = cov.missed_unknown;
   Json& p = j["path"];
   p["poses"] = pm.poses;
   p["travel_m"] = pm.travel_m;
@@ -241,8 +306,23 @@ std::string evaluate_run(const EvalOptions& o) {
   ms["trajectory"] = time_stats(rows, &TimelineRow::trajectory_ms);
   ms["other"] = time_stats(rows, &TimelineRow::other_ms);
 
+  if (missed_out) {
+    // The centres of the missed voxels (floor frame, m), free ones first.
+    PointList points;
+    for (VoxelState want :
+         {VoxelState::kMissedFree, VoxelState::kMissedUnknown})
+      for (std::size_t q = 0; q < states.size(); ++q)
+        if (states[q] == want)
+          points.push_back(
+              ((truth.voxels[q].cast<double>().array() + 0.5) * r)
+                  .matrix()
+                  .cast<float>());
+    write_ply(missed_out->stream(), points);
+  }
+
   const std::string text = j.dump();
   out.stream() << text << '\n';
+  if (missed_out) missed_out->commit();
   out.commit();
   return text;
 }

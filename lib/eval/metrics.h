@@ -21,6 +21,7 @@
 
 #include "eval/icp_rmse.h"
 #include "eval/mesh_metrics.h"
+#include "eval/observable.h"
 
 namespace ts {
 
@@ -28,9 +29,19 @@ struct EvalOptions {
   std::string scene;   // scene-gen folder (or its scene.json)
   std::string run;     // run folder
   std::string output;  // metrics.json
+  // Optional point cloud (.ply, binary) of the centres of the ground-truth
+  // voxels neither coverage rate counts (floor frame, m): the missed ones
+  // the map holds as free first, then the unknown ones. Empty: none.
+  std::string missed;
   // Top of the ground-truth band, metres; 0: the scene's robot_height (its
   // floor map's band). The band's bottom is the scene's epsilon.
   double robot_height = 0.0;
+  // The robot profile (name or path) whose camera poses decide which
+  // voxels are observable (observable.h); empty: the run's run.json
+  // "robot", else "fetch".
+  std::string robot;
+  bool observable = true;  // compute coverage_observable (observable.h)
+  ObservableOptions observable_options;
   double resample_dt = 0.4;  // s, angular acceleration (path_metrics.h)
   MeshCompareOptions mesh;
   bool icp = true;  // measure the ICP RMSE when the run has scans/
