@@ -10,18 +10,22 @@
 # --interp linear). Seeds are explore's depth-noise seeds.
 
 quick:
-  # 2 small scenes x every planner, one seed: the workflow's own test
-  # (tests/bench_workflow); about 5 min with -j2 on this 2-core machine.
+  # 2 small scenes x every planner, one seed: the workflow's own tests
+  # (tests/workflow); 8 runs, about 5 min with -j2 on this 2-core machine
+  # when it is quiet (25 min under a load of 12).
   scenes: [small-1, small-2]
-  planners: [tensor, frontier, harmonic]
+  planners: [tensor, frontier, harmonic, potential]
   ablations: []
   seeds: [0]
 
 standard:
-  # What fits in about an hour with -j2 here (the machine shared with other
-  # builds): the three small test scenes, tensor, frontier and every tensor
-  # ablation, one noise seed: 21 runs. (The CIs are then over the scenes.)
-  scenes: [small-1, small-2, small-3]
+  # What fits in about an hour with -j2 here while the machine is shared
+  # with other builds (load 12-16 on 2 cores: a small-scene run took 5-7
+  # min instead of 1-2): two small test scenes, tensor, frontier and every
+  # tensor ablation, one noise seed: 14 runs. The CIs are over 2 scenes,
+  # so they are wide; the set is meant to grow (seeds: [0, 1, 2], more
+  # scenes) on a quiet machine.
+  scenes: [small-1, small-2]
   planners: [tensor, frontier]
   ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
               no-smoothing]
