@@ -96,9 +96,16 @@ def by_variant(rows):
     return out
 
 
-def claim(lines, text, ok, detail):
-    lines.append("- %s: **%s** (%s)." % (
-        text, "reproduces" if ok else "does not reproduce", detail))
+def claim(lines, text, ok, detail, a=None, b=None):
+    """One line: the claim, whether the means agree with it, the numbers,
+    and whether the two 95 % intervals `a`, `b` (boot()) are disjoint."""
+    sig = ""
+    if a is not None and b is not None:
+        disjoint = a[2] < b[1] or b[2] < a[1]
+        sig = "; the 95 %% intervals %s" % (
+            "are disjoint" if disjoint else "overlap: not significant")
+    lines.append("- %s: **%s** by the means (%s%s)." % (
+        text, "reproduces" if ok else "does not reproduce", detail, sig))
 
 
 def main():
@@ -165,6 +172,10 @@ def main():
                 fmt(boot(r["ang_acc"] for r in g)),
                 fmt(boot(r["degenerate_mean"] for r in g), 1, 1),
                 fmt(boot(r["completeness"] for r in g), 100, 1)))
+    md.append("\nStop reasons: " + "; ".join(
+        "%s: %s" % (v, ", ".join(sorted(
+            "%s %s" % (r["scene"], r["stop_reason"]) for r in groups[v])))
+        for v in planners + ablations) + ".")
     # Claims: compared by the means (and said so with the numbers).
     md.append("\n## The paper's claims on these runs\n")
     lines = []
@@ -172,6 +183,9 @@ def main():
     def mean(v, key):
         s = boot(r[key] for r in groups.get(v, []))
         return None if s is None else s[0]
+
+    def ci(v, key):
+        return boot(r[key] for r in groups.get(v, []))
 
     t = groups.get("tensor")
     if t:
@@ -182,14 +196,17 @@ def main():
             if mt is not None and mb is not None:
                 claim(lines, "tensor reaches 90 %% coverage sooner than %s "
                       "(Table 3)" % v, mt < mb,
-                      "%.2f vs %.2f min" % (mt / 60, mb / 60))
+                      "%.2f vs %.2f min" % (mt / 60, mb / 60),
+                      ci("tensor", "t90_s"), ci(v, "t90_s"))
             ct, cb = mean("tensor", "coverage"), mean(v, "coverage")
             claim(lines, "tensor ends with more coverage than %s" % v,
-                  ct > cb, "%.1f vs %.1f %%" % (100 * ct, 100 * cb))
+                  ct > cb, "%.1f vs %.1f %%" % (100 * ct, 100 * cb),
+                  ci("tensor", "coverage"), ci(v, "coverage"))
             at, ab = mean("tensor", "ang_acc"), mean(v, "ang_acc")
             claim(lines, "tensor paths are smoother than %s paths (Fig. 13)"
                   % v, at < ab, "mean |angular acceleration| %.3f vs %.3f "
-                  "rad/s²" % (at, ab))
+                  "rad/s²" % (at, ab), ci("tensor", "ang_acc"),
+                  ci(v, "ang_acc"))
         pairs = [("tensor-no-global-routing", "travel_m", "global routing "
                   "cuts travel (Table 1, Fig. 16)", "m", 1),
                  ("tensor-interp-linear", "ang_acc", "space-time "
@@ -202,7 +219,7 @@ def main():
             if v in groups:
                 mt, mv = mean("tensor", key), mean(v, key)
                 claim(lines, text, mt < mv, "%.3f with vs %.3f without %s" %
-                      (mt, mv, unit))
+                      (mt, mv, unit), ci("tensor", key), ci(v, key))
         for v, text in [("tensor-fixed-camera", "camera optimisation raises "
                          "coverage (Fig. 18)"),
                         ("tensor-no-smoothing", "the smoothing terms keep "
@@ -210,7 +227,8 @@ def main():
             if v in groups:
                 mt, mv = mean("tensor", "coverage"), mean(v, "coverage")
                 claim(lines, text, mt >= mv, "%.1f vs %.1f %%" %
-                      (100 * mt, 100 * mv))
+                      (100 * mt, 100 * mv), ci("tensor", "coverage"),
+                      ci(v, "coverage"))
     md += lines or ["- (no tensor runs in this set)"]
     md.append("\nFigures: `figures/coverage_vs_time.png`, `figures/bars.png`.")
 
