@@ -1,0 +1,18 @@
+# Baseline planners for the comparisons of the paper's evaluation (issue 16,
+# design.md §7): the same loop (robot, sensor, OctoMap, camera optimisation,
+# budgets) with only the choice of the robot's path replaced.
+ts_module(baseline PUBLIC ts_core ts_io ts_map ts_plan)
+# the planner interface and the factory (explore --planner)
+target_sources(ts_baseline PRIVATE planner.cpp)
+# frontier exploration (Yamauchi 1997; ROS explore_lite)
+target_sources(ts_baseline PRIVATE frontier_planner.cpp)
+# potential field with random-walk escapes (Khatib 1986)
+target_sources(ts_baseline PRIVATE potential_planner.cpp)
+# harmonic potential exploration (Shade & Newman 2011): Laplace solved by
+# CHOLMOD (SuiteSparse) through Eigen's CholmodSupport, as lib/field's
+# reference solve
+target_sources(ts_baseline PRIVATE harmonic_planner.cpp)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(ts_baseline PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ts_baseline PRIVATE ${CHOLMOD_LIBRARY})
