@@ -7,6 +7,7 @@
 #include "baseline/frontier_planner.h"
 #include "baseline/harmonic_planner.h"
 #include "baseline/potential_planner.h"
+#include "plan/transit.h"
 #include "plan/turn_rate.h"
 #include "core/error.h"
 
@@ -140,9 +141,6 @@ AdvectedPath timed_path(const std::vector<Eigen::Vector2d>& in,
                         const Pose2D& start, double start_time,
                         double sub_step_length, int start_frame,
                         const TransitOptions& transit) {
-  AdvectedPath out;
-  out.start_frame = start_frame;
-  out.start_time = start_time;
   std::vector<Eigen::Vector2d> points;
   std::vector<double> arc;
   for (const Eigen::Vector2d& p : in) {
@@ -152,40 +150,9 @@ AdvectedPath timed_path(const std::vector<Eigen::Vector2d>& in,
     points.push_back(p);
   }
   if (points.empty()) points.push_back(start.position()), arc.push_back(0.0);
-  const double s_exec = transit.speed * sub_step_length;
-  out.sub_step_end = points.size() - 1;
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    if (arc[k] == s_exec) {
-      out.sub_step_end = k;
-      break;
-    }
-    if (arc[k] < s_exec && s_exec < arc[k + 1]) {
-      const double u = (s_exec - arc[k]) / (arc[k + 1] - arc[k]);
-      points.insert(points.begin() + static_cast<std::ptrdiff_t>(k + 1),
-                    points[k] + u * (points[k + 1] - points[k]));
-      arc.insert(arc.begin() + static_cast<std::ptrdiff_t>(k + 1), s_exec);
-      out.sub_step_end = k + 1;
-      break;
-    }
-  }
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    double yaw = start.yaw;
-    if (k + 1 < points.size()) {
-      const Eigen::Vector2d d = points[k + 1] - points[k];
-      yaw = std::atan2(d.y(), d.x());
-    } else if (k > 0) {
-      const Eigen::Vector2d d = points[k] - points[k - 1];
-      yaw = std::atan2(d.y(), d.x());
-    }
-    StampedPose p;
-    p.time = k == out.sub_step_end && s_exec <= arc.back() && k > 0
-                 ? start_time + sub_step_length
-                 : start_time + arc[k] / transit.speed;
-    p.pose = Pose3D::from_2d({points[k].x(), points[k].y(), yaw});
-    out.poses.push_back(p);
-  }
-  out.length = arc.back();
-  out.duration = out.poses.back().time - out.poses.front().time;
+  AdvectedPath out = stamp_polyline(&points, &arc, start, start_time,
+                                    sub_step_length, start_frame,
+                                    transit.speed);
   limit_turn_rate(&out, start.yaw, transit.angular_speed, sub_step_length);
   return out;
 }

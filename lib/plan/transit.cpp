@@ -102,6 +102,54 @@ void TransitOptions::validate() const {
     throw Error("--angular-speed", "must be finite (<= 0: no turn-rate limit)");
 }
 
+// Rule 6 after the subdivision (transit.h stamp_polyline).
+AdvectedPath stamp_polyline(std::vector<Eigen::Vector2d>* points_io,
+                            std::vector<double>* arc_io, const Pose2D& start,
+                            double start_time, double sub_step,
+                            int start_frame, double speed) {
+  std::vector<Eigen::Vector2d>& points = *points_io;
+  std::vector<double>& arc = *arc_io;
+  AdvectedPath out;
+  out.start_frame = start_frame;
+  out.start_time = start_time;
+  // Insert the sub-step end.
+  const double s_exec = speed * sub_step;
+  out.sub_step_end = points.size() - 1;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    if (arc[k] == s_exec) {
+      out.sub_step_end = k;
+      break;
+    }
+    if (arc[k] < s_exec && s_exec < arc[k + 1]) {
+      const double u = (s_exec - arc[k]) / (arc[k + 1] - arc[k]);
+      points.insert(points.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                    points[k] + u * (points[k + 1] - points[k]));
+      arc.insert(arc.begin() + static_cast<std::ptrdiff_t>(k + 1), s_exec);
+      out.sub_step_end = k + 1;
+      break;
+    }
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    double yaw = start.yaw;
+    if (k + 1 < points.size()) {
+      const Eigen::Vector2d d = points[k + 1] - points[k];
+      yaw = std::atan2(d.y(), d.x());
+    } else if (k > 0) {
+      const Eigen::Vector2d d = points[k] - points[k - 1];
+      yaw = std::atan2(d.y(), d.x());
+    }
+    StampedPose p;
+    p.time = k == out.sub_step_end && s_exec <= arc.back() && k > 0
+                 ? start_time + sub_step
+                 : start_time + arc[k] / speed;
+    p.pose = Pose3D::from_2d({points[k].x(), points[k].y(), yaw});
+    out.poses.push_back(p);
+  }
+  out.length = arc.back();
+  out.duration = out.poses.back().time - out.poses.front().time;
+  return out;
+}
+
 namespace {
 
 // Per map cell, the 3-4 chamfer distance (metres) to the nearest cell
@@ -360,9 +408,6 @@ AdvectedPath plan_drivable_path(const FloorMap& input, const Pose2D& start,
     }
 
   // Rule 6: poses.
-  AdvectedPath out;
-  out.start_frame = start_frame;
-  out.start_time = start_time;
   std::vector<Eigen::Vector2d> points{path.front()};
   std::vector<double> arc{0.0};
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
@@ -374,41 +419,8 @@ AdvectedPath plan_drivable_path(const FloorMap& input, const Pose2D& start,
       arc.push_back(arc.back() + len / n);
     }
   }
-  // Insert the sub-step end.
-  const double s_exec = o.speed * sub_step;
-  out.sub_step_end = points.size() - 1;
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    if (arc[k] == s_exec) {
-      out.sub_step_end = k;
-      break;
-    }
-    if (arc[k] < s_exec && s_exec < arc[k + 1]) {
-      const double u = (s_exec - arc[k]) / (arc[k + 1] - arc[k]);
-      points.insert(points.begin() + static_cast<std::ptrdiff_t>(k + 1),
-                    points[k] + u * (points[k + 1] - points[k]));
-      arc.insert(arc.begin() + static_cast<std::ptrdiff_t>(k + 1), s_exec);
-      out.sub_step_end = k + 1;
-      break;
-    }
-  }
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    double yaw = start.yaw;
-    if (k + 1 < points.size()) {
-      const Eigen::Vector2d d = points[k + 1] - points[k];
-      yaw = std::atan2(d.y(), d.x());
-    } else if (k > 0) {
-      const Eigen::Vector2d d = points[k] - points[k - 1];
-      yaw = std::atan2(d.y(), d.x());
-    }
-    StampedPose p;
-    p.time = k == out.sub_step_end && s_exec <= arc.back() && k > 0
-                 ? start_time + sub_step
-                 : start_time + arc[k] / o.speed;
-    p.pose = Pose3D::from_2d({points[k].x(), points[k].y(), yaw});
-    out.poses.push_back(p);
-  }
-  out.length = arc.back();
-  out.duration = out.poses.back().time - out.poses.front().time;
+  AdvectedPath out = stamp_polyline(&points, &arc, start, start_time,
+                                    sub_step, start_frame, o.speed);
   out.clearance = kInf;
   for (std::size_t k = 0; k + 1 < path.size(); ++k)
     out.clearance =

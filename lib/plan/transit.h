@@ -123,4 +123,17 @@ AdvectedPath plan_skeleton_path(const FloorMap& map, const Pose2D& start,
                                 double start_time, double sub_step,
                                 int start_frame, const TransitOptions& options);
 
+// Rule 6 on a polyline already subdivided: `points` (metres, the robot's
+// position first) with their arc lengths `arc` (m, from 0). Inserts the
+// point at the sub-step's end (arc speed * sub_step, when the polyline is
+// that long) into both, then stamps a pose per point: yaw of the segment
+// leaving it (the last: the segment reaching it; a single point keeps
+// start.yaw), time start_time + arc / speed (m/s), the inserted point
+// exactly start_time + sub_step (s). Fills poses, sub_step_end, length,
+// duration, start_time and start_frame; nothing else (no turn-rate limit).
+AdvectedPath stamp_polyline(std::vector<Eigen::Vector2d>* points,
+                            std::vector<double>* arc, const Pose2D& start,
+                            double start_time, double sub_step,
+                            int start_frame, double speed);
+
 }  // namespace ts
