@@ -152,6 +152,12 @@ int main(int argc, char** argv) {
                "step's start (the paper's rule: the camera looks there "
                "first). Default: every path keeps the disc in known space, "
                "so that the robot never meets an obstacle it has not seen");
+  cli.add_option("--start-zone", r.start_zone,
+                 "Radius (m) of the disc around the start pose that the "
+                 "known-space rule takes as drivable although unknown (the "
+                 "camera's blind zone). -1: from the mount with a fixed "
+                 "camera (floor nearer than the camera sees), 0 with a "
+                 "moving camera");
   cli.add_flag("!--no-frontier-net", r.frontier_net,
                "When the stop rule fires with reachable floor bordering "
                "unknown space, stop (\"stop rule with frontier left\") "

@@ -31,6 +31,7 @@ struct Options {
   ts::PathAdvectFiles files;
   std::string pose_text;    // "x,y,yaw" (m, m, rad)
   std::string target_text;  // --target "x,y" (m)
+  std::string start_zone_text;  // --start-zone "x,y,r" (m)
   ts::Pose2D pose;
   ts::PathAdvectOptions advect;
   double reference_yaw = std::numeric_limits<double>::quiet_NaN();  // rad
@@ -39,6 +40,12 @@ struct Options {
 
   void validate() {
     pose = ts::parse_pose2d(pose_text, "--pose");
+    if (!start_zone_text.empty()) {
+      const std::vector<double> z =
+          ts::parse_double_list(start_zone_text, "--start-zone", "x,y,r", 3);
+      advect.start_zone.center = {z[0], z[1]};
+      advect.start_zone.radius = z[2];
+    }
     advect.validate();
     if (!target_text.empty()) {
       const std::vector<double> t =
@@ -182,6 +189,10 @@ int main(int argc, char** argv) {
                "rule: only the camera looks there first). Default: the disc "
                "stays in known space, the path is cut before unknown cells "
                "(rule 13; also for --transit and --skeleton)");
+  cli.add_option("--start-zone", o.start_zone_text,
+                 "x,y,r (m): unknown cells within r of (x,y) count as known "
+                 "free for the known-space rule (the sensor's blind zone "
+                 "around the run's start; explore's steps.mk START_ZONE)");
   cli.add_option("--retreat-deadband", a.retreat_deadband,
                  "No wall retreat when the clearance is within this of "
                  "--wall-clearance (m)");

@@ -56,6 +56,9 @@ endif
 ifeq ($(UNKNOWN_BLOCKS),0)
   PATH_FLAGS += --drive-into-unknown
 endif
+ifneq ($(START_ZONE),)
+  PATH_FLAGS += --start-zone $(START_ZONE)
+endif
 
 # $(call sub_rules,STEP,S): route plan and pathline of sub-step S.
 define sub_rules

@@ -10,3 +10,6 @@ target_sources(ts_camera PRIVATE view_selection.cpp)
 target_sources(ts_camera PRIVATE rmf.cpp)
 # the arm workspace Psi: candidate pattern, membership, projection
 target_sources(ts_camera PRIVATE workspace.cpp)
+# the floor a base-fixed camera cannot see around the robot (explore's
+# start zone)
+target_sources(ts_camera PRIVATE blind_zone.cpp)

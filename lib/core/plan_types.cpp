@@ -1,5 +1,9 @@
 #include "core/plan_types.h"
 
+#include <cmath>
+
+#include "core/error.h"
+
 namespace ts {
 
 const char* to_string(PathEventType type) {
@@ -100,6 +104,13 @@ int MotionTally::sub_steps() const {
 double MotionTally::metres() const {
   return field.metres + routed.metres + skeleton.metres + geodesic.metres +
          frontier.metres + wait.metres;
+}
+
+void StartZone::validate() const {
+  if (!center.allFinite())
+    throw Error("--start-zone", "the centre must be finite");
+  if (!(std::isfinite(radius) && radius >= 0.0 && radius <= 100.0))
+    throw Error("--start-zone", "the radius must lie in [0, 100] metres");
 }
 
 }  // namespace ts

@@ -113,6 +113,22 @@ struct PathEvents {
   std::string provenance;
 };
 
+// A disc of floor (metres, floor frame) that the known-space rule
+// (path_advect.h rule 13, transit.h rule 0) takes as drivable although the
+// map still calls it unknown: the sensor's blind zone around the start
+// pose, which no view from there reaches (a camera fixed on the base and
+// tilted little sees the floor only from a distance ahead, so the ring
+// around the base stays unknown and the robot could never leave it).
+// explore sets it from the camera mount (start_zone_radius, explore.h);
+// radius 0: none.
+struct StartZone {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+  // Throws ts::Error("--start-zone", ...) unless the centre is finite and
+  // 0 <= radius <= 100 m (a larger zone is a mistake, not a blind zone).
+  void validate() const;
+};
+
 // Where the robot's motion came from (issue 13 item 3): every executed
 // sub-step is planned by one mode.
 enum class MotionMode {

@@ -23,6 +23,7 @@
 #include "explore/explore_stages.h"
 #include "explore/run_folder.h"
 #include "explore/step_log.h"
+#include "camera/blind_zone.h"
 #include "io/camera_intrinsics.h"
 #include "io/camera_profile.h"
 #include "io/mesh.h"
@@ -232,6 +233,7 @@ class Explorer {
   CameraProfile camera_;
   CameraIntrinsics intrinsics_;  // as the scan folder's intrinsics.json
   bool fixed_camera_ = false;
+  StartZone start_zone_;  // radius 0: none
   SceneData scene_;
   std::unique_ptr<DepthSimulator> sim_;
   std::unique_ptr<octomap::OcTree> tree_;
@@ -894,6 +896,17 @@ void Explorer::prepare() {
   transit_.step = advect_.step;
   transit_.angular_speed = robot_.max_angular_speed;
   transit_.unknown_blocks = o_.unknown_blocks;
+  start_zone_.center = scene_.start.position();
+  start_zone_.radius =
+      o_.start_zone >= 0.0 ? o_.start_zone
+      : fixed_camera_      ? floor_blind_radius(robot_.mount, intrinsics_)
+                           : 0.0;
+  if (!std::isfinite(start_zone_.radius))
+    throw Error(o_.robot, "the fixed camera sees no floor (it looks above "
+                          "the horizon); give --start-zone R");
+  advect_.start_zone = start_zone_;
+  transit_.start_zone = start_zone_;
+  advect_.validate();
   transit_.validate();
   stages_.robot = robot_;
   stages_.camera = camera_;
@@ -1422,6 +1435,7 @@ void Explorer::write_outputs() {
     p.skeleton_weight = o_.skeleton_weight;
     p.skeleton_band = o_.skeleton_band;
     p.unknown_blocks = o_.unknown_blocks;
+    p.start_zone = start_zone_;
     p.harvested_radius = o_.arrive_distance;
     p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
@@ -1531,6 +1545,9 @@ void ExploreOptions::validate() const {
   tsdf.validate();
   require(std::isfinite(transit_radius) && transit_radius >= 0,
           "--transit-radius", "must be >= 0 metres");
+  require(start_zone == -1.0 || (std::isfinite(start_zone) &&
+                                 start_zone >= 0 && start_zone <= 100),
+          "--start-zone", "must lie in [0, 100] metres (or -1: automatic)");
   require(std::isfinite(arrive_distance) && arrive_distance >= 0,
           "--arrive-distance", "must be >= 0 metres");
   require(transit_cooldown >= 0, "--transit-cooldown",

@@ -221,6 +221,14 @@ struct ExploreOptions {
   // (path_advect.h rule 13, transit.h rule 0; not in the paper, whose
   // robot re-plans while it scans).
   bool unknown_blocks = true;
+  // Radius (m) of the start zone (core/plan_types.h StartZone), the disc
+  // around the start pose that the known-space rule takes as drivable
+  // although unknown. -1: the camera's blind zone, floor_blind_radius
+  // (camera/blind_zone.h) of the mount with a fixed camera (Fetch with
+  // --fixed-camera: 1.83 m), none (0) with a camera the arm moves, which
+  // looks down at the floor around the base. Not in the paper (whose
+  // robot drives into unknown space).
+  double start_zone = -1.0;
   // Honest termination's safety net (see 2. above; not in the paper).
   bool frontier_net = true;
   int frontier_min_cells = 1;  // frontier clusters smaller are ignored

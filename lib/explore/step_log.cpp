@@ -122,6 +122,13 @@ void StepLog::commit(const StepLogParams& p) {
      << "SKELETON_BAND := " << format_double(p.skeleton_band) << "\n"
      << "ARRIVE_DISTANCE := " << format_double(p.arrive_distance) << "\n"
      << "UNKNOWN_BLOCKS := " << (p.unknown_blocks ? 1 : 0) << "\n"
+     << "START_ZONE := "
+     << (p.start_zone.radius > 0.0
+             ? format_double(p.start_zone.center.x()) + "," +
+                   format_double(p.start_zone.center.y()) + "," +
+                   format_double(p.start_zone.radius)
+             : std::string())
+     << "\n"
      << "HARVESTED_RADIUS := " << format_double(p.harvested_radius) << "\n"
      << "TRAJ_SAMPLES := " << p.traj_samples << "\n"
      << "TRAJ_CANDIDATES := " << p.traj_candidates << "\n"

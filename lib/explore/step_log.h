@@ -113,6 +113,7 @@ struct StepLogParams {
   double skeleton_band = 0.3;     // path-advect --skeleton-band
   double arrive_distance = 0.5;   // path-advect --arrive-distance
   bool unknown_blocks = true;     // false: path-advect --drive-into-unknown
+  StartZone start_zone;           // path-advect --start-zone (radius 0: none)
   double harvested_radius = 0.5;  // route-plan --harvested-radius
   int traj_samples = 10;
   int traj_candidates = 10;

@@ -79,10 +79,15 @@ class Obstacles {
 
   // Cells whose square comes nearer than `radius` metres to `center` are
   // not obstacles (the robot's own footprint: it stands there, so that
-  // space is free whatever the map says). radius <= 0: none excluded.
+  // space is free whatever the map says; or the start zone of
+  // plan_types.h). Each call adds a disc (two at most: the footprint and
+  // the start zone; a third replaces the second); radius <= 0: the call
+  // excludes nothing.
   void exclude_disc(const Eigen::Vector2d& center, double radius) {
-    exclude_center_ = center;
-    exclude_radius_ = radius;
+    if (radius <= 0.0) return;
+    const int n = excluded_ < 2 ? excluded_++ : 1;
+    exclude_center_[n] = center;
+    exclude_radius_[n] = radius;
   }
 
   // Distance (metres) from the segment [a, b] (a point when a == b) to the
@@ -108,9 +113,7 @@ class Obstacles {
             g.origin + Eigen::Vector2d(i, j) * g.resolution;
         const Eigen::Vector2d bhi =
             blo + Eigen::Vector2d::Constant(g.resolution);
-        if (exclude_radius_ > 0.0 &&
-            point_box_distance(exclude_center_, blo, bhi) < exclude_radius_)
-          continue;
+        if (excluded(blo, bhi)) continue;
         Eigen::Vector2d q;
         const double d = point ? point_box_distance(a, blo, bhi, &q)
                                : segment_box_distance(a, b, blo, bhi);
@@ -123,10 +126,19 @@ class Obstacles {
   }
 
  private:
+  bool excluded(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const {
+    for (int n = 0; n < excluded_; ++n)
+      if (point_box_distance(exclude_center_[n], lo, hi) < exclude_radius_[n])
+        return true;
+    return false;
+  }
+
   const Grid2D<std::uint8_t>& classes_;
   std::uint8_t which_;
-  Eigen::Vector2d exclude_center_ = Eigen::Vector2d::Zero();
-  double exclude_radius_ = 0.0;
+  int excluded_ = 0;
+  Eigen::Vector2d exclude_center_[2] = {Eigen::Vector2d::Zero(),
+                                        Eigen::Vector2d::Zero()};
+  double exclude_radius_[2] = {0.0, 0.0};
 };
 
 }  // namespace ts

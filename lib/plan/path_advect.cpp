@@ -217,6 +217,7 @@ void PathAdvectOptions::validate() const {
   non_negative(slow_down_distance, "--slow-down-distance");
   non_negative(branch_leave_distance, "--branch-leave-distance");
   non_negative(retreat_deadband, "--retreat-deadband");
+  start_zone.validate();
   if (!std::isfinite(angular_speed))
     throw Error("--angular-speed", "must be finite (<= 0: no turn-rate limit)");
   detection.validate();
@@ -605,6 +606,7 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
   // ----- rule 13: the disc stays in known space -----
   Obstacles unknown(space, SpaceClass::kUnknown);
   unknown.exclude_disc(p0, o.robot_radius);
+  unknown.exclude_disc(o.start_zone.center, o.start_zone.radius);
   auto known_clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return !o.unknown_blocks ||
            !(unknown.clearance(a, b, o.robot_radius) < o.robot_radius);
@@ -884,6 +886,7 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
       t.step = options.step;
       t.angular_speed = options.angular_speed;
       t.unknown_blocks = options.unknown_blocks;
+      t.start_zone = options.start_zone;
       const double t0 = seq.times[static_cast<std::size_t>(m)];
       const double dt = (seq.times.back() - seq.times.front()) / (frames - 1);
       if (files.skeleton) {

@@ -102,7 +102,10 @@
 //     clear of unknown cells too, so that it never drives into an obstacle
 //     it has not seen. Every straight segment of the path keeps a clearance
 //     >= robot_radius from every unknown cell square, except the cells the
-//     start disc overlaps (the robot stands there); the path is cut at the
+//     start disc overlaps (the robot stands there) and those whose square
+//     comes nearer than start_zone.radius to start_zone.center (the
+//     sensor's blind zone around the run's start pose, plan_types.h);
+//     the path is cut at the
 //     last safe point (bisection, as rule 8) and ends with a blocked event
 //     (target = the nearest unknown point; AdvectedPath::unknown_stop).
 //     The probe (rule 5) is not cut, so rule 10 still sees where the
@@ -145,6 +148,8 @@ struct PathAdvectOptions {
                                         // wall_clearance
   bool unknown_blocks = true;           // rule 13: the disc stays in known
                                         // space (false: the paper's rule)
+  StartZone start_zone;                 // rule 13: unknown but drivable
+                                        // (path-advect --start-zone)
   // rad/s, the base's turn-rate limit (robot profile; lib/plan/turn_rate.h):
   // the path starts with an in-place turn from the robot's yaw and slows
   // down in curves. <= 0: off (timestamps of the nominal clock, rule 1).

@@ -100,6 +100,7 @@ void TransitOptions::validate() const {
     throw Error("--step", "must lie in (0, 1] metres");
   if (!std::isfinite(angular_speed))
     throw Error("--angular-speed", "must be finite (<= 0: no turn-rate limit)");
+  start_zone.validate();
 }
 
 // Rule 6 after the subdivision (transit.h stamp_polyline).
@@ -259,9 +260,9 @@ std::vector<Eigen::Vector2d> skeleton_cell_path(const FloorMap& drivable,
 
 // Rule 0 (unknown_blocks): `map` with its unknown cells occupied, except
 // those whose square the disc of `radius` at `robot` overlaps (free: the
-// robot stands there).
+// robot stands there) or the start zone does.
 FloorMap known_space_map(const FloorMap& map, const Eigen::Vector2d& robot,
-                         double radius) {
+                         double radius, const StartZone& zone) {
   FloorMap out = map;
   const FreeSpace space(map);
   const GridGeometry& g = map.cells.geometry();
@@ -272,9 +273,10 @@ FloorMap known_space_map(const FloorMap& map, const Eigen::Vector2d& robot,
       const Eigen::Vector2d lo =
           g.origin + Eigen::Vector2d(i, j) * g.resolution;
       const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(g.resolution);
-      out.cells.at(i, j) = point_box_distance(robot, lo, hi) < radius
-                               ? kCellFree
-                               : kCellOccupied;
+      const bool drivable =
+          point_box_distance(robot, lo, hi) < radius ||
+          point_box_distance(zone.center, lo, hi) < zone.radius;
+      out.cells.at(i, j) = drivable ? kCellFree : kCellOccupied;
     }
   return out;
 }
@@ -288,7 +290,7 @@ AdvectedPath plan_drivable_path(const FloorMap& input, const Pose2D& start,
   o.validate();
   const Eigen::Vector2d p0 = start.position();
   const FloorMap known = o.unknown_blocks
-                             ? known_space_map(input, p0, o.robot_radius)
+                             ? known_space_map(input, p0, o.robot_radius, o.start_zone)
                              : FloorMap();
   const FloorMap& map = o.unknown_blocks ? known : input;
   const FreeSpace space(map);

@@ -9,8 +9,9 @@
 // The rule, exactly:
 //  0. Known space (TransitOptions::unknown_blocks, the default): the map's
 //     unknown cells are taken as occupied, except those whose square the
-//     start disc overlaps, which are taken as free (the robot stands
-//     there); rules 1-7 then run on that map.
+//     start disc overlaps (the robot stands there) or the start zone does
+//     (TransitOptions::start_zone, as path_advect.h rule 13), which are
+//     taken as free; rules 1-7 then run on that map.
 //  1. Drivable cells: the cells of ReachableSpace (route_plan.h) from the
 //     start, i.e. known-free cells whose centre disc of robot_radius touches
 //     no occupied cell, 8-connected to the robot. When the start cell is
@@ -70,6 +71,7 @@ struct TransitOptions {
   // disc overlaps. false: unknown cells are only not drivable for the
   // centre (rule 1) and the shortcuts (rule 4).
   bool unknown_blocks = true;
+  StartZone start_zone;  // rule 0: unknown cells taken as free
   // Throws ts::Error("--<option>", ...) unless speed > 0, robot_radius >=
   // 0, arrive_distance >= 0, 0 < step <= 1, all finite.
   void validate() const;

@@ -170,5 +170,39 @@ TEST_F(ExploreSmall, IsDeterministic) {
   }
 }
 
+// A camera fixed on the base (Fetch's ready pose, --fixed-camera) sees the
+// floor only from 1.83 m out (camera/blind_zone.h): the start zone lets
+// the robot leave the ring it cannot see, and the step log hands the zone
+// to the replay. Before the zone the run stood still (0.005 m in 10
+// steps, stuck); with --start-zone 0 it still does.
+TEST(ExploreFixedCamera, LeavesTheUnseenRingRoundTheStart) {
+  TempDir dir;
+  const testing::CommandResult r = run_tool(
+      "explore", options() + " --fixed-camera --max-steps 6 --log-steps " +
+                     quote(dir.file("log")) + " -o " + quote(dir.file("run")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_GT(summary["travel_m"].get<double>(), 1.0) << r.out;
+  const std::string mk = read_file(dir.file("log/steps.mk"));
+  const std::size_t at = mk.find("START_ZONE := ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string zone = mk.substr(at + 14, mk.find('\n', at) - at - 14);
+  const double radius = std::stod(zone.substr(zone.rfind(',') + 1));
+  EXPECT_NEAR(radius, 1.831, 1e-3) << zone;
+  // The zone is floor the camera has not seen: the disc must still keep
+  // clear of the ground truth's obstacles.
+  const FloorMap truth = read_floor_map(dir.file("run/scene/floor.yaml"));
+  const testing::PathClearance worst =
+      testing::path_clearance(truth, read_tum(dir.file("run/path.tum")));
+  EXPECT_GE(worst.metres, 0.28 - 1e-6) << "pose " << worst.pose;
+
+  const testing::CommandResult none = run_tool(
+      "explore", options() + " --fixed-camera --start-zone 0 --max-steps 3 -o " +
+                     quote(dir.file("none")));
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_LT(nlohmann::json::parse(none.out)["travel_m"].get<double>(), 0.05)
+      << none.out;
+}
+
 }  // namespace
 }  // namespace ts

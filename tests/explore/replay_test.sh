@@ -42,4 +42,22 @@ cmp -s <(grep -av PROVENANCE "$LOG/step_000/key_raw.tfield") \
   <(grep -av PROVENANCE "$WORK/replay2/step_000/key_raw.tfield") &&
   fail "field-build --ds 0.3 gave the logged key frame"
 
+# A fixed camera (--fixed-camera, Fetch's ready pose): steps.mk carries the
+# start zone (START_ZONE, path-advect --start-zone) and the replay of its
+# paths reproduces the logged ones.
+FLOG="$WORK/flog"
+"$TS_BIN/explore" --preset small --scene-seed 2 --max-steps 3 $LIGHT --fixed-camera \
+  --log-steps "$FLOG" -o "$WORK/frun" >/dev/null 2>"$WORK/fexplore.err" ||
+  fail "explore --fixed-camera: $(cat "$WORK/fexplore.err")"
+grep -q '^START_ZONE := [-0-9.]*,[-0-9.]*,1\.83' "$FLOG/steps.mk" ||
+  fail "steps.mk: $(grep START_ZONE "$FLOG/steps.mk")"
+grep -q '^FIXED_CAMERA := 1$' "$FLOG/steps.mk" || fail "steps.mk: no FIXED_CAMERA := 1"
+make -s -f "$TS_SOURCE/examples/replay/Makefile" LOG="$FLOG" OUT="$WORK/freplay" \
+  BIN="$TS_BIN" -j2 >"$WORK/fmake.out" 2>&1 || fail "make (fixed camera): $(tail -5 "$WORK/fmake.out")"
+if "$TS_SOURCE/examples/replay/compare.sh" "$FLOG" "$WORK/freplay" >"$WORK/fcompare.out"; then
+  pass "replay with a fixed camera: $(tail -1 "$WORK/fcompare.out")"
+else
+  fail "replay with a fixed camera: $(cat "$WORK/fcompare.out")"
+fi
+
 finish

@@ -371,6 +371,45 @@ FloorMap corridor_with_unknown(Pred unknown) {
   return map;
 }
 
+// Rule 13's start zone: the floor round the start pose that a base-fixed
+// camera never sees. Everything beyond the start disc is unknown: without
+// the zone the path is cut at once, with a 1 m zone round the run's start
+// (0, 0) it runs its full length, also from a later pose inside the zone,
+// and is cut where the disc would leave the zone.
+TEST(PathAdvect, TheStartZoneIsDrivable) {
+  const FloorMap map = corridor_with_unknown(
+      [](const Eigen::Vector2d& c) { return c.norm() > 0.3; });
+  // The field of the whole corridor (the known part alone has no wall).
+  const TensorField seq =
+      constant_sequence(key_frame_of(testing::straight_corridor()));
+  PathAdvectOptions o;
+  o.angular_speed = 0.0;
+  const AdvectedPath none = advect_path(seq, map, {0.0, 0.0, 0.0}, nullptr, o);
+  EXPECT_EQ(last_event(none).type, PathEventType::kBlocked) << describe(none);
+  EXPECT_LT(none.length, 0.1);
+  o.start_zone.center = {0.0, 0.0};
+  o.start_zone.radius = 1.0;
+  const AdvectedPath zone = advect_path(seq, map, {0.0, 0.0, 0.0}, nullptr, o);
+  EXPECT_EQ(last_event(zone).type, PathEventType::kEnd) << describe(zone);
+  EXPECT_NEAR(zone.length, 3 * 0.4 * 0.3, 1e-6);
+  const AdvectedPath later =
+      advect_path(seq, map, {0.3, 0.0, 0.0}, nullptr, o);
+  EXPECT_EQ(last_event(later).type, PathEventType::kEnd) << describe(later);
+  // From x = 0.5 the disc would pass the zone's edge: unknown cells whose
+  // square lies 1 m or more from (0, 0) begin at the cell edge at or above
+  // x = 1, so the centre stops 0.28 m before it.
+  const GridGeometry& g = map.cells.geometry();
+  const double edge =
+      g.origin.x() +
+      std::ceil((1.0 - g.origin.x()) / g.resolution - 1e-9) * g.resolution;
+  const AdvectedPath out = advect_path(seq, map, {0.5, 0.0, 0.0}, nullptr, o);
+  ASSERT_EQ(last_event(out).type, PathEventType::kBlocked) << describe(out);
+  EXPECT_TRUE(out.unknown_stop);
+  EXPECT_NEAR(xy(out.poses.back()).x(), edge - o.robot_radius, 2e-4);
+  o.start_zone.radius = -1.0;
+  EXPECT_THROW(o.validate(), Error);
+}
+
 TEST(PathAdvect, UnknownSpaceAheadIsFlagged) {
   // The corridor was scanned up to x = 1 only.
   const FloorMap map =

@@ -209,6 +209,33 @@ TEST(Transit, UnreachableTargetEndsAtTheNearestDrivablePoint) {
   EXPECT_NE(p.events.events.back().detail.find("nearest"), std::string::npos);
 }
 
+// Rule 0's start zone: unknown floor round the run's start is drivable.
+// The corridor is unknown within 1.2 m of the start except under the start
+// disc: without the zone no cell is drivable (an error), with a 1.2 m
+// zone it drives to the target (and its disc stays out of the unknown
+// cells outside the zone).
+TEST(Transit, TheStartZoneIsDrivable) {
+  FloorMap map = testing::straight_corridor();
+  const Eigen::Vector2d s0(-3.0, 0.0);
+  for (int j = 0; j < map.cells.height(); ++j)
+    for (int i = 0; i < map.cells.width(); ++i) {
+      const double d = (map.cells.cell_center(i, j) - s0).norm();
+      if (map.cells.at(i, j) == kCellFree && d > 0.3 && d < 1.2)
+        map.cells.at(i, j) = kCellUnknown;
+    }
+  const Pose2D start{s0.x(), s0.y(), 0.0};
+  const Eigen::Vector2d target(3.0, 0.0);
+  TransitOptions o;
+  o.arrive_distance = 0.0;
+  o.angular_speed = 0.0;
+  EXPECT_THROW(plan_transit(map, start, target, 0.0, 0.4, 5, o), Error);
+  o.start_zone.center = s0;
+  o.start_zone.radius = 1.2;
+  const AdvectedPath p = plan_transit(map, start, target, 0.0, 0.4, 5, o);
+  EXPECT_NEAR(p.poses.back().pose.translation.x(), 3.0, 0.05);
+  EXPECT_GE(testing::brute_clearance(p.poses, map), 0.28 - 1e-9);
+}
+
 TEST(Transit, BadStartThrows) {
   const FloorMap map = testing::l_corridor();
   TransitOptions o;
