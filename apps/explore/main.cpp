@@ -95,8 +95,11 @@ int main(int argc, char** argv) {
                  "Built-in scene preset (small, medium, large, office)");
   cli.add_option("--scene-seed", r.scene_seed, "Built-in scene seed");
   cli.add_option("--start", o.start,
-                 "Start pose x,y,yaw (m, m, rad; floor frame); required for "
-                 "a mesh, overrides scene.json");
+                 "Start pose x,y,yaw (m, m, rad; floor frame); overrides "
+                 "scene.json. A bare mesh without it: the floor is fitted "
+                 "(and moved to z = 0), the ground-truth map ray cast and "
+                 "the start put in the most open cell of the largest free "
+                 "area (lib/sim/mesh_floor.h)");
   cli.add_option("--robot", r.robot,
                  "Robot profile (fetch: eye-in-hand; turtlebot: fixed "
                  "camera) or .json path");

@@ -42,6 +42,7 @@
 #include "plan/transit.h"
 #include "plan/turn_rate.h"
 #include "sim/depth_sim.h"
+#include "sim/mesh_floor.h"
 #include "sim/scan_sim.h"
 #include "sim/scene_gen.h"
 
@@ -81,7 +82,32 @@ bool is_folder(const std::string& path) {
   return fs::is_directory(path, ec);
 }
 
-SceneData load_scene(const ExploreOptions& o, double robot_height) {
+// A bare mesh without --start (sim/mesh_floor.h): the floor plane, the
+// ground-truth map by ray casting and the start in its largest free area.
+// A floor away from z = 0 is moved there (the floor frame of every tool
+// has the floor at z = 0).
+void find_floor_and_start(SceneData* s, double robot_height,
+                          double base_radius) {
+  MeshFloorOptions mo;
+  mo.robot_height = robot_height;
+  mo.robot_radius = base_radius;
+  const MeshFloor f = mesh_floor(s->mesh, mo, s->source);
+  if (f.floor_z != 0.0) {
+    const float dz = static_cast<float>(f.floor_z);
+    for (Eigen::Vector3f& v : s->mesh.vertices) v.z() -= dz;
+  }
+  s->ground_truth = f.map;
+  s->start = f.start;
+  s->description += " (floor found at z = " + format_double(f.floor_z) +
+                    " m, tilt " + format_double(f.tilt_deg) +
+                    " deg; start from the mesh: " + format_double(f.start.x) +
+                    ", " + format_double(f.start.y) + ", " +
+                    format_double(f.start.yaw) + ", clearance " +
+                    format_double(f.start_clearance) + " m)";
+}
+
+SceneData load_scene(const ExploreOptions& o, double robot_height,
+                     double base_radius) {
   SceneData s;
   if (o.scene.empty()) {
     SceneOptions so;
@@ -109,20 +135,14 @@ SceneData load_scene(const ExploreOptions& o, double robot_height) {
       s.has_folder = true;
     } else {
       s.source = o.scene;
-      if (!o.has_start)
-        throw Error(o.scene,
-                    "holds no scene.json, so there is no start pose: give "
-                    "--start x,y,yaw");
       s.mesh = read_mesh(scene_mesh_path(o.scene));
+      if (!o.has_start) find_floor_and_start(&s, robot_height, base_radius);
     }
   } else {
     s.source = o.scene;
     s.description = o.scene;
-    if (!o.has_start)
-      throw Error(o.scene,
-                  "a mesh has no start pose: give --start x,y,yaw (floor "
-                  "frame, metres and radians)");
     s.mesh = read_mesh(o.scene);
+    if (!o.has_start) find_floor_and_start(&s, robot_height, base_radius);
   }
   if (o.has_start) {
     s.start = o.start;
@@ -862,7 +882,7 @@ void Explorer::prepare() {
   camera_ = load_camera_profile(o_.camera.empty() ? robot_.camera : o_.camera);
   intrinsics_ = intrinsics_round_trip(camera_.intrinsics);
   fixed_camera_ = o_.fixed_camera || robot_.mounting == CameraMounting::kFixed;
-  scene_ = load_scene(o_, robot_.height);
+  scene_ = load_scene(o_, robot_.height, robot_.base_radius);
   check_start(scene_, robot_.base_radius);
   const std::vector<std::string> comment = {"provenance: " + provenance_};
   if (log_)

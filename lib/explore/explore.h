@@ -161,7 +161,10 @@ struct ExploreOptions {
   std::string scene;
   std::string preset = "medium";
   std::uint64_t scene_seed = 7;
-  bool has_start = false;  // --start given (required for a bare mesh)
+  // --start given. A bare mesh without it: mesh_floor (sim/mesh_floor.h)
+  // finds the floor (the mesh is moved so that it lies at z = 0), the
+  // ground-truth map and the start pose.
+  bool has_start = false;
   Pose2D start;            // floor frame, metres / radians
 
   // Who chooses the robot's path (issue 16, lib/baseline/planner.h):

@@ -2,6 +2,9 @@
 ts_module(sim PUBLIC ts_core ts_io ts_map)
 # scene-gen: procedural scenes, HouseExpo plans and map_server maps
 target_sources(ts_sim PRIVATE scene_gen.cpp house_expo.cpp floor_map_scene.cpp)
+# explore --scene mesh without --start: floor, ground truth and start by
+# ray casting
+target_sources(ts_sim PRIVATE mesh_floor.cpp)
 # scan-sim: Embree depth ray casting, noise, trajectories -> TUM RGB-D
 target_sources(ts_sim PRIVATE depth_sim.cpp scan_sim.cpp)
 # Embree 3 casts the depth rays (only depth_sim.cpp includes it); OpenMP

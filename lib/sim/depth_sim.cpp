@@ -133,7 +133,8 @@ DepthSimulator::DepthSimulator(const TriangleMesh& mesh,
 
 double DepthSimulator::first_hit(const Eigen::Vector3d& o,
                                  const Eigen::Vector3d& d,
-                                 double max_distance) const {
+                                 double max_distance,
+                                 std::size_t* triangle) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -153,6 +154,7 @@ double DepthSimulator::first_hit(const Eigen::Vector3d& o,
   rtcIntersect1(impl_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
     return std::numeric_limits<double>::infinity();
+  if (triangle) *triangle = rh.hit.primID;
   return rh.ray.tfar;
 }
 

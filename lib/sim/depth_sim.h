@@ -76,9 +76,11 @@ class DepthSimulator {
 
   // The distance (metres) along each ray (origin o, unit direction d, world
   // frame) to its first hit of the mesh within (0, max_distance]; +inf for
-  // none. Both faces count, as in render. Thread-safe.
+  // none. Both faces count, as in render. `triangle` (may be null)
+  // receives the index in the mesh's triangle list of the triangle hit
+  // (unchanged when nothing is hit). Thread-safe.
   double first_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                   double max_distance) const;
+                   double max_distance, std::size_t* triangle = nullptr) const;
 
  private:
   struct Impl;

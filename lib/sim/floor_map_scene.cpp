@@ -93,67 +93,16 @@ Scene extrude_floor_map(const FloorMap& map, const SceneOptions& options,
   }
   if (free_cells == 0) throw Error(map_path, "the map has no free cell");
 
-  // The largest free component.
-  const std::vector<int> label = label_components(free_mask);
-  std::vector<long> size;
-  for (int l : label)
-    if (l >= 0) {
-      if (l >= static_cast<int>(size.size())) size.resize(l + 1, 0);
-      ++size[l];
-    }
-  const int biggest = static_cast<int>(
-      std::max_element(size.begin(), size.end()) - size.begin());
-
-  // Distances on the mask padded by one non-free cell all round, so the
-  // map's edge counts as an obstacle.
-  GridGeometry pg = g;
-  pg.width += 2;
-  pg.height += 2;
-  pg.origin -= Eigen::Vector2d::Constant(res);
-  Grid2D<std::int8_t> padded(pg, 0);
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i)
-      padded.at(i + 1, j + 1) = free_mask.at(i, j);
-  const std::vector<float> dist = distance_cells(padded);
-  long best = -1;
-  float best_dist = -1.0f;
-  int lo_i = g.width, lo_j = g.height, hi_i = -1, hi_j = -1;
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      const std::size_t k = g.index(i, j);
-      if (label[k] != biggest) continue;
-      lo_i = std::min(lo_i, i);
-      lo_j = std::min(lo_j, j);
-      hi_i = std::max(hi_i, i);
-      hi_j = std::max(hi_j, j);
-      const float d = dist[pg.index(i + 1, j + 1)];
-      if (d > best_dist) {
-        best_dist = d;
-        best = static_cast<long>(k);
-      }
-    }
-  const int si = static_cast<int>(best % g.width);
-  const int sj = static_cast<int>(best / g.width);
-  // The exact clearance: distance from the centre to the nearest non-free
-  // cell square (padding included), searched within the transform's
-  // centre distance plus one cell (the nearest square is no farther).
-  const int reach = static_cast<int>(std::ceil(best_dist)) + 1;
-  double clearance_cells = best_dist;
-  for (int dj = -reach; dj <= reach; ++dj)
-    for (int di = -reach; di <= reach; ++di) {
-      const int pi = si + 1 + di, pj = sj + 1 + dj;
-      if (!pg.inside(pi, pj) || padded.at(pi, pj)) continue;
-      // Square [di - 0.5, di + 0.5] x [dj - 0.5, dj + 0.5] seen from 0.
-      const double dx = std::max(0.0, std::abs(di) - 0.5);
-      const double dy = std::max(0.0, std::abs(dj) - 0.5);
-      clearance_cells = std::min(clearance_cells, std::hypot(dx, dy));
-    }
-  const double clearance = nm(clearance_cells * res);
+  const FreeStart fs = largest_free_start(free_mask);
+  const int si = fs.i, sj = fs.j;
+  const int lo_i = fs.lo.x(), lo_j = fs.lo.y(), hi_i = fs.hi.x(),
+            hi_j = fs.hi.y();
+  const double clearance = nm(fs.clearance);
   const double need = robot_radius + res;
   if (clearance < need - 1e-9)
     throw Error(map_path,
                 "no start pose: the largest free area (" +
-                    format_double(nm(size[biggest] * res * res)) +
+                    format_double(nm(fs.cells * res * res)) +
                     " m^2) has at most " + format_double(clearance) +
                     " m of clearance, the robot needs " +
                     format_double(nm(need)) + " m (--robot-radius " +
@@ -193,7 +142,7 @@ Scene extrude_floor_map(const FloorMap& map, const SceneOptions& options,
   room.type = "room";
   room.boxes = {Eigen::Vector4d(box[0].x(), box[0].y(), box[2].x(),
                                 box[2].y())};
-  room.area_m2 = nm(size[biggest] * res * res);
+  room.area_m2 = nm(fs.cells * res * res);
   info.rooms.push_back(room);
   info.area_m2 = room.area_m2;
   // The bounding box of the mesh: the map's free and occupied cells, from
@@ -214,7 +163,7 @@ Scene extrude_floor_map(const FloorMap& map, const SceneOptions& options,
   const Eigen::Vector2d sp = g.cell_center(si, sj);
   info.start.x = nm(sp.x());
   info.start.y = nm(sp.y());
-  info.start.yaw = longest_free_axis(free_mask, si, sj) * (M_PI / 2);
+  info.start.yaw = fs.yaw;
   info.start_clearance = clearance;
   scene.floor_map = std::move(truth);
   return scene;

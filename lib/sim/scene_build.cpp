@@ -528,4 +528,70 @@ Scene finish_scene(SceneDraft d, const SceneOptions& o, SceneInfo info,
   return scene;
 }
 
+FreeStart largest_free_start(const Grid2D<std::int8_t>& free_mask) {
+  const GridGeometry& g = free_mask.geometry();
+  const std::vector<int> label = label_components(free_mask);
+  std::vector<long> size;
+  for (int l : label)
+    if (l >= 0) {
+      if (l >= static_cast<int>(size.size())) size.resize(l + 1, 0);
+      ++size[l];
+    }
+  if (size.empty()) throw Error("", "the map has no free cell");
+  const int biggest = static_cast<int>(
+      std::max_element(size.begin(), size.end()) - size.begin());
+
+  // Distances on the mask padded by one non-free cell all round, so the
+  // map's edge counts as an obstacle.
+  GridGeometry pg = g;
+  pg.width += 2;
+  pg.height += 2;
+  pg.origin -= Eigen::Vector2d::Constant(g.resolution);
+  Grid2D<std::int8_t> padded(pg, 0);
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i)
+      padded.at(i + 1, j + 1) = free_mask.at(i, j);
+  const std::vector<float> dist = distance_cells(padded);
+  FreeStart out;
+  out.cells = size[static_cast<std::size_t>(biggest)];
+  long best = -1;
+  float best_dist = -1.0f;
+  int lo_i = g.width, lo_j = g.height, hi_i = -1, hi_j = -1;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const std::size_t k = g.index(i, j);
+      if (label[k] != biggest) continue;
+      lo_i = std::min(lo_i, i);
+      lo_j = std::min(lo_j, j);
+      hi_i = std::max(hi_i, i);
+      hi_j = std::max(hi_j, j);
+      const float d = dist[pg.index(i + 1, j + 1)];
+      if (d > best_dist) {
+        best_dist = d;
+        best = static_cast<long>(k);
+      }
+    }
+  out.i = static_cast<int>(best % g.width);
+  out.j = static_cast<int>(best / g.width);
+  out.lo = {lo_i, lo_j};
+  out.hi = {hi_i, hi_j};
+  // The exact clearance: distance from the centre to the nearest non-free
+  // cell square (padding included), searched within the transform's
+  // centre distance plus one cell (the nearest square is no farther).
+  const int reach = static_cast<int>(std::ceil(best_dist)) + 1;
+  double clearance_cells = best_dist;
+  for (int dj = -reach; dj <= reach; ++dj)
+    for (int di = -reach; di <= reach; ++di) {
+      const int pi = out.i + 1 + di, pj = out.j + 1 + dj;
+      if (!pg.inside(pi, pj) || padded.at(pi, pj)) continue;
+      // Square [di - 0.5, di + 0.5] x [dj - 0.5, dj + 0.5] seen from 0.
+      const double dx = std::max(0.0, std::abs(di) - 0.5);
+      const double dy = std::max(0.0, std::abs(dj) - 0.5);
+      clearance_cells = std::min(clearance_cells, std::hypot(dx, dy));
+    }
+  out.clearance = clearance_cells * g.resolution;
+  out.yaw = longest_free_axis(free_mask, out.i, out.j) * (M_PI / 2);
+  return out;
+}
+
 }  // namespace ts

@@ -93,4 +93,22 @@ std::vector<float> distance_cells(const Grid2D<std::int8_t>& mask);
 // start yaw of a scene is this times pi/2.
 int longest_free_axis(const Grid2D<std::int8_t>& free_mask, int i0, int j0);
 
+// The start cell of a map: in the 4-connected free component (free_mask !=
+// 0) holding the most cells (the first in row-major order on ties), its
+// cell whose centre is farthest from every non-free cell and from the
+// grid's edge (the first in row-major order on ties), facing the axis
+// direction with the longest free run. clearance: the exact distance
+// (metres) from that centre to the nearest non-free cell's square or the
+// grid's edge. cells: the component's size; [lo, hi] its bounding cells.
+// Used by extrude_floor_map and mesh_floor (sim/mesh_floor.h). Throws
+// ts::Error("", ...) when the mask holds no free cell.
+struct FreeStart {
+  int i = 0, j = 0;  // the start cell
+  double yaw = 0.0;  // radians: 0, pi/2, pi or 3 pi / 2
+  double clearance = 0.0;
+  long cells = 0;
+  Eigen::Vector2i lo = Eigen::Vector2i::Zero(), hi = Eigen::Vector2i::Zero();
+};
+FreeStart largest_free_start(const Grid2D<std::int8_t>& free_mask);
+
 }  // namespace ts

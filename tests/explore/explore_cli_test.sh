@@ -38,11 +38,21 @@ expect_error $T 2 "$OUT" -- --view-gain 0 -o "$OUT"
 # A scene (scene-gen) and what can be wrong with it.
 "$TS_BIN/scene-gen" --preset small --seed 7 -o "$WORK/scene" >/dev/null ||
   fail "scene-gen"
-# A folder without scene.json has no start pose; a bare mesh neither.
+# A folder without scene.json and a bare mesh have no start pose: explore
+# finds the floor, the ground truth and a start in the mesh
+# (lib/sim/mesh_floor.h) and says so in run.json's "scene".
 mkdir "$WORK/bare" && cp "$WORK/scene/scene.obj" "$WORK/bare/"
-expect_error $T 1 "$OUT" -- --scene "$WORK/bare" -o "$OUT"
-grep -q "start" "$WORK/stderr.txt" || fail "no start pose: $(cat "$WORK/stderr.txt")"
-expect_error $T 1 "$OUT" -- --scene "$WORK/bare/scene.obj" -o "$OUT"
+for scene in "$WORK/bare" "$WORK/bare/scene.obj"; do
+  "$TS_BIN/explore" --scene "$scene" --max-steps 1 --scan-rate 2 --map-stride 8 \
+    --traj-samples 5 --traj-candidates 5 -o "$WORK/bare_run" --force \
+    >/dev/null 2>"$WORK/bare.err" || fail "explore $scene: $(cat "$WORK/bare.err")"
+  grep -q '"scene": ".*floor found at z = 0 m.*start from the mesh' "$WORK/bare_run/run.json" ||
+    fail "bare mesh: $(grep '"scene"' "$WORK/bare_run/run.json")"
+done
+# A mesh without a floor (one vertical triangle) is an error.
+printf 'v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n' > "$WORK/wall.obj"
+expect_error $T 1 "$OUT" -- --scene "$WORK/wall.obj" -o "$OUT"
+grep -q "wall.obj" "$WORK/stderr.txt" || fail "no floor: $(cat "$WORK/stderr.txt")"
 expect_error $T 1 "$OUT" -- --scene "$WORK/missing" -o "$OUT"
 # A start inside an obstacle: the centre of the first occupied cell of the
 # ground-truth floor map (P5 PGM, 0 = occupied, top row = highest y).
