@@ -11,7 +11,7 @@ set(TS_FUZZ_HARNESSES
 # The reader table (fuzz_readers.cpp), shared with tests/io's regression
 # test of the saved findings.
 add_library(ts_fuzz_readers STATIC fuzz_readers.cpp)
-target_link_libraries(ts_fuzz_readers PUBLIC ts_io ${OCTOMAP_LIBRARIES})
+target_link_libraries(ts_fuzz_readers PUBLIC ts_io ts_info ${OCTOMAP_LIBRARIES})
 
 foreach(h ${TS_FUZZ_HARNESSES})
   add_executable(fuzz_${h} harness.cpp)
@@ -25,7 +25,7 @@ endforeach()
 # The seed corpora, written at build time into <build>/fuzz/seeds/<harness>/
 # from the repository's real files and the project's writers.
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE ts_io ${OCTOMAP_LIBRARIES})
+target_link_libraries(fuzz_make_seeds PRIVATE ts_io ts_info ${OCTOMAP_LIBRARIES})
 target_compile_definitions(fuzz_make_seeds PRIVATE
   TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fuzz_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "io/artifact_info.h"
+#include "info/artifact_info.h"
 #include "io/camera_intrinsics.h"
 #include "io/camera_profile.h"
 #include "io/constraints_csv.h"

@@ -1,6 +1,7 @@
 # Modules in dependency order (design.md §2); each links only to those above.
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(info)
 add_subdirectory(map)
 add_subdirectory(field)
 add_subdirectory(sim)

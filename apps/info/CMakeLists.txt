@@ -1,1 +1,1 @@
-ts_tool(info ts_io)
+ts_tool(info ts_io ts_info)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/tool.h"
-#include "io/artifact_info.h"
+#include "info/artifact_info.h"
 
 namespace {
 

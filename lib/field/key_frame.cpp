@@ -14,7 +14,7 @@
 #include "core/cell_class.h"
 #include "core/error.h"
 #include "core/parse.h"
-#include "io/artifact_info.h"
+#include "info/artifact_info.h"
 #include "io/tfield.h"
 
 namespace ts {

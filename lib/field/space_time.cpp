@@ -19,7 +19,7 @@
 #include "core/lattice.h"
 #include "core/log.h"
 #include "core/parse.h"
-#include "io/artifact_info.h"
+#include "info/artifact_info.h"
 #include "io/tfield.h"
 
 namespace ts {

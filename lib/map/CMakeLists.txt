@@ -2,7 +2,7 @@
 ts_module(map
   SOURCES map_build.cpp scan_insertion.cpp floor_projection.cpp render_map.cpp
   PUBLIC ts_core ts_io ${OCTOMAP_LIBRARIES}
-  PRIVATE OpenMP::OpenMP_CXX opencv_core opencv_imgcodecs
+  PRIVATE ts_info OpenMP::OpenMP_CXX opencv_core opencv_imgcodecs
           nlohmann_json::nlohmann_json)
 # the topology layer of render (topo.json): OpenCV drawing
 target_sources(ts_map PRIVATE render_topology.cpp)

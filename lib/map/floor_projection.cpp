@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/parse.h"
-#include "io/artifact_info.h"
+#include "info/artifact_info.h"
 #include "io/octomap_io.h"
 
 namespace ts {

@@ -86,7 +86,7 @@ double low_occupied_fraction(const octomap::OcTree& tree,
 // The map-project tool in one call: reads the octree at `input` (.ot/.bt),
 // projects it, writes `output` (a .yaml; the .pgm is written beside it, both
 // atomically) with `provenance` as its provenance comment, and returns the
-// JSON summary of the written map (floor_map_info of io/artifact_info.h)
+// JSON summary of the written map (floor_map_info of info/artifact_info.h)
 // with a "floor" object added: how the floor was chosen ("given" or
 // "auto"), floor_z and epsilon used, low_occupied_fraction, and for auto
 // the estimate (tilt_deg, normal, plane_z, spread, residual_rms, inliers,

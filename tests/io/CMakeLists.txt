@@ -18,7 +18,7 @@ ts_test(io constraints_csv_test.cpp ts_io)
 ts_test(io route_json_test.cpp ts_io nlohmann_json::nlohmann_json)
 # The saved fuzz findings (tests/data/fuzz_regressions/<harness>/) through
 # the harnesses' own reader table (fuzz/fuzz_readers.cpp), normal build.
-ts_test(io fuzz_regressions_test.cpp ts_io ${OCTOMAP_LIBRARIES})
+ts_test(io fuzz_regressions_test.cpp ts_io ts_info ${OCTOMAP_LIBRARIES})
 target_sources(test_io_fuzz_regressions PRIVATE
   ${PROJECT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
 target_include_directories(test_io_fuzz_regressions PRIVATE

@@ -1,4 +1,4 @@
-#include "io/artifact_info.h"
+#include "info/artifact_info.h"
 
 #include <octomap/OcTree.h>
 #include <sys/stat.h>
