@@ -5,3 +5,7 @@ target_include_directories(ts_app PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 # OMP_NUM_THREADS, like OpenMP's (tool.cpp).
 find_package(TBB REQUIRED)
 target_link_libraries(ts_app PUBLIC ts_core CLI11::CLI11 PRIVATE TBB::tbb)
+# The stage options registered once for the stage tools and explore
+# (stage_options.h).
+add_library(ts_app_stages STATIC stage_options.cpp)
+target_link_libraries(ts_app_stages PUBLIC ts_app ts_field ts_topo)

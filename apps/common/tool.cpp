@@ -28,6 +28,28 @@ int omp_num_threads() {
   return static_cast<int>(n);
 }
 
+// app.config_to_str, with every flag's value put right: CLI11 prints a
+// negated flag ("!--no-repair") as false whether it was given or not, so
+// the provenance and --print-config could not say that --no-repair was
+// used. Here a flag's line reads true exactly when the flag was given, so
+// the line maps back onto the command line (key=true -> --key).
+std::string flags_fixed_config(const CLI::App& app, bool comments) {
+  std::istringstream lines(app.config_to_str(true, comments));
+  std::string out, line;
+  while (std::getline(lines, line)) {
+    const auto eq = line.find('=');
+    if (!line.empty() && line[0] != '#' && eq != std::string::npos) {
+      std::string key = line.substr(0, eq);
+      while (!key.empty() && key.back() == ' ') key.pop_back();
+      const CLI::Option* opt = app.get_option_no_throw("--" + key);
+      if (opt && opt->get_expected_max() == 0)  // a flag: takes no value
+        line = key + "=" + (opt->count() > 0 ? "true" : "false");
+    }
+    out += line + '\n';
+  }
+  return out;
+}
+
 }  // namespace
 
 Tool::Tool(std::string name, std::string description)
@@ -41,7 +63,7 @@ Tool::Tool(std::string name, std::string description)
 }
 
 std::string Tool::provenance() const {
-  std::istringstream lines(app_.config_to_str(true, false));
+  std::istringstream lines(flags_fixed_config(app_, false));
   std::string out = name_ + " " + version();
   std::string line;
   while (std::getline(lines, line)) {
@@ -81,7 +103,7 @@ int Tool::main(int argc, char** argv, const std::function<void()>& validate,
   }
   if (print_config_) {
     std::cout << "# " << name_ << " (tensorscan) " << version() << '\n'
-              << app_.config_to_str(true, true);
+              << flags_fixed_config(app_, true);
     return 0;
   }
   // A write beyond the file size limit (ulimit -f, RLIMIT_FSIZE) would

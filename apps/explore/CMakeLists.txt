@@ -1,1 +1,1 @@
-ts_tool(explore ts_explore)
+ts_tool(explore ts_explore ts_app_stages)

@@ -16,6 +16,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "core/parse.h"
@@ -222,6 +223,13 @@ int main(int argc, char** argv) {
   cli.add_option("--tsdf-voxel", r.tsdf.voxel_size, "TSDF voxel size (m)");
   cli.add_option("--tsdf-truncation", r.tsdf.truncation,
                  "TSDF truncation distance (m)");
+  // The stages' own flags, spelt as in field-build, topo-extract and
+  // topo-simplify (common/stage_options.h). One detection serves the
+  // topology and topological control (ExploreOptions::topology).
+  ts::app::add_key_frame_options(cli, r.key);
+  ts::app::add_detection_options(cli, r.topology.detection);
+  ts::app::add_topology_options(cli, r.topology);
+  ts::app::add_simplify_options(cli, r.simplify);
   install_signal_handlers();
   const int status = tool.main(
       argc, argv, [&] { o.validate(); },

@@ -1,1 +1,1 @@
-ts_tool(field-build ts_field)
+ts_tool(field-build ts_field ts_app_stages)

@@ -9,6 +9,7 @@
 
 #include <iostream>
 
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "field/key_frame.h"
 
@@ -45,39 +46,7 @@ int main(int argc, char** argv) {
   cli.add_option("--constraints", o.constraints,
                  "Also write the constraints (x,y,theta per line) to this "
                  ".csv");
-  cli.add_option("--resolution", o.key.resolution,
-                 "Field cell size (m); 0: the map's resolution");
-  cli.add_option("--ds", o.key.ds,
-                 "Paper's sampling distance d_s of the farthest-point "
-                 "sampling of the boundary (m)");
-  cli.add_option("--sigma", o.key.sigma,
-                 "Paper's Gaussian band width sigma of eq. 3 (m); 0: 2.5 d_s");
-  cli.add_option("--margin", o.key.margin,
-                 "Field grid margin around the map on every side (m, rounded "
-                 "up to whole cells)");
-  cli.add_option("--tangent-radius", o.key.tangent_radius,
-                 "Radius of the boundary neighbourhood the tangent is fitted "
-                 "to (m); 0: 2 d_s");
-  cli.add_option("--cutoff", o.key.cutoff,
-                 "Skip terms whose squared distance exceeds the nearest "
-                 "constraint's by more than this many sigma^2");
-  cli.add_option("--min-coherence", o.key.min_coherence,
-                 "A boundary sample becomes a constraint only if its tangent "
-                 "fit has at least this coherence (lambda1 - lambda2) / "
-                 "(lambda1 + lambda2) in [0, 1] (isolated specks have 0)");
-  cli.add_flag("--corner-own-wall", o.key.corner_own_wall,
-               "At a corner, give each boundary sample the tangent of its own "
-               "wall instead of the local fit that turns through the corner "
-               "(the default keeps the field generic at corners)");
-  cli.add_option("--snap-tolerance", o.key.snap_tolerance_deg,
-                 "Give line tangents within this many degrees (mod 90) of a "
-                 "dominant wall orientation of the map exactly that "
-                 "orientation, so perpendicular walls get exactly "
-                 "perpendicular tangents and the field turns with the room "
-                 "(degrees, at most 10; 0: no snap)");
-  cli.add_option("--snap-min-length", o.key.snap_min_length,
-                 "Wall length (m) of line samples a dominant orientation "
-                 "needs at least");
+  ts::app::add_key_frame_options(cli, o.key);
   cli.add_option("--time", o.key.time, "Time of the key frame (s)");
   return tool.main(
       argc, argv, [&] { o.validate(); },

@@ -8,6 +8,7 @@
 
 #include <iostream>
 
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "topo/topo_graph.h"
@@ -52,27 +53,8 @@ int main(int argc, char** argv) {
   cli.add_option("--frame", o.frame,
                  "Frame of the field to analyse (0-based; -1: the last, the "
                  "current key frame)");
-  cli.add_option("--zero-tolerance", o.topo.detection.zero_tolerance,
-                 "Values below this fraction of the frame's largest |T| are "
-                 "exact zeros (then decided by the symbolic perturbation)");
-  cli.add_option("--merge-radius", o.topo.detection.merge_radius,
-                 "Same-type degenerate points closer than this (cells) merge "
-                 "into one higher-order point; 0: never");
-  cli.add_option("--step", o.topo.trace.step,
-                 "RK4 step of separatrix tracing (cells)");
-  cli.add_option("--capture-radius", o.topo.trace.capture_radius,
-                 "A separatrix ends at a degenerate point it comes this close "
-                 "to (cells)");
-  cli.add_option("--max-length", o.topo.trace.max_length,
-                 "Longest separatrix (m); 0: twice the grid's width + height");
-  cli.add_option("--polyline-spacing", o.topo.trace.polyline_spacing,
-                 "Arc length between the polyline points kept (cells)");
-  cli.add_option("--duplicate-tolerance", o.topo.duplicate_tolerance,
-                 "Traces between the same two points within this Hausdorff "
-                 "distance (cells) are one separatrix");
-  cli.add_flag("!--no-repair", o.topo.repair,
-               "Do not join graph components by free-space shortest paths "
-               "(§6 repair)");
+  ts::app::add_detection_options(cli, o.topo.detection);
+  ts::app::add_topology_options(cli, o.topo);
   cli.add_flag("--medial-axis", o.topo.medial_axis,
                "Also write the medial axis of the free space (thinning of the "
                "free cells, with the distance to the nearest obstacle)");

@@ -901,6 +901,9 @@ void Explorer::prepare() {
   projection_.robot_height = robot_.height;
   simplify_ = o_.simplify;
   simplify_.robot_radius = robot_.base_radius;
+  // One degenerate-point detection for the loop: topological control
+  // verifies its edits with the topology's (explore.h `topology`).
+  simplify_.topology.detection = o_.topology.detection;
   interp_ = o_.interp;
   interp_.sub_steps = o_.sub_steps;
   interp_.time_step = o_.time_step;

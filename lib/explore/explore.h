@@ -262,6 +262,8 @@ struct ExploreOptions {
   KeyFrameOptions key;
   SimplifyOptions simplify;
   InterpOptions interp;  // sub_steps and time_step are set from above
+  // The topology of every frame; its detection also verifies the edits of
+  // topological control (simplify.topology.detection is not used).
   TopologyOptions topology;
 
   ExploreOptions() {

@@ -6,6 +6,7 @@ ts_shell_test(tools map_project_cli_test.sh)
 ts_shell_test(tools map_pipeline_test.sh)
 ts_shell_test(tools logged_step_test.sh)
 ts_shell_test(tools info_cli_test.sh)
+ts_shell_test(tools stage_options_test.sh)
 ts_shell_test(tools render_cli_test.sh)
 # Trajectories and meshes as evo and PLY readers see them (Debian python3).
 ts_shell_test(tools evo_formats_test.sh)
