@@ -22,8 +22,8 @@ namespace ts::app {
 // --snap-min-length.
 void add_key_frame_options(CLI::App& cli, KeyFrameOptions& key);
 
-// Degenerate-point detection (topo-extract, topo-simplify): --zero-tolerance,
-// --merge-radius.
+// Degenerate-point detection (topo-extract, topo-simplify, path-advect):
+// --zero-tolerance, --merge-radius.
 void add_detection_options(CLI::App& cli, DetectionOptions& detection);
 
 // topo-extract, besides detection: --step, --capture-radius, --max-length,

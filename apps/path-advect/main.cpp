@@ -20,6 +20,7 @@
 #include <iostream>
 #include <limits>
 
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "core/parse.h"
@@ -199,12 +200,7 @@ int main(int argc, char** argv) {
   cli.add_option("--branch-leave-distance", a.branch_leave_distance,
                  "Straight move along the routed branch out of a trisector "
                  "(m)");
-  cli.add_option("--zero-tolerance", a.detection.zero_tolerance,
-                 "Degenerate point detection: values below this fraction of "
-                 "the frame's largest |T| are exact zeros (as topo-extract)");
-  cli.add_option("--merge-radius", a.detection.merge_radius,
-                 "Degenerate point detection: same-type points closer than "
-                 "this (cells) merge (as topo-extract)");
+  ts::app::add_detection_options(cli, a.detection);  // as topo-extract
   cli.add_option("--separatrix-check-radius",
                  a.detection.separatrix_check_radius,
                  "Degenerate point detection: radius of the separatrix check "
