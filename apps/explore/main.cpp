@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
   cli.add_option("--planner", r.planner,
                  "Who chooses the path: tensor (the paper's loop) or a "
                  "baseline: frontier (Yamauchi 1997), harmonic (Shade & "
-                 "Newman 2011), potential (Khatib 1986)");
+                 "Newman 2011), potential (Khatib 1986), nbv (Bircher et al. "
+                 "2016)");
   cli.add_flag("--force", r.force, "Replace an existing run folder / log");
   cli.add_option("--log-steps", r.log_steps,
                  "Folder for every time step's stage inputs and outputs (the "

@@ -8,6 +8,8 @@ target_sources(ts_baseline PRIVATE planner.cpp)
 target_sources(ts_baseline PRIVATE frontier_planner.cpp)
 # potential field with random-walk escapes (Khatib 1986)
 target_sources(ts_baseline PRIVATE potential_planner.cpp)
+# receding-horizon next-best-view RRT (Bircher et al. 2016; nbvplanner)
+target_sources(ts_baseline PRIVATE nbv_planner.cpp)
 # harmonic potential exploration (Shade & Newman 2011): Laplace solved by
 # CHOLMOD (SuiteSparse) through Eigen's CholmodSupport, as lib/field's
 # reference solve

@@ -6,10 +6,11 @@
 
 #include "baseline/frontier_planner.h"
 #include "baseline/harmonic_planner.h"
+#include "baseline/nbv_planner.h"
 #include "baseline/potential_planner.h"
+#include "core/error.h"
 #include "plan/transit.h"
 #include "plan/turn_rate.h"
-#include "core/error.h"
 
 namespace ts {
 
@@ -24,6 +25,7 @@ constexpr Named kPlanners[] = {
     {PlannerKind::kFrontier, "frontier"},
     {PlannerKind::kHarmonic, "harmonic"},
     {PlannerKind::kPotential, "potential"},
+    {PlannerKind::kNbv, "nbv"},
 };
 }  // namespace
 
@@ -150,9 +152,9 @@ AdvectedPath timed_path(const std::vector<Eigen::Vector2d>& in,
     points.push_back(p);
   }
   if (points.empty()) points.push_back(start.position()), arc.push_back(0.0);
-  AdvectedPath out = stamp_polyline(&points, &arc, start, start_time,
-                                    sub_step_length, start_frame,
-                                    transit.speed);
+  AdvectedPath out =
+      stamp_polyline(&points, &arc, start, start_time, sub_step_length,
+                     start_frame, transit.speed);
   limit_turn_rate(&out, start.yaw, transit.angular_speed, sub_step_length);
   return out;
 }
@@ -167,6 +169,8 @@ std::unique_ptr<BaselinePlanner> make_planner(PlannerKind kind,
     case PlannerKind::kPotential:
       return std::make_unique<PotentialPlanner>(PotentialPlannerOptions{},
                                                 settings.seed);
+    case PlannerKind::kNbv:
+      return std::make_unique<NbvPlanner>(NbvPlannerOptions{}, settings);
     case PlannerKind::kTensor:
       break;
   }

@@ -10,6 +10,7 @@
 //   frontier  frontier_planner.h  (Yamauchi 1997; ROS explore_lite)
 //   harmonic  harmonic_planner.h  (Shade & Newman 2011)
 //   potential potential_planner.h (Khatib 1986, random-walk escapes)
+//   nbv       nbv_planner.h       (Bircher et al. 2016; nbvplanner)
 // Positions in metres, floor frame; times in seconds of the field clock.
 
 #include <Eigen/Core>
@@ -21,9 +22,11 @@
 #include <utility>
 #include <vector>
 
+#include "core/camera.h"
 #include "core/plan_types.h"
 #include "core/pose.h"
 #include "io/floor_map.h"
+#include "io/robot_profile.h"
 #include "plan/frontier.h"
 #include "plan/path_advect.h"
 #include "plan/route_plan.h"
@@ -36,13 +39,15 @@ class OcTree;
 namespace ts {
 
 enum class PlannerKind {
-  kTensor,    // the paper's loop (explore's own code, no baseline object)
-  kFrontier,  // frontier_planner.h
-  kHarmonic,  // harmonic_planner.h
-  kPotential, // potential_planner.h
+  kTensor,     // the paper's loop (explore's own code, no baseline object)
+  kFrontier,   // frontier_planner.h
+  kHarmonic,   // harmonic_planner.h
+  kPotential,  // potential_planner.h
+  kNbv,        // nbv_planner.h
 };
 const char* to_string(PlannerKind kind);
-// "tensor", "frontier", "harmonic", "potential"; false for any other name.
+// "tensor", "frontier", "harmonic", "potential", "nbv"; false for any
+// other name.
 bool parse_planner(const std::string& name, PlannerKind* kind);
 // Every planner name, in the order above (help texts, the workflow).
 std::vector<std::string> planner_names();
@@ -57,14 +62,14 @@ struct PlannerInput {
   // The floor band of the projection (metres): floor_z, epsilon and the
   // robot's height, as the loop projected `map`.
   double floor_z = 0.0, epsilon = 0.05, robot_height = 1.5;
-  Pose2D pose;                            // the robot now
+  Pose2D pose;  // the robot now
   // The scene's extent (frontier.h rule 2): false outside the building.
   std::function<bool(const Eigen::Vector2d&)> inside_scene;
-  int step = 0;                // planning time step t
-  int sub_step = 0;            // s, in [m, K)
-  bool first_sub_step = false; // s == m: the map is new
-  double start_time = 0.0;     // s, the sub-step's start on the field clock
-  double sub_step_length = 0;  // s, dt = time_step / K
+  int step = 0;                 // planning time step t
+  int sub_step = 0;             // s, in [m, K)
+  bool first_sub_step = false;  // s == m: the map is new
+  double start_time = 0.0;      // s, the sub-step's start on the field clock
+  double sub_step_length = 0;   // s, dt = time_step / K
   // Speed, radius, turn-rate limit, arrive distance and pose spacing of
   // the robot, and whether unknown space blocks it (the loop's own).
   TransitOptions transit;
@@ -80,7 +85,7 @@ struct PlannerStep {
   bool given_up_left = false;
   AdvectedPath path;  // no poses: the robot stands for the sub-step
   MotionMode mode = MotionMode::kFrontier;  // how the motion is counted
-  std::string note;   // one line for the debug log ("" : nothing)
+  std::string note;  // one line for the debug log ("" : nothing)
 };
 
 class BaselinePlanner {
@@ -97,6 +102,14 @@ class BaselinePlanner {
 // header's defaults).
 struct PlannerSettings {
   std::uint64_t seed = 0;  // random choices (deterministic per seed)
+  // The robot's depth camera with its valid range (metres; view gains of
+  // nbv) and its mount (ready) pose on the base. Defaults: fetch's Kinect
+  // v1 (data/robots/fetch.json, data/cameras/kinect-v1.json); explore
+  // passes the run's own.
+  CameraIntrinsics camera{640,   480,    525.0, 525.0, 319.5,
+                          239.5, 5000.0, 0.5,   4.0};
+  CameraMount mount{Eigen::Vector3d(0.5, 0.0, 1.1), 0.0,
+                    15.0 * 3.14159265358979323846 / 180.0};
 };
 
 // The floor map with the robot's own floor: a copy of `map` in which the

@@ -946,6 +946,8 @@ void Explorer::prepare() {
   if (planner != PlannerKind::kTensor) {
     PlannerSettings settings;
     settings.seed = o_.seed;
+    settings.camera = intrinsics_;  // with its range (nbv's view gains)
+    settings.mount = robot_.mount;
     baseline_ = make_planner(planner, settings);
   }
   summary_.planner = o_.planner;

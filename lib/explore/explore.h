@@ -169,7 +169,7 @@ struct ExploreOptions {
 
   // Who chooses the robot's path (issue 16, lib/baseline/planner.h):
   // "tensor" (the paper's loop above) or a baseline ("frontier",
-  // "harmonic", "potential"). A
+  // "harmonic", "potential", "nbv"). A
   // baseline replaces routing and advection at every sub-step; the field
   // is still built (its degenerate points are reported), the edge gains
   // are not scored.

@@ -344,7 +344,9 @@ EntropyVolume::EntropyVolume(const octomap::OcTree& tree,
       empty = empty || b[a] >= e[a];
     }
     if (empty) continue;
-    const double h = rescaled_entropy(it->getOccupancy(), pmin, pmax);
+    const double h = options.unknown_only
+                         ? 0.0
+                         : rescaled_entropy(it->getOccupancy(), pmin, pmax);
     const float value = tree.isNodeOccupied(*it) ? static_cast<float>(-1.0 - h)
                                                  : static_cast<float>(h);
     for (long z = b[2]; z < e[2]; ++z)

@@ -43,6 +43,12 @@ struct ViewQualityOptions {
                               // bounding box that views can see into
   int ray_columns = 32;       // reduced ray grid per view (columns, rows)
   int ray_rows = 24;
+  // Unmapped space only: a voxel the tree holds (observed at least once)
+  // has entropy 0 whatever its probability, a voxel it does not hold 1;
+  // V is then the distance-weighted share of the view's volume that is
+  // unmapped and visible (the unmapped-voxel gain of the nbv baseline,
+  // baseline/nbv_planner.h). false: the rescaled entropy H' above.
+  bool unknown_only = false;
   // Throws ts::Error("--<option>", ...) for non-finite or out-of-range
   // values (robot_height > 0, margin >= 0, 2 <= ray grid <= 640x480).
   void validate() const;

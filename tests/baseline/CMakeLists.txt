@@ -11,7 +11,7 @@ target_link_libraries(test_baseline_loop PRIVATE ts_testing GTest::gtest_main
 set_target_properties(test_baseline_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(test_baseline_loop explore)
-foreach(planner Frontier Harmonic Potential)
+foreach(planner Frontier Harmonic Potential Nbv)
   add_test(NAME baseline/loop_${planner}
            COMMAND test_baseline_loop --gtest_filter=BaselineLoop.${planner})
   set_tests_properties(baseline/loop_${planner} PROPERTIES LABELS loop
@@ -19,3 +19,4 @@ foreach(planner Frontier Harmonic Potential)
 endforeach()
 ts_test(baseline harmonic_planner_test.cpp ts_baseline)
 ts_test(baseline potential_planner_test.cpp ts_baseline)
+ts_test(baseline nbv_planner_test.cpp ts_baseline)
