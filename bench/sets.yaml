@@ -11,10 +11,10 @@
 
 quick:
   # 2 small scenes x every planner, one seed: the workflow's own tests
-  # (tests/workflow); 8 runs, about 5 min with -j2 on this 2-core machine
-  # when it is quiet (25 min under a load of 12).
+  # (tests/workflow); 10 runs, about 6 min with -j2 on this 2-core machine
+  # when it is quiet (30 min under a load of 12).
   scenes: [small-1, small-2]
-  planners: [tensor, frontier, harmonic, potential]
+  planners: [tensor, frontier, harmonic, potential, nbv]
   ablations: []
   seeds: [0]
 
@@ -45,7 +45,7 @@ full:
             19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30]
   # (the map_server test maps are too small for the robot: not used)
   scenes: [houseexpo-0004d52d, map-willow]
-  planners: [tensor, frontier, harmonic, potential]
+  planners: [tensor, frontier, harmonic, potential, nbv]
   ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
               no-smoothing]
   seeds: [0, 1, 2]

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # explore --planner: a name not in the list is a usage error (exit 2, no
-# run folder); short frontier, harmonic and potential runs record its planner in run.json and the
-# JSON summary, and a tensor run (the default) says tensor.
+# run folder); short frontier, harmonic, potential and nbv runs record
+# their planner in run.json and the JSON summary, and a tensor run (the
+# default) says tensor.
 source "$TS_LIB_SH"
 T=explore
 OUT="$WORK/run"
@@ -30,6 +31,13 @@ jq -e '.motion.modes.field.metres > 0' "$WORK/h.json" >/dev/null ||
 [ "$(jq -r .planner "$WORK/p/run.json")" = potential ] || fail "run.json planner"
 jq -e '.planner_counters | has("escapes")' "$WORK/p.json" >/dev/null ||
   fail "escapes not counted"
+"$TS_BIN/$T" -q --planner nbv --preset small --scene-seed 1 \
+  --max-steps 2 -o "$WORK/n" >"$WORK/n.json" || fail "nbv run exit $?"
+[ "$(jq -r .planner "$WORK/n/run.json")" = nbv ] || fail "run.json planner"
+jq -e '.planner_counters.trees >= 1 and .planner_counters.nodes >= 40' \
+  "$WORK/n.json" >/dev/null || fail "no nbv tree grown"
+jq -e '.motion.modes.frontier.metres > 0' "$WORK/n.json" >/dev/null ||
+  fail "no nbv motion counted"
 "$TS_BIN/$T" -q --preset small --scene-seed 1 --max-steps 1 -o "$WORK/t" \
   >"$WORK/t.json" || fail "tensor run exit $?"
 [ "$(jq -r .planner "$WORK/t.json")" = tensor ] || fail "default planner"

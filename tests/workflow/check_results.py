@@ -13,6 +13,8 @@ import os
 import sys
 
 problems = []
+# The quick set's planners (bench/sets.yaml).
+PLANNERS = ("tensor", "frontier", "harmonic", "potential", "nbv")
 
 
 def check(ok, what):
@@ -33,7 +35,7 @@ out = sys.argv[1]
 rows = rows_of(out)
 pairs = sorted((r["scene"], r["variant"]) for r in rows)
 want = sorted((s, v) for s in ("small-1", "small-2")
-              for v in ("tensor", "frontier", "harmonic", "potential"))
+              for v in PLANNERS)
 check(pairs == want, "runs %s, expected %s" % (pairs, want))
 for r in rows:
     c = float(r["coverage"])
@@ -43,7 +45,7 @@ for r in rows:
           "travel / plan_ms of %s %s" % (r["scene"], r["variant"]))
 md = open(os.path.join(out, "results.md")).read()
 check("## Planners (the paper's Table 3)" in md, "results.md lacks the table")
-for v in ("tensor", "frontier", "harmonic", "potential"):
+for v in PLANNERS:
     check("| %s |" % v in md, "results.md lacks planner " + v)
 check("reproduce" in md, "results.md states no claim")
 for png in ("coverage_vs_time.png", "bars.png"):
