@@ -2,7 +2,9 @@
 // the generated `small` scene seed 1, twice at the same time. Each run must
 //  - stop by `terminated` (the planner had nothing left) with strict
 //    coverage >= 90 % (metrics.json "coverage", the figure explore
-//    reports);
+//    reports); nbv may also stop with "unobservable frontier left" (its
+//    rule 4: no view gains g_zero while reachable floor still borders
+//    unknown columns, which it reports instead of calling it done);
 //  - record its planner in the summary and in run.json;
 //  - be deterministic: both runs print the same summary and write the same
 //    path.tum, camera.tum and map.ot, byte for byte, and the same
@@ -14,10 +16,10 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "io/floor_map.h"
 #include "io/tum_trajectory.h"
@@ -33,7 +35,8 @@ using testing::TempDir;
 
 constexpr double kFetchRadius = 0.28;  // data/robots/fetch.json
 
-void check_planner(const std::string& planner) {
+void check_planner(const std::string& planner,
+                   const std::string& other_stop = "") {
   TempDir dir;
   // Each run in a folder of its own, writing `run` there: the same
   // command line, so that even the provenance lines agree.
@@ -51,7 +54,10 @@ void check_planner(const std::string& planner) {
   ASSERT_EQ(rb.status, 0) << rb.err;
   const nlohmann::json summary = nlohmann::json::parse(ra.out);
   EXPECT_EQ(summary["planner"], planner);
-  EXPECT_EQ(summary["stop_reason"], "terminated") << ra.out;
+  const std::string stop = summary["stop_reason"];
+  EXPECT_TRUE(stop == "terminated" ||
+              (!other_stop.empty() && stop == other_stop))
+      << ra.out;
   const nlohmann::json run_json =
       nlohmann::json::parse(read_file(dir.file("a/run/run.json")));
   EXPECT_EQ(run_json["planner"], planner);
@@ -98,6 +104,9 @@ void check_planner(const std::string& planner) {
 TEST(BaselineLoop, Frontier) { check_planner("frontier"); }
 TEST(BaselineLoop, Harmonic) { check_planner("harmonic"); }
 TEST(BaselineLoop, Potential) { check_planner("potential"); }
+TEST(BaselineLoop, Nbv) {
+  check_planner("nbv", "stop rule with unobservable frontier left");
+}
 
 }  // namespace
 }  // namespace ts
