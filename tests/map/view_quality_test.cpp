@@ -159,6 +159,28 @@ TEST(ViewQuality, FullyKnownSpaceScoresZero) {
             0.2);
 }
 
+TEST(ViewQuality, UnknownOnlyCountsUnmappedVoxels) {
+  // Known for y >= 0 but barely (log-odds -0.2: p = 0.45, far from the
+  // clamping threshold, H' = 0.97): with the rescaled entropy that half
+  // still scores almost as unknown; with unknown_only it is mapped (0) and
+  // V is the unmapped half's share, 1/2 by the symmetry of the test below.
+  octomap::OcTree tree(kRes);
+  fill_box(tree, {-6, 0, 0}, {6, 6, 1.5}, -0.2f);
+  const Pose3D look = optical_pose({0, 0, 0.75}, 0.0, 0.0);
+  const EntropyVolume rescaled(tree, options());
+  EXPECT_GT(view_quality(rescaled, kinect(), look), 0.95);
+  ViewQualityOptions o = options();
+  o.unknown_only = true;
+  const EntropyVolume unmapped(tree, o);
+  EXPECT_NEAR(view_quality(unmapped, kinect(), look), 0.5, 1e-9);
+  EXPECT_EQ(unmapped.entropy({1.0, 1.0, 0.75}), 0.0);
+  EXPECT_EQ(unmapped.entropy({1.0, -1.0, 0.75}), 1.0);
+  // Looking into the mapped half only: nothing.
+  EXPECT_NEAR(
+      view_quality(unmapped, kinect(), optical_pose({0, 0, 0.75}, M_PI / 2, 0)),
+      0.0, 1e-7);
+}
+
 TEST(ViewQuality, HalfKnownBySymmetry) {
   // Known for y >= 0, the camera on the plane y = 0 looking along +x: the
   // left half of the ray grid (world +y) sees known space only, the right
