@@ -33,16 +33,17 @@
 //     branch, in order, each point attached as the random nodes below
 //     (nbvplanner's memorised branch). Then random nodes until the tree has
 //     `nodes` nodes besides the root: a target q drawn uniformly from the
-//     reachable floor (a cell of PlannerInput::reach, uniformly, then a
-//     point uniformly in its square), the nearest node p (Euclidean; ties:
+//     reachable floor (a free cell of the map whose centre PlannerInput::
+//     reach reaches, any free cell when it reaches none; then a point
+//     uniformly in its square), the nearest node p (Euclidean; ties:
 //     the older node), the new node p + min(1, extension / |q - p|) (q -
 //     p), kept when the segment from p keeps the disc clear: its exact
 //     clearance from every blocked cell square (obstacle_clearance.h) is
 //     >= the base radius (for an edge from the root: >= the smaller of the
 //     radius and the root's own clearance, so that a robot standing near a
 //     wall may leave it) and it is longer than 1 cm. Its yaw is drawn with
-//     q, uniformly in [-pi, pi). At most max_samples_per_node x nodes
-//     draws.
+//     q, uniformly in [-pi, pi). At most max_samples_per_node draws per
+//     node wanted.
 //     This departs from nbvplanner, which draws q in a ball round the root
 //     over the exploration box, unknown space included: on the floor the
 //     edges into unknown space are rejected anyway, so drawing from the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scripts/bench quick end to end (about 5 min with -j2 here): 2 small
+# scripts/bench quick end to end (about 6 min with -j2 here): 2 small
 # scenes x every planner -> results.csv, results.md, figures; a second
 # call finds nothing to do (Snakemake's bookkeeping), and a bad set name is
 # a usage error.
