@@ -56,6 +56,49 @@ double ms_since(Clock::time_point start) {
       .count();
 }
 
+// Charges the wall clock to one part of a step's compute time at a time
+// (TimelineRow::parts, io/timeline_csv.h): a Part scope switches the clock
+// to its part and back to the part it interrupted when it ends, so nested
+// scopes charge disjoint time (a reachable space built inside the frontier
+// search counts as contact_ms, not also as frontier_ms).
+class PartClock {
+ public:
+  class Part {
+   public:
+    Part(PartClock& clock, double StepParts::*part)
+        : clock_(clock), outer_(clock.enter(part)) {}
+    ~Part() { clock_.enter(outer_); }
+    Part(const Part&) = delete;
+    Part& operator=(const Part&) = delete;
+
+   private:
+    PartClock& clock_;
+    double StepParts::*outer_;
+  };
+  // The parts the clock charges to (a step's row); null: none.
+  void charge(StepParts* parts) {
+    enter(nullptr);
+    parts_ = parts;
+  }
+
+ private:
+  // Charges the time since the last switch to the running part; returns it.
+  double StepParts::*enter(double StepParts::*part) {
+    const Clock::time_point now = Clock::now();
+    if (parts_ && running_)
+      parts_->*running_ +=
+          std::chrono::duration<double, std::milli>(now - since_).count();
+    since_ = now;
+    double StepParts::*outer = running_;
+    running_ = part;
+    return outer;
+  }
+  StepParts* parts_ = nullptr;
+  double StepParts::*running_ = nullptr;
+  Clock::time_point since_ = Clock::now();
+};
+using Part = PartClock::Part;
+
 void require(bool ok, const std::string& option, const std::string& what) {
   if (!ok) throw Error(option, what);
 }
@@ -358,6 +401,8 @@ class Explorer {
                std::vector<StampedPose>* written,
                std::vector<MotionMode>* modes, PathEvents* events,
                MotionTally* tally);
+  // The parts of the current step's compute time (null between steps).
+  mutable PartClock parts_;
   // Wall-clock totals of the parts of "other" (logged with -v).
   double render_ms_ = 0, insert_ms_ = 0, tsdf_ms_ = 0, write_ms_ = 0,
          volume_ms_ = 0, coverage_ms_ = 0;
@@ -371,6 +416,7 @@ const ReachableSpace& Explorer::reachable() const {
   // Reused only when it was built from a cell of its own (a clear start:
   // the set is that cell's component, the same from any of its cells).
   if (!reach_ || !reach_whole_ || !reach_->reachable(pose_.position())) {
+    Part part(parts_, &StepParts::contact_ms);
     reach_ = std::make_unique<ReachableSpace>(floor_, *contact_,
                                               pose_.position());
     reach_whole_ = reach_->reachable(pose_.position());
@@ -381,6 +427,7 @@ const ReachableSpace& Explorer::reachable() const {
 // Local exhaustion (explore.h, 2.): no accessible edge with mean gain >=
 // stop_gain has a sample within transit_radius of the robot.
 bool Explorer::locally_exhausted(const TopologyGraph& graph) const {
+  Part part(parts_, &StepParts::frontier_ms);
   const ReachableSpace& reach = reachable();
   const Eigen::Vector2d p = pose_.position();
   for (const TopoEdge& e : graph.edges) {
@@ -436,6 +483,7 @@ bool Explorer::no_progress_at(int t) const {
 // transit ended before. False when there is none.
 bool Explorer::transit_goal(const TopologyGraph& graph, int* edge,
                             Eigen::Vector2d* target) const {
+  Part part(parts_, &StepParts::frontier_ms);
   const ReachableSpace& reach = reachable();
   double best = -1.0;
   for (const TopoEdge& e : graph.edges) {
@@ -481,6 +529,7 @@ constexpr int kFrontierPatience = 5;          // sub-steps
 constexpr double kFrontierGiveUpRadius = 0.5;  // m
 
 FrontierReport Explorer::frontier(bool skip_given_up) const {
+  Part part(parts_, &StepParts::frontier_ms);
   const ReachableSpace& reach = reachable();
   return find_frontier(
       floor_, reach, pose_.position(),
@@ -514,6 +563,7 @@ constexpr double kViewGiveUpRadius = 0.5;  // m
 // The view net's target at step t (explore.h, 2.): false when no point of
 // the lattice has gain >= view_gain.
 bool Explorer::view_target(int t, Eigen::Vector2d* target) {
+  Part part(parts_, &StepParts::views_ms);
   // Give up the current target when the robot has stood at it since an
   // earlier step (its scans of a whole step were taken there) and the
   // gain stayed: what is left cannot be seen from there.
@@ -608,6 +658,7 @@ void Explorer::end_travel(int t, bool nearest) {
 // has nothing left to explore (the run terminates).
 bool Explorer::plan_baseline(int t, int s, const TensorField& seq, double dt,
                              SubStepFiles* sub, SubPlan* plan) {
+  Part part(parts_, &StepParts::motion_ms);
   PlannerInput in;
   in.map = &floor_;
   in.reach = &reachable();
@@ -651,6 +702,7 @@ bool Explorer::plan_baseline(int t, int s, const TensorField& seq, double dt,
 bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
                            const TensorField& seq, double dt,
                            SubStepFiles* sub, SubPlan* plan) {
+  Part part(parts_, &StepParts::motion_ms);
   const double t0 = seq.times[static_cast<std::size_t>(s)];
   AdvectedPath a;
   try {
@@ -705,6 +757,7 @@ bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
 void Explorer::plan_field(int t, int s, const PathAdvector& advector,
                           const TensorField& seq, bool too_near,
                           SubStepFiles* sub, SubPlan* plan) {
+  Part part(parts_, &StepParts::motion_ms);
   // The route steers where the robot must choose: at a trisector (§4.2)
   // and where the last pathline ended it (a wedge stop, a dock, a block,
   // or no motion at all); elsewhere the field alone leads, oriented by the
@@ -782,6 +835,7 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
                        std::vector<StampedPose>* written,
                        std::vector<MotionMode>* modes, PathEvents* events,
                        MotionTally* tally) {
+  Part part(parts_, &StepParts::motion_ms);
   sub->end_time = t_end;
   sub->path = plan.path.poses;
   sub->events = plan.path.events;
@@ -942,23 +996,36 @@ void Explorer::scan_segment(const std::vector<StampedPose>& camera, double t0,
     noise.seed = o_.seed;
     noise.frame = next_frame_;
     auto c0 = Clock::now();
-    const DepthImage depth = sim_->render(pose, noise);
+    DepthImage depth;
+    {
+      Part part(parts_, &StepParts::render_ms);
+      depth = sim_->render(pose, noise);
+    }
     render_ms_ += ms_since(c0);
     c0 = Clock::now();
-    insert_frame(*tree_,
-                 depth_points(depth, intrinsics_, o_.map_stride, "scan"),
-                 world_to_floor_ * pose.isometry(), max_range_);
+    {
+      Part part(parts_, &StepParts::octomap_ms);
+      insert_frame(*tree_,
+                   depth_points(depth, intrinsics_, o_.map_stride, "scan"),
+                   world_to_floor_ * pose.isometry(), max_range_);
+    }
     insert_ms_ += ms_since(c0);
     c0 = Clock::now();
-    if (next_frame_ % static_cast<std::uint64_t>(o_.fuse_every) == 0)
+    if (next_frame_ % static_cast<std::uint64_t>(o_.fuse_every) == 0) {
+      Part part(parts_, &StepParts::tsdf_ms);
       integrate_frame(*stages_.measure, depth, intrinsics_, pose);
+    }
     tsdf_ms_ += ms_since(c0);
     c0 = Clock::now();
-    if (scans_) scans_->add(t, pose, depth);
+    if (scans_) {
+      Part part(parts_, &StepParts::output_ms);
+      scans_->add(t, pose, depth);
+    }
     write_ms_ += ms_since(c0);
     if (frames) frames->push_back({t, pose});
     ++summary_.frames;
   }
+  Part part(parts_, &StepParts::octomap_ms);
   tree_->updateInnerOccupancy();
   tree_->prune();
 }
@@ -1000,14 +1067,29 @@ bool Explorer::time_step(int t) {
   files.tau = tau_;
   files.tau_next = tau_next;
   files.pose = pose_;
-  if (log_) log_->write_map(t, *tree_);
+  parts_.charge(&row.parts);
+  // The step log's files count as "other" (output_ms).
+  const Clock::time_point log_start = Clock::now();
+  if (log_) {
+    Part part(parts_, &StepParts::output_ms);
+    log_->write_map(t, *tree_);
+  }
+  const double log_map_ms = ms_since(log_start);
 
   // Field: floor projection, key frame, topological control, sequence,
   // topology (DESIGN.md §1, map-project .. topo-extract).
   auto start = Clock::now();
-  floor_ = project_floor(*tree_, projection_);
-  contact_ = std::make_unique<ContactTest>(floor_, robot_.base_radius);
+  {
+    Part part(parts_, &StepParts::floor_ms);
+    floor_ = project_floor(*tree_, projection_);
+  }
+  {
+    Part part(parts_, &StepParts::contact_ms);
+    contact_ = std::make_unique<ContactTest>(floor_, robot_.base_radius);
+  }
   reach_.reset();
+  std::optional<Part> key_part;
+  key_part.emplace(parts_, &StepParts::key_ms);
   KeyFrameOptions key_options = o_.key;
   key_options.time = tau_next - m * dt;
   files.key_time = key_options.time;
@@ -1027,7 +1109,11 @@ bool Explorer::time_step(int t) {
   }
   TensorField seq = interpolate_key_frames(prev, key, interp_);
   seq.provenance = provenance_;
+  key_part.reset();
+  std::optional<Part> topology_part;
+  topology_part.emplace(parts_, &StepParts::topology_ms);
   TopologyGraph graph = extract_topology(seq, K, &floor_, o_.topology);
+  topology_part.reset();
   graph.provenance = provenance_;
   graph = json_round_trip(graph);
   row.field_ms = ms_since(start);
@@ -1041,10 +1127,16 @@ bool Explorer::time_step(int t) {
   TopologyGraph graph_raw;  // before info-gain, for the step log
   if (log_) graph_raw = graph;
   if (!baseline_) {  // the gains steer the tensor loop only
-    score_graph(*stages_.gain, intrinsics_, graph);
+    {
+      Part part(parts_, &StepParts::gain_ms);
+      score_graph(*stages_.gain, intrinsics_, graph);
+    }
     graph = json_round_trip(graph);
   }
+  std::optional<Part> advector_part;
+  advector_part.emplace(parts_, &StepParts::motion_ms);
   PathAdvector advector(seq, floor_, advect_);
+  advector_part.reset();
   std::vector<StampedPose> base;  // the executed path of the step
   std::vector<StampedPose> base_written;  // as planned (path.tum's lines)
   std::vector<MotionMode> base_modes;
@@ -1071,8 +1163,11 @@ bool Explorer::time_step(int t) {
       subs.push_back(std::move(sub));
       continue;
     }
-    sub.route = route_at(*stages_.gain, graph, floor_, pose_, harvested_,
-                         o_.arrive_distance);
+    {
+      Part part(parts_, &StepParts::routing_ms);
+      sub.route = route_at(*stages_.gain, graph, floor_, pose_, harvested_,
+                           o_.arrive_distance);
+    }
     const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
     // Honest termination (explore.h, 2.): the §4.2 rule stops the run only
     // when no reachable floor borders unknown space; else the frontier net
@@ -1273,9 +1368,9 @@ bool Explorer::time_step(int t) {
   row.coverage = coverage_;
   row.coverage_normal = coverage_normal_;
   row.entropy_bits = entropy_;
-  row.other_ms = ms_since(start);
 
   if (log_) {
+    Part part(parts_, &StepParts::output_ms);
     files.floor = &floor_;
     files.key_raw = &key_frame.field;
     files.key = &key;
@@ -1290,6 +1385,8 @@ bool Explorer::time_step(int t) {
     files.terminated = terminate;
     log_->write_step(files);
   }
+  row.other_ms = ms_since(start) + log_map_ms;
+  parts_.charge(nullptr);
   rows_.push_back(row);
   prev_key_ = std::move(key);
   has_prev_key_ = true;
@@ -1332,10 +1429,14 @@ bool Explorer::time_step(int t) {
 // map as it is now.
 void Explorer::refresh_measures() {
   auto c0 = Clock::now();
-  entropy_ = refresh_gain_volume(*stages_.gain, *tree_);
-  refresh_camera_volume(*stages_.cam, *tree_);
+  {
+    Part part(parts_, &StepParts::volumes_ms);
+    entropy_ = refresh_gain_volume(*stages_.gain, *tree_);
+    refresh_camera_volume(*stages_.cam, *tree_);
+  }
   volume_ms_ += ms_since(c0);
   c0 = Clock::now();
+  Part part(parts_, &StepParts::coverage_ms);
   const CoverageRates rates = coverage(*stages_.measure, *tree_);
   coverage_ = rates.strict.rate();
   coverage_normal_ = rates.normal.rate();
@@ -1395,10 +1496,19 @@ void Explorer::write_outputs() {
   nlohmann::json run = nlohmann::json::parse(summary_.to_json());
   run["provenance"] = provenance_;
   run["wall_time_s"] = summary_.wall_time_s;
+  // The parts under their column names without "_ms" (timeline.csv).
+  nlohmann::json parts = nlohmann::json::object();
+  for (const StepPartColumn& c : step_part_columns()) {
+    const std::string name = c.name;
+    parts[name.substr(0, name.size() - 3)] = summary_.parts.*c.member;
+  }
   run["mean_step_ms"] = {{"field", summary_.field_ms},
                          {"path", summary_.path_ms},
                          {"trajectory", summary_.trajectory_ms},
-                         {"other", summary_.other_ms}};
+                         {"other", summary_.other_ms},
+                         {"planning", summary_.planning_ms},
+                         {"simulation", summary_.simulation_ms},
+                         {"parts", parts}};
   run["realtime_factor"] = summary_.wall_time_s > 0
                                ? summary_.robot_time_s / summary_.wall_time_s
                                : 0.0;
@@ -1487,6 +1597,10 @@ ExploreSummary Explorer::run(const std::atomic<bool>* stop) {
       summary_.path_ms += r.path_ms / rows_.size();
       summary_.trajectory_ms += r.trajectory_ms / rows_.size();
       summary_.other_ms += r.other_ms / rows_.size();
+      summary_.planning_ms += r.planning_ms() / rows_.size();
+      summary_.simulation_ms += r.simulation_ms() / rows_.size();
+      for (const StepPartColumn& c : step_part_columns())
+        summary_.parts.*c.member += r.parts.*c.member / rows_.size();
     }
   }
   write_outputs();

@@ -147,6 +147,7 @@
 #include "core/pose.h"
 #include "field/key_frame.h"
 #include "field/space_time.h"
+#include "io/timeline_csv.h"
 #include "map/floor_projection.h"
 #include "map/map_build.h"
 #include "recon/tsdf_fusion.h"
@@ -290,8 +291,12 @@ struct ExploreSummary {
   double wall_time_s = 0.0;   // measured (not in the JSON: re-runs equal)
   // Coverage with the normal-direction tolerance (looser; -1: unknown).
   double coverage_normal = -1.0;
-  // Mean per-step compute times, milliseconds.
+  // Mean per-step compute times, milliseconds: the four of timeline.csv,
+  // their parts, and the planning and simulation sums
+  // (TimelineRow::planning_ms, simulation_ms).
   double field_ms = 0.0, path_ms = 0.0, trajectory_ms = 0.0, other_ms = 0.0;
+  StepParts parts;
+  double planning_ms = 0.0, simulation_ms = 0.0;
   // Where the motion came from (all steps; the initial turn separately).
   MotionTally motion;
   double initial_turn_s = 0.0;

@@ -15,13 +15,25 @@ namespace {
 constexpr const char* kOldHeader =
     "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,"
     "trisectors,field_ms,path_ms,trajectory_ms,other_ms";
-constexpr const char* kHeader =
+constexpr const char* kMotionHeader =
     "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,"
     "trisectors,field_ms,path_ms,trajectory_ms,other_ms,coverage_normal,"
     "field_sub,field_m,routed_sub,routed_m,skeleton_sub,skeleton_m,"
     "geodesic_sub,geodesic_m,frontier_sub,frontier_m,wait_sub,turn_s,wait_s";
 constexpr std::size_t kOldColumns = 12;
-constexpr std::size_t kColumns = 26;
+constexpr std::size_t kMotionColumns = 26;
+
+// The current header: the motion layout and the parts' columns.
+const std::string& header() {
+  static const std::string h = [] {
+    std::string s = kMotionHeader;
+    for (const StepPartColumn& c : step_part_columns())
+      s += std::string(",") + c.name;
+    return s;
+  }();
+  return h;
+}
+std::size_t columns() { return kMotionColumns + step_part_columns().size(); }
 constexpr MotionMode kModes[] = {MotionMode::kField, MotionMode::kRouted,
                                  MotionMode::kSkeleton, MotionMode::kGeodesic,
                                  MotionMode::kFrontier};
@@ -51,6 +63,11 @@ void check_row(const TimelineRow& r, int expected_step, double previous_time,
   if (r.field_ms < 0.0 || r.path_ms < 0.0 || r.trajectory_ms < 0.0 ||
       r.other_ms < 0.0)
     fail("compute times must be >= 0");
+  for (const StepPartColumn& c : step_part_columns()) {
+    const double v = r.parts.*c.member;
+    if (!std::isfinite(v) || v < 0.0)
+      fail(std::string(c.name) + " must be a finite time >= 0");
+  }
   if (!std::isfinite(r.coverage_normal) ||
       (r.coverage_normal != -1.0 &&
        (r.coverage_normal < 0.0 || r.coverage_normal > 1.0)))
@@ -70,7 +87,7 @@ void write_to(std::ostream& out, const std::vector<TimelineRow>& rows,
   if (provenance.find('\n') != std::string::npos)
     throw Error(source, "provenance must be one line");
   if (!provenance.empty()) out << kProvenance << provenance << '\n';
-  out << kHeader << '\n';
+  out << header() << '\n';
   double previous = -1e300;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const TimelineRow& r = rows[i];
@@ -89,7 +106,10 @@ void write_to(std::ostream& out, const std::vector<TimelineRow>& rows,
           << format_double(r.motion[mode].metres);
     out << ',' << r.motion.wait.sub_steps << ','
         << format_double(r.motion.turn_s) << ','
-        << format_double(r.motion.wait_s) << '\n';
+        << format_double(r.motion.wait_s);
+    for (const StepPartColumn& c : step_part_columns())
+      out << ',' << format_double(r.parts.*c.member);
+    out << '\n';
   }
   if (!out) throw Error(source, "write failed");
 }
@@ -114,7 +134,27 @@ int parse_count(const std::string& text, const std::string& source,
 
 }  // namespace
 
-const char* timeline_header() { return kHeader; }
+const std::vector<StepPartColumn>& step_part_columns() {
+  static const std::vector<StepPartColumn> c = {
+      {"floor_ms", &StepParts::floor_ms},
+      {"key_ms", &StepParts::key_ms},
+      {"topology_ms", &StepParts::topology_ms},
+      {"contact_ms", &StepParts::contact_ms},
+      {"gain_ms", &StepParts::gain_ms},
+      {"routing_ms", &StepParts::routing_ms},
+      {"frontier_ms", &StepParts::frontier_ms},
+      {"views_ms", &StepParts::views_ms},
+      {"motion_ms", &StepParts::motion_ms},
+      {"volumes_ms", &StepParts::volumes_ms},
+      {"render_ms", &StepParts::render_ms},
+      {"octomap_ms", &StepParts::octomap_ms},
+      {"tsdf_ms", &StepParts::tsdf_ms},
+      {"coverage_ms", &StepParts::coverage_ms},
+      {"output_ms", &StepParts::output_ms}};
+  return c;
+}
+
+const char* timeline_header() { return header().c_str(); }
 
 void write_timeline(std::ostream& out, const std::vector<TimelineRow>& rows,
                     const std::string& provenance) {
@@ -133,7 +173,7 @@ Timeline read_timeline(std::istream& in, const std::string& source) {
   std::string line;
   std::size_t number = 0;
   bool have_header = false;
-  std::size_t columns = kColumns;
+  std::size_t layout = columns();
   double previous = -1e300;
   while (std::getline(in, line)) {
     ++number;
@@ -146,19 +186,20 @@ Timeline read_timeline(std::istream& in, const std::string& source) {
         continue;
       }
       if (line == kOldHeader) {
-        columns = kOldColumns;
-      } else if (line != kHeader) {
-        throw Error(source, where + ": expected the header '" +
-                                std::string(kHeader) + "', got '" +
-                                line.substr(0, 80) + "'");
+        layout = kOldColumns;
+      } else if (line == kMotionHeader) {
+        layout = kMotionColumns;
+      } else if (line != header()) {
+        throw Error(source, where + ": expected the header '" + header() +
+                                "', got '" + line.substr(0, 80) + "'");
       }
       have_header = true;
       continue;
     }
     if (trim(line).empty()) throw Error(source, where + ": blank line");
     const std::vector<std::string> f = split_commas(line);
-    if (f.size() != columns)
-      throw Error(source, where + ": expected " + std::to_string(columns) +
+    if (f.size() != layout)
+      throw Error(source, where + ": expected " + std::to_string(layout) +
                               " comma-separated fields, got " +
                               std::to_string(f.size()));
     TimelineRow r;
@@ -175,7 +216,7 @@ Timeline read_timeline(std::istream& in, const std::string& source) {
     r.path_ms = parse_double(f[9], source, where + ": path_ms");
     r.trajectory_ms = parse_double(f[10], source, where + ": trajectory_ms");
     r.other_ms = parse_double(f[11], source, where + ": other_ms");
-    if (columns == kColumns) {
+    if (layout >= kMotionColumns) {
       r.coverage_normal =
           parse_double(f[12], source, where + ": coverage_normal");
       std::size_t c = 13;
@@ -191,13 +232,18 @@ Timeline read_timeline(std::istream& in, const std::string& source) {
       r.motion.turn_s = parse_double(f[c++], source, where + ": turn_s");
       r.motion.wait_s = parse_double(f[c++], source, where + ": wait_s");
     }
+    r.parts_timed = layout == columns();
+    if (r.parts_timed) {
+      std::size_t c = kMotionColumns;
+      for (const StepPartColumn& p : step_part_columns())
+        r.parts.*p.member = parse_double(f[c++], source, where + ": " + p.name);
+    }
     check_row(r, static_cast<int>(timeline.rows.size()), previous, source,
               where);
     previous = r.time_s;
     timeline.rows.push_back(r);
   }
-  if (!have_header)
-    throw Error(source, "no header line '" + std::string(kHeader) + "'");
+  if (!have_header) throw Error(source, "no header line '" + header() + "'");
   return timeline;
 }
 
