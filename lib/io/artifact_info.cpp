@@ -468,7 +468,8 @@ std::string first_csv_row(const std::string& path) {
 // constraints (x,y,theta rows).
 Json csv_json(const std::string& path) {
   Json j = head(path, FileFormat::kCsv);
-  if (first_csv_row(path) == timeline_header()) {
+  // Every timeline layout (io/timeline_csv.h) starts so.
+  if (first_csv_row(path).rfind("step,time_s,", 0) == 0) {
     const Timeline t = read_timeline(path);
     j["content"] = "explore timeline";
     j["steps"] = t.rows.size();
@@ -479,18 +480,26 @@ Json csv_json(const std::string& path) {
       j["entropy_bits"] = last.entropy_bits;
       j["travel_m"] = last.travel_m;
       j["degenerate_points"] = last.degenerate_points;
-      double field = 0, path_ms = 0, traj = 0, other = 0;
+      double field = 0, path_ms = 0, traj = 0, other = 0, planning = 0,
+             simulation = 0;
       for (const TimelineRow& r : t.rows) {
         field += r.field_ms;
         path_ms += r.path_ms;
         traj += r.trajectory_ms;
         other += r.other_ms;
+        planning += r.planning_ms();
+        simulation += r.simulation_ms();
       }
       const double n = static_cast<double>(t.rows.size());
       j["mean_step_ms"] = {{"field", field / n},
                            {"path", path_ms / n},
                            {"trajectory", traj / n},
                            {"other", other / n}};
+      // The sums need the parts (not in the older layouts).
+      if (last.parts_timed) {
+        j["mean_step_ms"]["planning"] = planning / n;
+        j["mean_step_ms"]["simulation"] = simulation / n;
+      }
     }
     j["provenance"] = provenance_json(t.provenance);
     return j;

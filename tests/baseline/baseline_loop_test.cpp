@@ -64,7 +64,8 @@ void check_planner(const std::string& planner) {
     std::string fa = read_file(dir.file(std::string("a/run/") + f)),
                 fb = read_file(dir.file(std::string("b/run/") + f));
     if (std::string(f) == "timeline.csv") {
-      // Without the wall-clock columns (field_ms .. other_ms, 9-12).
+      // Without the wall-clock columns (field_ms .. other_ms, 9-12, and
+      // the parts floor_ms .. output_ms, 27-41).
       auto strip = [](const std::string& text) {
         std::string out, line;
         std::istringstream in(text);
@@ -74,7 +75,8 @@ void check_planner(const std::string& planner) {
           std::istringstream l(line);
           while (std::getline(l, cell, ',')) cells.push_back(cell);
           for (std::size_t k = 0; k < cells.size(); ++k)
-            if (k < 8 || k > 11 || line[0] == '#') out += cells[k] + ",";
+            if (((k < 8 || k > 11) && k < 26) || line[0] == '#')
+              out += cells[k] + ",";
           out += "\n";
         }
         return out;

@@ -40,6 +40,12 @@ std::vector<TimelineRow> sample() {
     r.motion.wait = {2, 0.0};
     r.motion.turn_s = 0.4 * t;
     r.motion.wait_s = 1.0 / 7.0;
+    // Every part a distinct number, so that a swapped column shows.
+    double v = 0.125 + t;
+    for (const StepPartColumn& c : step_part_columns()) {
+      r.parts.*c.member = v / 3.0;
+      v += 1.0;
+    }
     rows.push_back(r);
   }
   return rows;
@@ -88,9 +94,9 @@ TEST(TimelineCsv, RoundTripIsExact) {
     EXPECT_EQ(a.trajectory_ms, b.trajectory_ms);
     EXPECT_EQ(a.other_ms, b.other_ms);
     EXPECT_EQ(a.coverage_normal, b.coverage_normal);
-    for (MotionMode m : {MotionMode::kField, MotionMode::kRouted,
-                         MotionMode::kSkeleton, MotionMode::kGeodesic,
-                         MotionMode::kFrontier, MotionMode::kWait}) {
+    for (MotionMode m :
+         {MotionMode::kField, MotionMode::kRouted, MotionMode::kSkeleton,
+          MotionMode::kGeodesic, MotionMode::kFrontier, MotionMode::kWait}) {
       EXPECT_EQ(a.motion[m].sub_steps, b.motion[m].sub_steps);
       if (m != MotionMode::kWait) {
         EXPECT_EQ(a.motion[m].metres, b.motion[m].metres);
@@ -98,6 +104,9 @@ TEST(TimelineCsv, RoundTripIsExact) {
     }
     EXPECT_EQ(a.motion.turn_s, b.motion.turn_s);
     EXPECT_EQ(a.motion.wait_s, b.motion.wait_s);
+    EXPECT_TRUE(b.parts_timed);
+    for (const StepPartColumn& c : step_part_columns())
+      EXPECT_EQ(a.parts.*c.member, b.parts.*c.member) << c.name;
   }
   // Header only is a valid, empty timeline.
   EXPECT_TRUE(parse(text({}, "")).rows.empty());
@@ -111,20 +120,39 @@ TEST(TimelineCsv, WrittenText) {
   rows[0].wedges = 3;
   rows[0].trisectors = 2;
   rows[0].field_ms = 1.5;
-  EXPECT_EQ(text(rows, "p"),
-            "# provenance: p\n"
-            "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
-            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms,"
-            "coverage_normal,field_sub,field_m,routed_sub,routed_m,"
-            "skeleton_sub,skeleton_m,geodesic_sub,geodesic_m,frontier_sub,"
-            "frontier_m,wait_sub,turn_s,wait_s\n"
-            "0,4,0.25,0,0,5,3,2,1.5,0,0,0,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n");
-  EXPECT_EQ(std::string(timeline_header()),
-            "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
-            "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms,"
-            "coverage_normal,field_sub,field_m,routed_sub,routed_m,"
-            "skeleton_sub,skeleton_m,geodesic_sub,geodesic_m,frontier_sub,"
-            "frontier_m,wait_sub,turn_s,wait_s");
+  rows[0].parts.key_ms = 0.75;
+  rows[0].parts.output_ms = 2;
+  const char* header =
+      "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
+      "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms,"
+      "coverage_normal,field_sub,field_m,routed_sub,routed_m,"
+      "skeleton_sub,skeleton_m,geodesic_sub,geodesic_m,frontier_sub,"
+      "frontier_m,wait_sub,turn_s,wait_s,floor_ms,key_ms,topology_ms,"
+      "contact_ms,gain_ms,routing_ms,frontier_ms,views_ms,motion_ms,"
+      "volumes_ms,render_ms,octomap_ms,tsdf_ms,coverage_ms,output_ms";
+  EXPECT_EQ(text(rows, "p"), std::string("# provenance: p\n") + header +
+                                 "\n"
+                                 "0,4,0.25,0,0,5,3,2,1.5,0,0,0,-1,0,0,0,0,0,0,"
+                                 "0,0,0,0,0,0,0,0,0.75,0,0,0,0,0,0,0,0,0,0,0,"
+                                 "0,2\n");
+  EXPECT_EQ(std::string(timeline_header()), header);
+}
+
+// The planning and simulation sums (docs/formats.md "Run timelines").
+TEST(TimelineCsv, PlanningAndSimulationSums) {
+  TimelineRow r;
+  r.field_ms = 10;
+  r.path_ms = 20;
+  r.trajectory_ms = 30;
+  r.other_ms = 40;
+  r.parts.volumes_ms = 5;
+  r.parts.render_ms = 1;
+  r.parts.octomap_ms = 2;
+  r.parts.tsdf_ms = 3;
+  r.parts.coverage_ms = 4;  // in neither sum
+  r.parts.gain_ms = 7;      // inside path_ms already
+  EXPECT_EQ(r.planning_ms(), 65.0);
+  EXPECT_EQ(r.simulation_ms(), 6.0);
 }
 
 // Timelines written before the motion columns existed still read.
@@ -137,42 +165,81 @@ TEST(TimelineCsv, ReadsTheOlderTwelveColumnLayout) {
   EXPECT_EQ(t.rows[0].coverage, 0.25);
   EXPECT_EQ(t.rows[0].coverage_normal, -1.0);
   EXPECT_EQ(t.rows[0].motion.sub_steps(), 0);
+  EXPECT_FALSE(t.rows[0].parts_timed);
+}
+
+// ... and those written before the parts of the compute time.
+TEST(TimelineCsv, ReadsTheOlderTwentySixColumnLayout) {
+  const Timeline t = parse(
+      "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,"
+      "wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms,"
+      "coverage_normal,field_sub,field_m,routed_sub,routed_m,"
+      "skeleton_sub,skeleton_m,geodesic_sub,geodesic_m,frontier_sub,"
+      "frontier_m,wait_sub,turn_s,wait_s\n"
+      "0,4,0.25,0,0,5,3,2,1.5,0,0,0,0.5,3,0.25,0,0,0,0,0,0,0,0,1,0,0\n");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0].coverage_normal, 0.5);
+  EXPECT_EQ(t.rows[0].motion.field.sub_steps, 3);
+  EXPECT_EQ(t.rows[0].motion.wait.sub_steps, 1);
+  EXPECT_FALSE(t.rows[0].parts_timed);
+  EXPECT_EQ(t.rows[0].parts.render_ms, 0.0);
+  // The old header with a row of the current length is refused.
+  EXPECT_NE(error_of("step,time_s,coverage,entropy_bits,travel_m,"
+                     "degenerate_points,wedges,trisectors,field_ms,path_ms,"
+                     "trajectory_ms,other_ms,coverage_normal,field_sub,"
+                     "field_m,routed_sub,routed_m,skeleton_sub,skeleton_m,"
+                     "geodesic_sub,geodesic_m,frontier_sub,frontier_m,"
+                     "wait_sub,turn_s,wait_s\n"
+                     "0,4,0.25,0,0,5,3,2,1.5,0,0,0,0.5,3,0.25,0,0,0,0,0,0,0,"
+                     "0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n")
+                .find("expected 26"),
+            std::string::npos);
+}
+
+// A row of the current layout: its first 26 fields, then the 15 parts.
+std::string row(const std::string& first,
+                const std::string& parts = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0") {
+  return first + "," + parts + "\n";
 }
 
 TEST(TimelineCsv, ReaderErrors) {
   const std::string good = text(sample());
   const std::string header = std::string(timeline_header()) + "\n";
+  const std::string ok =
+      "0,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0";
+  auto error_in = [&](const std::string& rows, const std::string& what) {
+    const std::string e = error_of(header + rows);
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
   EXPECT_NE(error_of("").find("no header"), std::string::npos);
   EXPECT_NE(
       error_of("time,coverage\n0,1\n").find("line 1: expected the header"),
       std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5\n").find("line 2: expected 26"),
-            std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,x,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("other_ms"),
-            std::string::npos);
-  EXPECT_NE(
-      error_of(header + "1,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("step must be 0"),
-      std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,1.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("coverage"),
-            std::string::npos);
-  EXPECT_NE(
-      error_of(header + "0,4,0.5,1,1,-1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("degenerate"),
-      std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,-1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n").find("compute"),
-            std::string::npos);
-  EXPECT_NE(error_of(header + "0,8,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n"
-                              "1,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0\n")
-                .find("line 3: time_s 4 is before"),
-            std::string::npos);
-  EXPECT_NE(error_of(header + "\n").find("blank line"), std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,1,2,0,0,0,0,0,0,0,0,0,"
-                              "0,0,0,0\n")
-                .find("coverage_normal"),
-            std::string::npos);
-  EXPECT_NE(error_of(header + "0,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,-1,0,0,0,0,0,0,"
-                              "0,0,0,0,0\n")
-                .find("motion"),
-            std::string::npos);
+  error_in("0,4,0.5\n", "line 2: expected 41");
+  error_in(ok + "\n", "line 2: expected 41");  // the parts missing
+  EXPECT_EQ(parse(header + row(ok)).rows.size(), 1u);
+  error_in(row("0,4,0.5,1,1,1,1,0,1,1,1,x,-1,0,0,0,0,0,0,0,0,0,0,0,0,0"),
+           "other_ms");
+  error_in(row("1,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0"),
+           "step must be 0");
+  error_in(row("0,4,1.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0"),
+           "coverage");
+  error_in(row("0,4,0.5,1,1,-1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0"),
+           "degenerate");
+  error_in(row("0,4,0.5,1,1,1,1,0,-1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0"),
+           "compute");
+  error_in(row("0,8,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0") +
+               row("1,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,0,0,0,0,0,0,0,0,0,0,0,0"),
+           "line 3: time_s 4 is before");
+  error_in("\n", "blank line");
+  error_in(row("0,4,0.5,1,1,1,1,0,1,1,1,1,2,0,0,0,0,0,0,0,0,0,0,0,0,0"),
+           "coverage_normal");
+  error_in(row("0,4,0.5,1,1,1,1,0,1,1,1,1,-1,0,-1,0,0,0,0,0,0,0,0,0,0,0"),
+           "motion");
+  // A part: a non-number, negative.
+  error_in(row(ok, "0,0,0,0,0,0,0,y,0,0,0,0,0,0,0"), "views_ms");
+  error_in(row(ok, "0,0,0,0,0,0,0,0,0,0,-1,0,0,0,0"),
+           "render_ms must be a finite time >= 0");
   // CRLF line ends are accepted.
   std::string crlf;
   for (char c : good) {

@@ -56,6 +56,11 @@ out=$("$TS_BIN/$T" "$WILLOW" "$WORK/text.ot" 2>/dev/null); status=$?
   echo "0,11,0.25,1000,0.5,3,2,1,10,20,30,40"
   echo "1,13,0.5,900,1.25,5,3,2,30,40,50,60"; } >"$WORK/timeline.csv"
 "$TS_BIN/$T" "$WORK/timeline.csv" | jq -e '.content == "explore timeline" and .steps == 2 and .coverage == 0.5 and .travel_m == 1.25 and .last_time_s == 13 and .mean_step_ms.field == 20 and .mean_step_ms.other == 50 and .provenance == "explore test"' >/dev/null || fail "info on timeline.csv"
+# The current layout, with the parts of the compute time: planning = field +
+# path + trajectory + volumes, simulation = render + octomap + tsdf.
+{ echo "step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,trisectors,field_ms,path_ms,trajectory_ms,other_ms,coverage_normal,field_sub,field_m,routed_sub,routed_m,skeleton_sub,skeleton_m,geodesic_sub,geodesic_m,frontier_sub,frontier_m,wait_sub,turn_s,wait_s,floor_ms,key_ms,topology_ms,contact_ms,gain_ms,routing_ms,frontier_ms,views_ms,motion_ms,volumes_ms,render_ms,octomap_ms,tsdf_ms,coverage_ms,output_ms"
+  echo "0,11,0.25,1000,0.5,3,2,1,10,20,30,40,-1,0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,0,0,1,5,1,2,3,4,0"; } >"$WORK/timeline41.csv"
+"$TS_BIN/$T" "$WORK/timeline41.csv" | jq -e '.content == "explore timeline" and .steps == 1 and .mean_step_ms.planning == 65 and .mean_step_ms.simulation == 6' >/dev/null || fail "info on a timeline with parts"
 printf 'x,y,theta\n1,2,0.5\n3,4,-0.25\n5,6,0\n' >"$WORK/constraints.csv"
 "$TS_BIN/$T" "$WORK/constraints.csv" | jq -e '.content == "key-frame constraints" and .constraints == 3' >/dev/null || fail "info on constraints.csv"
 # eval's metrics.json is shown whole.

@@ -36,7 +36,7 @@ same_across_threads() {
 # explore, whose run folder and step log hold everything the other tools
 # read. Only the wall-clock timings may differ: run.json's wall_time_s and
 # realtime_factor, every "*_ms" key of run.json and metrics.json, and
-# timeline.csv's *_ms columns.
+# timeline.csv's *_ms columns (9-12 and the parts, 27-41).
 NO_MS='walk(if type == "object" then with_entries(select(.key | endswith("_ms") | not)) else . end)'
 for n in 1 2; do
   rm -rf "$O/run" "$O/log" "$O/run.$n" "$O/log.$n"
@@ -48,7 +48,7 @@ for n in 1 2; do
   cp -r "$O/run.$n" "$WORK/cmp.$n"
   jq "$NO_MS"' | del(.wall_time_s, .realtime_factor)' "$O/run.$n/run.json" >"$WORK/cmp.$n/run.json"
   jq "$NO_MS" "$O/run.$n/metrics.json" >"$WORK/cmp.$n/metrics.json"
-  cut -d, -f9-12 --complement "$O/run.$n/timeline.csv" >"$WORK/cmp.$n/timeline.csv"
+  cut -d, -f9-12,27-41 --complement "$O/run.$n/timeline.csv" >"$WORK/cmp.$n/timeline.csv"
 done
 grep -v '^#' "$WORK/cmp.1/timeline.csv" | head -1 | grep -q '^step,time_s,coverage,entropy_bits,travel_m,degenerate_points,wedges,trisectors,coverage_normal,' ||
   fail "timeline.csv columns moved: $(grep -v '^#' "$WORK/cmp.1/timeline.csv" | head -1)"
