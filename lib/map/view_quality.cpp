@@ -626,17 +626,31 @@ BestView best_view(const EntropyVolume& volume, const CameraIntrinsics& camera,
                    const std::vector<double>& pitches) {
   if (yaws.empty() || pitches.empty())
     throw Error("", "best_view needs at least one yaw and one pitch");
+  check_camera(camera);
   std::vector<Pose3D> poses;
   poses.reserve(yaws.size() * pitches.size());
   for (double yaw : yaws)
-    for (double pitch : pitches)
+    for (double pitch : pitches) {
       poses.push_back(optical_pose(position, yaw, pitch));
-  const std::vector<double> q = view_qualities(volume, camera, poses);
+      if (!poses.back().translation.allFinite() ||
+          !poses.back().rotation.coeffs().allFinite())
+        throw Error("camera", "every camera pose must be finite");
+    }
+  const ViewQualityOptions& o = volume.options();
+  const std::vector<Eigen::Vector3d> fan =
+      ray_fan(camera, o.ray_columns, o.ray_rows);
+  const RangeWeight w(camera.min_range, camera.max_range);
+  // In order, each view bounded by the best before it (quality_of): a view
+  // abandoned could not have beaten it, one not abandoned has its exact
+  // quality, and nothing beats 1, so the result (ties: the first) is the
+  // maximum over all views.
   BestView best;
   best.quality = -1.0;
-  for (std::size_t i = 0; i < yaws.size(); ++i)
-    for (std::size_t j = 0; j < pitches.size(); ++j) {
-      const double v = q[i * pitches.size() + j];
+  for (std::size_t i = 0; i < yaws.size() && best.quality < 1.0; ++i)
+    for (std::size_t j = 0; j < pitches.size() && best.quality < 1.0; ++j) {
+      const double v =
+          quality_of(volume.impl(), fan, w, poses[i * pitches.size() + j],
+                     best.quality >= 0.0 ? best.quality : -1.0);
       if (v > best.quality) best = {v, yaws[i], pitches[j]};
     }
   return best;

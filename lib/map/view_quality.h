@@ -177,8 +177,10 @@ struct BestView {
 };
 // The camera at `position` (world, metres) looks along each (yaw, pitch)
 // (optical_pose of io/robot_profile.h: never rolled). Ties go to the first
-// yaw, then the first pitch. Throws ts::Error("", ...) when yaws or pitches
-// is empty.
+// yaw, then the first pitch. Serial, with the bound of best_view_qualities
+// (callers parallelise over positions, as traj-opt does): the same result
+// as the maximum of view_qualities. Throws ts::Error("", ...) when yaws or
+// pitches is empty, and like view_quality.
 BestView best_view(const EntropyVolume& volume, const CameraIntrinsics& camera,
                    const Eigen::Vector3d& position,
                    const std::vector<double>& yaws,

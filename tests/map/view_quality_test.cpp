@@ -260,6 +260,37 @@ TEST(ViewQuality, WallSlopeWeight) {
   }
 }
 
+// best_view's branch and bound: the exhaustive first maximum of
+// view_qualities, quality and angles bit for bit, at positions that see
+// known, unknown and occupied space (so that views are abandoned).
+TEST(ViewQuality, BestViewIsTheExhaustiveMaximum) {
+  octomap::OcTree tree(kRes);
+  fill_box(tree, {-1, 0, 0}, {3, 2, 1.5}, known_free(tree));
+  fill_box(tree, {2, -3, 0}, {2.2, 3, 1.5}, known_occupied(tree));
+  fill_box(tree, {-3, -3, 0}, {-1, -1, 1.5}, known_free(tree));
+  const EntropyVolume v(tree, options());
+  const CameraIntrinsics cam = kinect();
+  const std::vector<double> yaws = {0.0, 0.7, 1.4, 2.1, 2.8, 3.5, 4.2, 4.9};
+  const std::vector<double> pitches = {-0.2, 0.1, 0.4};
+  int differ = 0;  // positions whose views differ (the bound has work)
+  for (int k = 0; k < 24; ++k) {
+    const Eigen::Vector3d c(0.2 * k - 2.5, 0.15 * k - 1.5, 0.4 + 0.03 * k);
+    std::vector<Pose3D> poses;
+    for (double yaw : yaws)
+      for (double pitch : pitches) poses.push_back(optical_pose(c, yaw, pitch));
+    const std::vector<double> q = view_qualities(v, cam, poses);
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < q.size(); ++i)
+      if (q[i] > q[first]) first = i;
+    if (*std::min_element(q.begin(), q.end()) < q[first]) ++differ;
+    const BestView b = best_view(v, cam, c, yaws, pitches);
+    EXPECT_EQ(b.quality, q[first]) << k;
+    EXPECT_EQ(b.yaw, yaws[first / pitches.size()]) << k;
+    EXPECT_EQ(b.pitch, pitches[first % pitches.size()]) << k;
+  }
+  EXPECT_GE(differ, 12);
+}
+
 TEST(ViewQuality, ParallelEqualsSerialAndValidates) {
   octomap::OcTree tree(kRes);
   fill_box(tree, {-1, 0, 0}, {3, 2, 1.5}, known_free(tree));
