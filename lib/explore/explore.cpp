@@ -1165,8 +1165,10 @@ bool Explorer::time_step(int t) {
     }
     {
       Part part(parts_, &StepParts::routing_ms);
+      // The step's contact test and the reachable space from the pose,
+      // shared with the exhaustion test, transit goals and the nets.
       sub.route = route_at(*stages_.gain, graph, floor_, pose_, harvested_,
-                           o_.arrive_distance);
+                           o_.arrive_distance, *contact_, reachable());
     }
     const double t_end = seq.times[static_cast<std::size_t>(s) + 1];
     // Honest termination (explore.h, 2.): the §4.2 rule stops the run only
@@ -1432,7 +1434,7 @@ void Explorer::refresh_measures() {
   {
     Part part(parts_, &StepParts::volumes_ms);
     entropy_ = refresh_gain_volume(*stages_.gain, *tree_);
-    refresh_camera_volume(*stages_.cam, *tree_);
+    refresh_camera_volume(*stages_.cam, *tree_, &gain_volume(*stages_.gain));
   }
   volume_ms_ += ms_since(c0);
   c0 = Clock::now();

@@ -30,9 +30,16 @@ std::shared_ptr<CameraState> make_camera_state(const RobotProfile& robot,
   return s;
 }
 
-void refresh_camera_volume(CameraState& s, const octomap::OcTree& tree) {
+void refresh_camera_volume(CameraState& s, const octomap::OcTree& tree,
+                           const EntropyVolume* same_map) {
   if (s.options.fixed_camera) return;
-  s.volume = std::make_unique<EntropyVolume>(tree, s.quality);
+  // info-gain's volume differs in its ray grid only (a copy is cheaper).
+  const ViewQualityOptions& g = same_map ? same_map->options() : s.quality;
+  if (same_map && g.floor_z == s.quality.floor_z &&
+      g.robot_height == s.quality.robot_height && g.margin == s.quality.margin)
+    s.volume = std::make_unique<EntropyVolume>(*same_map, s.quality);
+  else
+    s.volume = std::make_unique<EntropyVolume>(tree, s.quality);
 }
 
 double camera_rate(const CameraState& s) { return s.options.rate; }

@@ -34,6 +34,8 @@ double refresh_gain_volume(GainState& s, const octomap::OcTree& tree) {
   return s.volume->total_entropy();
 }
 
+const EntropyVolume& gain_volume(const GainState& s) { return *s.volume; }
+
 void score_graph(GainState& s, const CameraIntrinsics& camera,
                  TopologyGraph& graph) {
   if (graph.edges.empty()) return;
@@ -44,7 +46,8 @@ void score_graph(GainState& s, const CameraIntrinsics& camera,
 RoutePlan route_at(GainState& s, const TopologyGraph& graph,
                    const FloorMap& floor, const Pose2D& pose,
                    const std::vector<Eigen::Vector2d>& harvested,
-                   double harvested_radius) {
+                   double harvested_radius, const ContactTest& contact,
+                   const ReachableSpace& reach) {
   if (graph.edges.empty()) {
     RoutePlan none;
     none.stop_gain = s.route.stop_gain;
@@ -54,7 +57,7 @@ RoutePlan route_at(GainState& s, const TopologyGraph& graph,
   RoutePlanOptions o = s.route;
   o.harvested = harvested;
   o.harvested_radius = harvested_radius;
-  return plan_route(graph, floor, pose, o);
+  return plan_route(graph, floor, pose, o, contact, reach);
 }
 
 std::vector<double> view_gains(GainState& s, const CameraIntrinsics& camera,

@@ -30,9 +30,12 @@ class OcTree;
 
 namespace ts {
 
-struct GainState;     // explore_gain.cpp
-struct CameraState;   // explore_camera.cpp
-struct MeasureState;  // explore_stages.cpp
+class ContactTest;     // plan/route_plan.h
+class EntropyVolume;   // map/view_quality.h
+class ReachableSpace;  // plan/route_plan.h
+struct GainState;      // explore_gain.cpp
+struct CameraState;    // explore_camera.cpp
+struct MeasureState;   // explore_stages.cpp
 
 struct StageContext {
   RobotProfile robot;
@@ -52,17 +55,21 @@ std::shared_ptr<GainState> make_gain_state(const RobotProfile& robot,
 // Rebuilds the entropy volume of info-gain from `tree`; returns its total
 // entropy (bits below the robot height).
 double refresh_gain_volume(GainState& state, const octomap::OcTree& tree);
+// The volume of the last refresh_gain_volume.
+const EntropyVolume& gain_volume(const GainState& state);
 // info-gain on every edge of `graph` (in place).
 void score_graph(GainState& state, const CameraIntrinsics& camera,
                  TopologyGraph& graph);
 // route-plan at `pose` (the termination rule included). A graph without
 // edges gives an empty plan (no branch, no termination).
 // `harvested` / `harvested_radius`: RoutePlanOptions::harvested (explore's
-// visited travel targets, metres).
+// visited travel targets, metres). `contact`, `reach`: the step's contact
+// test of `floor` and the reachable space from `pose` (plan_route's own).
 RoutePlan route_at(GainState& state, const TopologyGraph& graph,
                    const FloorMap& floor, const Pose2D& pose,
                    const std::vector<Eigen::Vector2d>& harvested,
-                   double harvested_radius);
+                   double harvested_radius, const ContactTest& contact,
+                   const ReachableSpace& reach);
 bool graph_has_gains(const TopologyGraph& graph);
 // info-gain's point gain (the best view quality over the candidate views,
 // in [0, 1]) of every floor point (metres, same order), on the volume of
@@ -75,8 +82,11 @@ std::shared_ptr<CameraState> make_camera_state(const RobotProfile& robot,
                                                bool fixed_camera,
                                                bool smoothing, int samples,
                                                int candidates);
-// Rebuilds traj-opt's entropy volume (not needed with a fixed camera).
-void refresh_camera_volume(CameraState& state, const octomap::OcTree& tree);
+// Rebuilds traj-opt's entropy volume (not needed with a fixed camera);
+// `same_map` (may be null): a volume of `tree` already built, copied when
+// it differs in its ray grid only.
+void refresh_camera_volume(CameraState& state, const octomap::OcTree& tree,
+                           const EntropyVolume* same_map = nullptr);
 // The camera-to-world trajectory under `base` (>= 2 poses): traj-opt, or
 // the base composed with the mount (fixed camera). When the optimisation
 // finds no feasible view, falls back to the fixed camera and says so in

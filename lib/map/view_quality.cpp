@@ -360,6 +360,17 @@ EntropyVolume::EntropyVolume(const octomap::OcTree& tree,
   v.count_uncertain_columns();
 }
 
+EntropyVolume::EntropyVolume(const EntropyVolume& other,
+                             const ViewQualityOptions& options)
+    : impl_(std::make_unique<Impl>(*other.impl_)) {
+  options.validate();
+  const ViewQualityOptions& o = other.impl_->options;
+  if (options.floor_z != o.floor_z || options.robot_height != o.robot_height ||
+      options.margin != o.margin)
+    throw Error("", "an entropy volume copy may change the ray grid only");
+  impl_->options = options;
+}
+
 EntropyVolume::~EntropyVolume() = default;
 EntropyVolume::EntropyVolume(EntropyVolume&&) noexcept = default;
 EntropyVolume& EntropyVolume::operator=(EntropyVolume&&) noexcept = default;

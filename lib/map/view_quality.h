@@ -75,6 +75,12 @@ class EntropyVolume {
   ~EntropyVolume();
   EntropyVolume(EntropyVolume&&) noexcept;
   EntropyVolume& operator=(EntropyVolume&&) noexcept;
+  // A copy of `other` (the same map) that casts `options`' ray grid: the
+  // grid only sets how views sample the volume, so a copy is what the
+  // tree would give and costs a memory copy instead of a walk over the
+  // leaves. Throws ts::Error("", ...) when `options` differ from other's
+  // in anything but ray_columns and ray_rows.
+  EntropyVolume(const EntropyVolume& other, const ViewQualityOptions& options);
 
   double resolution() const;  // metres (the OctoMap's)
   const ViewQualityOptions& options() const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <tuple>
 #include <vector>
@@ -215,8 +216,7 @@ TopologyGraph without_harvested(const TopologyGraph& graph,
                                 const RoutePlanOptions& o) {
   TopologyGraph out = graph;
   for (TopoEdge& e : out.edges) {
-    if (e.samples.empty() || e.samples.size() != e.sample_gain.size())
-      continue;
+    if (e.samples.empty() || e.samples.size() != e.sample_gain.size()) continue;
     bool changed = false;
     for (std::size_t k = 0; k < e.samples.size(); ++k)
       for (const Eigen::Vector2d& h : o.harvested)
@@ -356,8 +356,8 @@ ReachableSpace::ReachableSpace(const FloorMap& map, const ContactTest& contact,
   } else {
     // Seeds: clear cells near the start, connected to it through free cells
     // inside the window (so that no seed lies behind a thin wall).
-    const int w = static_cast<int>(
-        std::ceil(2.0 * contact.radius() / g.resolution)) + 1;
+    const int w =
+        static_cast<int>(std::ceil(2.0 * contact.radius() / g.resolution)) + 1;
     Grid2D<std::uint8_t> seen(g, 0);
     std::vector<int> local{s.y() * g.width + s.x()};
     seen.at(s.x(), s.y()) = 1;
@@ -403,8 +403,30 @@ bool ReachableSpace::accessible(const TopoEdge& edge) const {
 
 // ----- planning -----
 
-RoutePlan plan_route(const TopologyGraph& graph_in, const FloorMap& map,
+// Both plan_route: with the caller's contact test and reachable space, or
+// (null) its own.
+static RoutePlan plan_route_impl(const TopologyGraph& graph_in,
+                                 const FloorMap& map, const Pose2D& pose,
+                                 const RoutePlanOptions& options,
+                                 const ContactTest* shared_contact,
+                                 const ReachableSpace* shared_reach);
+
+RoutePlan plan_route(const TopologyGraph& graph, const FloorMap& map,
                      const Pose2D& pose, const RoutePlanOptions& options) {
+  return plan_route_impl(graph, map, pose, options, nullptr, nullptr);
+}
+
+RoutePlan plan_route(const TopologyGraph& graph, const FloorMap& map,
+                     const Pose2D& pose, const RoutePlanOptions& options,
+                     const ContactTest& contact, const ReachableSpace& reach) {
+  return plan_route_impl(graph, map, pose, options, &contact, &reach);
+}
+
+static RoutePlan plan_route_impl(const TopologyGraph& graph_in,
+                                 const FloorMap& map, const Pose2D& pose,
+                                 const RoutePlanOptions& options,
+                                 const ContactTest* shared_contact,
+                                 const ReachableSpace* shared_reach) {
   options.validate();
   check_graph(graph_in, "topology graph");
   const TopologyGraph harvested_graph =
@@ -413,8 +435,16 @@ RoutePlan plan_route(const TopologyGraph& graph_in, const FloorMap& map,
   const TopologyGraph& graph =
       options.harvested.empty() ? graph_in : harvested_graph;
   check_pose(pose, map);
-  const ContactTest contact(map, options.robot_radius);
-  const ReachableSpace reach(map, contact, pose.position());
+  if (shared_contact && shared_contact->radius() != options.robot_radius)
+    throw Error("--robot-radius",
+                "the shared contact test is of another robot radius");
+  // Built here unless the caller shares its own (the same sets).
+  std::optional<ContactTest> own_contact;
+  if (!shared_contact) own_contact.emplace(map, options.robot_radius);
+  const ContactTest& contact = shared_contact ? *shared_contact : *own_contact;
+  std::optional<ReachableSpace> own_reach;
+  if (!shared_reach) own_reach.emplace(map, contact, pose.position());
+  const ReachableSpace& reach = shared_reach ? *shared_reach : *own_reach;
 
   RoutePlan plan;
   plan.stop_gain = options.stop_gain;
@@ -594,7 +624,8 @@ std::vector<std::vector<Eigen::Vector2d>> route_skeleton(
   // Up the tree to the root: the tree edge whose child is this one's parent.
   std::vector<int> chain{best};
   for (std::size_t guard = 0; guard < route.tree.size(); ++guard) {
-    const int parent = route.tree[static_cast<std::size_t>(chain.back())].parent;
+    const int parent =
+        route.tree[static_cast<std::size_t>(chain.back())].parent;
     if (parent == route.root) break;
     int up = -1;
     for (std::size_t k = 0; k < route.tree.size(); ++k)

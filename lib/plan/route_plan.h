@@ -96,6 +96,17 @@ struct RoutePlanOptions {
 RoutePlan plan_route(const TopologyGraph& graph, const FloorMap& map,
                      const Pose2D& pose, const RoutePlanOptions& options);
 
+class ContactTest;
+class ReachableSpace;
+// The same with the caller's contact test of `map` (radius
+// options.robot_radius, else ts::Error) and reachable space from
+// pose.position() (what plan_route builds itself, so the plan is the same):
+// explore builds both once per map and pose and shares them among routing,
+// transit and accessibility.
+RoutePlan plan_route(const TopologyGraph& graph, const FloorMap& map,
+                     const Pose2D& pose, const RoutePlanOptions& options,
+                     const ContactTest& contact, const ReachableSpace& reach);
+
 // The robot body contact test against a floor map: a disc of `radius`
 // metres centred at p touches an occupied cell when its distance to the
 // cell's square is < radius (a tangent disc does not touch). Built once per

@@ -291,6 +291,33 @@ TEST(ViewQuality, BestViewIsTheExhaustiveMaximum) {
   EXPECT_GE(differ, 12);
 }
 
+// A copy with another ray grid: what the tree gives with that grid, view
+// for view and entropy for entropy; other options are refused.
+TEST(ViewQuality, CopyWithAnotherRayGridEqualsARebuild) {
+  octomap::OcTree tree(kRes);
+  fill_box(tree, {-1, 0, 0}, {3, 2, 1.5}, known_free(tree));
+  fill_box(tree, {2, -3, 0}, {2.2, 3, 1.5}, known_occupied(tree));
+  ViewQualityOptions coarse = options();
+  coarse.ray_columns = 16;
+  coarse.ray_rows = 12;
+  const EntropyVolume built(tree, coarse);
+  const EntropyVolume fine(tree, options());
+  const EntropyVolume copy(built, options());
+  EXPECT_EQ(copy.options().ray_columns, options().ray_columns);
+  EXPECT_EQ(copy.size(), fine.size());
+  EXPECT_EQ(copy.origin(), fine.origin());
+  EXPECT_EQ(copy.total_entropy(), fine.total_entropy());
+  const CameraIntrinsics cam = kinect();
+  for (int k = 0; k < 12; ++k) {
+    const Pose3D p = optical_pose({0.3 * k - 2, 0.1 * k - 1, 0.5 + 0.05 * k},
+                                  0.5 * k, 0.05 * k - 0.3);
+    EXPECT_EQ(view_quality(copy, cam, p), view_quality(fine, cam, p)) << k;
+  }
+  ViewQualityOptions other = options();
+  other.margin += 0.5;
+  EXPECT_THROW({ const EntropyVolume bad(built, other); }, Error);
+}
+
 TEST(ViewQuality, ParallelEqualsSerialAndValidates) {
   octomap::OcTree tree(kRes);
   fill_box(tree, {-1, 0, 0}, {3, 2, 1.5}, known_free(tree));

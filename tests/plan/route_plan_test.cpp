@@ -595,6 +595,43 @@ TEST(RoutePlan, SpanningTreeIsMinimal) {
   }
 }
 
+// With the caller's contact test and reachable space (explore shares one
+// per step): the same plan, JSON text for text, for both robots, from both
+// sides of the wall (the door open and closed), and harvested places; a
+// contact test of another radius is refused.
+TEST(RoutePlan, SharedContactAndReachGiveTheSamePlan) {
+  GraphBuilder b = three_corridors();
+  FloorMap map = free_map();
+  occupy_box(&map, 6.5, 0.0, 6.6, 4.85);
+  occupy_box(&map, 6.5, 5.15, 6.6, 10.0);
+  b.g.edges[5].mean_gain = 0.05;
+  auto json = [](const RoutePlan& p) {
+    std::ostringstream s;
+    write_route_json(s, p);
+    return s.str();
+  };
+  for (int door = 0; door < 2; ++door) {
+    if (door) occupy_box(&map, 6.5, 4.8, 6.6, 5.2);
+    for (double radius : {0.28, 0.1})
+      for (int node : {0, 1}) {
+        RoutePlanOptions o;
+        o.robot_radius = radius;
+        if (node) o.harvested = {b.g.points[1].position};
+        const Pose2D pose = at(b.g, node);
+        const ContactTest contact(map, radius);
+        const ReachableSpace reach(map, contact, pose.position());
+        EXPECT_EQ(json(plan_route(b.g, map, pose, o, contact, reach)),
+                  json(plan_route(b.g, map, pose, o)))
+            << "door " << door << " radius " << radius << " node " << node;
+      }
+  }
+  const ContactTest other(map, 0.1);
+  const ReachableSpace reach(map, other, at(b.g, 0).position());
+  EXPECT_THROW(
+      plan_route(b.g, map, at(b.g, 0), RoutePlanOptions{}, other, reach),
+      Error);
+}
+
 TEST(RoutePlan, IsDeterministic) {
   const GraphBuilder b = three_corridors();
   std::ostringstream a, c;
