@@ -72,6 +72,7 @@ BENCHMARK(BM_SelectBruteForce)
 // occupied and unknown parts; and a 4 s path (0.3 m/s) along the start
 // heading.
 struct Step {
+  std::unique_ptr<octomap::OcTree> tree;
   std::unique_ptr<ts::EntropyVolume> volume;
   std::unique_ptr<ts::EntropyVolume> coarse;  // 16 x 12 rays per view
   std::vector<ts::StampedPose> path;
@@ -114,6 +115,7 @@ const Step& step() {
     vq.ray_columns = 16;
     vq.ray_rows = 12;
     st.coarse = std::make_unique<ts::EntropyVolume>(tree, vq);
+    st.tree = std::make_unique<octomap::OcTree>(tree);
     for (int i = 0; i <= 40; ++i) {
       ts::Pose2D p = start;
       p.x += 0.03 * i * std::cos(start.yaw);
@@ -181,6 +183,76 @@ void BM_ViewQuality(benchmark::State& state) {
         ts::view_quality(*s.volume, s.camera.intrinsics, cam));
 }
 BENCHMARK(BM_ViewQuality)->Unit(benchmark::kMicrosecond);
+
+// best_view's branch and bound against the reference way, every view's
+// quality (serial, as view_qualities runs inside traj-opt's parallel loop)
+// and the first maximum: traj-opt's default 5 x 3 angles at camera
+// positions 0.3 m apart along the path, 1 m high. Same results
+// (map/view_quality_test BestViewIsTheExhaustiveMaximum); the ratio is the
+// bound's saving.
+struct Angles {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> yaws, pitches;
+};
+Angles angles() {
+  const Step& s = step();
+  Angles a;
+  for (std::size_t i = 0; i < s.path.size(); i += 10)
+    for (double side : {-0.2, 0.2})
+      a.positions.push_back(s.path[i].pose.translation +
+                            Eigen::Vector3d(0.0, side, 1.0));
+  const double yaw = ts::base_pose_2d(s.path[0].pose).yaw;
+  for (int k = 0; k < 5; ++k) a.yaws.push_back(yaw - 1.2 + 0.6 * k);
+  a.pitches = {0.3, 0.0, 0.6};
+  return a;
+}
+
+void BM_BestViewBounded(benchmark::State& state) {
+  const Step& s = step();
+  const Angles a = angles();
+  for (auto _ : state)
+    for (const Eigen::Vector3d& p : a.positions)
+      benchmark::DoNotOptimize(
+          ts::best_view(*s.volume, s.camera.intrinsics, p, a.yaws, a.pitches));
+  state.counters["views"] = static_cast<double>(
+      a.positions.size() * a.yaws.size() * a.pitches.size());
+}
+BENCHMARK(BM_BestViewBounded)->Unit(benchmark::kMillisecond);
+
+void BM_BestViewExhaustive(benchmark::State& state) {
+  const Step& s = step();
+  const Angles a = angles();
+  for (auto _ : state)
+    for (const Eigen::Vector3d& p : a.positions) {
+      ts::BestView best;
+      best.quality = -1.0;
+      for (double yaw : a.yaws)
+        for (double pitch : a.pitches) {
+          const double q = ts::view_quality(*s.volume, s.camera.intrinsics,
+                                            ts::optical_pose(p, yaw, pitch));
+          if (q > best.quality) best = {q, yaw, pitch};
+        }
+      benchmark::DoNotOptimize(best);
+    }
+}
+BENCHMARK(BM_BestViewExhaustive)->Unit(benchmark::kMillisecond);
+
+// traj-opt's volume in explore: a copy of info-gain's (the same map, another
+// ray grid) against building it from the tree (the reference way).
+void BM_EntropyVolumeBuild(benchmark::State& state) {
+  const Step& s = step();
+  ts::ViewQualityOptions vq = s.volume->options();
+  for (auto _ : state) benchmark::DoNotOptimize(ts::EntropyVolume(*s.tree, vq));
+}
+BENCHMARK(BM_EntropyVolumeBuild)->Unit(benchmark::kMillisecond);
+
+void BM_EntropyVolumeCopy(benchmark::State& state) {
+  const Step& s = step();
+  ts::ViewQualityOptions vq = s.volume->options();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ts::EntropyVolume(*s.coarse, vq));
+}
+BENCHMARK(BM_EntropyVolumeCopy)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 BENCHMARK_MAIN();
