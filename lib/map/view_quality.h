@@ -81,6 +81,12 @@ class EntropyVolume {
   ~EntropyVolume();
   EntropyVolume(EntropyVolume&&) noexcept;
   EntropyVolume& operator=(EntropyVolume&&) noexcept;
+  // A copy of `other` (the same map) that casts `options`' ray grid: the
+  // grid only sets how views sample the volume, so a copy is what the
+  // tree would give and costs a memory copy instead of a walk over the
+  // leaves. Throws ts::Error("", ...) when `options` differ from other's
+  // in anything but ray_columns and ray_rows.
+  EntropyVolume(const EntropyVolume& other, const ViewQualityOptions& options);
 
   double resolution() const;  // metres (the OctoMap's)
   const ViewQualityOptions& options() const;
@@ -183,8 +189,10 @@ struct BestView {
 };
 // The camera at `position` (world, metres) looks along each (yaw, pitch)
 // (optical_pose of io/robot_profile.h: never rolled). Ties go to the first
-// yaw, then the first pitch. Throws ts::Error("", ...) when yaws or pitches
-// is empty.
+// yaw, then the first pitch. Serial, with the bound of best_view_qualities
+// (callers parallelise over positions, as traj-opt does): the same result
+// as the maximum of view_qualities. Throws ts::Error("", ...) when yaws or
+// pitches is empty, and like view_quality.
 BestView best_view(const EntropyVolume& volume, const CameraIntrinsics& camera,
                    const Eigen::Vector3d& position,
                    const std::vector<double>& yaws,

@@ -282,6 +282,64 @@ TEST(ViewQuality, WallSlopeWeight) {
   }
 }
 
+// best_view's branch and bound: the exhaustive first maximum of
+// view_qualities, quality and angles bit for bit, at positions that see
+// known, unknown and occupied space (so that views are abandoned).
+TEST(ViewQuality, BestViewIsTheExhaustiveMaximum) {
+  octomap::OcTree tree(kRes);
+  fill_box(tree, {-1, 0, 0}, {3, 2, 1.5}, known_free(tree));
+  fill_box(tree, {2, -3, 0}, {2.2, 3, 1.5}, known_occupied(tree));
+  fill_box(tree, {-3, -3, 0}, {-1, -1, 1.5}, known_free(tree));
+  const EntropyVolume v(tree, options());
+  const CameraIntrinsics cam = kinect();
+  const std::vector<double> yaws = {0.0, 0.7, 1.4, 2.1, 2.8, 3.5, 4.2, 4.9};
+  const std::vector<double> pitches = {-0.2, 0.1, 0.4};
+  int differ = 0;  // positions whose views differ (the bound has work)
+  for (int k = 0; k < 24; ++k) {
+    const Eigen::Vector3d c(0.2 * k - 2.5, 0.15 * k - 1.5, 0.4 + 0.03 * k);
+    std::vector<Pose3D> poses;
+    for (double yaw : yaws)
+      for (double pitch : pitches) poses.push_back(optical_pose(c, yaw, pitch));
+    const std::vector<double> q = view_qualities(v, cam, poses);
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < q.size(); ++i)
+      if (q[i] > q[first]) first = i;
+    if (*std::min_element(q.begin(), q.end()) < q[first]) ++differ;
+    const BestView b = best_view(v, cam, c, yaws, pitches);
+    EXPECT_EQ(b.quality, q[first]) << k;
+    EXPECT_EQ(b.yaw, yaws[first / pitches.size()]) << k;
+    EXPECT_EQ(b.pitch, pitches[first % pitches.size()]) << k;
+  }
+  EXPECT_GE(differ, 12);
+}
+
+// A copy with another ray grid: what the tree gives with that grid, view
+// for view and entropy for entropy; other options are refused.
+TEST(ViewQuality, CopyWithAnotherRayGridEqualsARebuild) {
+  octomap::OcTree tree(kRes);
+  fill_box(tree, {-1, 0, 0}, {3, 2, 1.5}, known_free(tree));
+  fill_box(tree, {2, -3, 0}, {2.2, 3, 1.5}, known_occupied(tree));
+  ViewQualityOptions coarse = options();
+  coarse.ray_columns = 16;
+  coarse.ray_rows = 12;
+  const EntropyVolume built(tree, coarse);
+  const EntropyVolume fine(tree, options());
+  const EntropyVolume copy(built, options());
+  EXPECT_EQ(copy.options().ray_columns, options().ray_columns);
+  EXPECT_EQ(copy.size(), fine.size());
+  EXPECT_EQ(copy.origin(), fine.origin());
+  EXPECT_EQ(copy.total_entropy(), fine.total_entropy());
+  const CameraIntrinsics cam = kinect();
+  for (int k = 0; k < 12; ++k) {
+    const Pose3D p = optical_pose({0.3 * k - 2, 0.1 * k - 1, 0.5 + 0.05 * k},
+                                  0.5 * k, 0.05 * k - 0.3);
+    EXPECT_EQ(view_quality(copy, cam, p), view_quality(fine, cam, p)) << k;
+  }
+  ViewQualityOptions other = options();
+  other.margin += 0.5;
+  EXPECT_THROW({ const EntropyVolume bad(built, other); }, Error);
+}
+
 TEST(ViewQuality, ParallelEqualsSerialAndValidates) {
   octomap::OcTree tree(kRes);
   fill_box(tree, {-1, 0, 0}, {3, 2, 1.5}, known_free(tree));
