@@ -1,6 +1,5 @@
 #include "io/octomap_io.h"
 
-#include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <iostream>
 #include <iterator>
 #include <sstream>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -81,7 +81,14 @@ Header parse_header(const std::string& bytes, const std::string& source) {
       continue;
     }
     const std::vector<std::string> tok = split_whitespace(text);
-    if (tok[0] == "data" && tok.size() == 1) break;
+    if (tok[0] == "data") {
+      // OctoMap's header reader goes by tokens: its node data starts after
+      // the first line whose first token is "data", whatever follows on it.
+      // Text after "data" would make that another place than ours.
+      if (tok.size() != 1)
+        throw Error(source, where + ": unexpected text after 'data'");
+      break;
+    }
     if (tok.size() != 2)
       throw Error(source,
                   where + ": unexpected OctoMap header line '" + text + "'");
@@ -115,8 +122,13 @@ Header parse_header(const std::string& bytes, const std::string& source) {
 }
 
 // Walks the node records without building a tree, so that OctoMap is only
-// handed data it can read completely. Counts nodes; throws on truncation,
-// nodes below the leaf depth and (.ot) non-finite log-odds.
+// handed data it can read completely: OctoMap's readers recurse once per
+// tree level without a depth limit and, when the stream ends, keep reusing
+// the last child byte they read, so a run of 0xff bytes overflowed the
+// stack (found by fuzzing, tests/data/fuzz_regressions/octree/). The walk
+// is iterative (an explicit stack of at most kTreeDepth + 1 entries), counts
+// nodes and throws on truncation, nodes below the leaf depth and (.ot)
+// non-finite log-odds.
 class StructureCheck {
  public:
   StructureCheck(const std::string& bytes, std::size_t offset,
@@ -126,50 +138,75 @@ class StructureCheck {
   std::size_t nodes() const { return nodes_; }
   std::size_t position() const { return pos_; }
 
-  // .ot: per node a float log-odds and a byte of child flags, depth first.
-  void text_node(int depth) {
-    need(sizeof(float) + 1);
-    float value;
-    std::memcpy(&value, &bytes_[pos_], sizeof(float));
-    if (!std::isfinite(value))
-      throw Error(source_, "node " + std::to_string(nodes_) +
-                               " has a non-finite log-odds value");
-    const auto children = static_cast<unsigned char>(bytes_[pos_ + 4]);
-    pos_ += sizeof(float) + 1;
-    ++nodes_;
-    if (children != 0 && depth >= kTreeDepth)
-      throw Error(source_, "node " + std::to_string(nodes_ - 1) +
-                               " has children below the leaf depth");
-    for (int i = 0; i < 8; ++i)
-      if (children & (1u << i)) text_node(depth + 1);
+  // .ot: per node a float log-odds and a byte of child flags (bit i: child
+  // i follows), depth first.
+  void text_tree() {
+    // pending[d]: children of the open node at depth d still to be read.
+    std::vector<int> pending;
+    do {
+      const int depth = static_cast<int>(pending.size());
+      if (!pending.empty()) --pending.back();
+      need(sizeof(float) + 1);
+      float value;
+      std::memcpy(&value, &bytes_[pos_], sizeof(float));
+      if (!std::isfinite(value))
+        throw Error(source_, "node " + std::to_string(nodes_) +
+                                 " has a non-finite log-odds value");
+      const auto children = static_cast<unsigned char>(bytes_[pos_ + 4]);
+      pos_ += sizeof(float) + 1;
+      ++nodes_;
+      if (children != 0) {
+        if (depth >= kTreeDepth) throw below_leaf_depth(depth + 1);
+        pending.push_back(count_bits(children));
+      }
+      while (!pending.empty() && pending.back() == 0) pending.pop_back();
+    } while (!pending.empty());
   }
 
   // .bt: per inner node two bytes holding bits (2i+1, 2i) for child i: 01
-  // free leaf, 10 occupied leaf, 11 inner node, 00 no child; the inner
-  // children follow depth first. `depth` is the depth of the node these
-  // bytes describe.
-  void binary_node(int depth) {
-    need(2);
-    const auto lo = static_cast<unsigned char>(bytes_[pos_]);
-    const auto hi = static_cast<unsigned char>(bytes_[pos_ + 1]);
-    pos_ += 2;
-    if (depth == 0) ++nodes_;  // the root itself
-    int inner = 0;
-    for (int i = 0; i < 8; ++i) {
-      const unsigned code = ((i < 4 ? lo : hi) >> (2 * (i % 4))) & 3u;
-      if (code == 0) continue;
-      ++nodes_;
-      if (code == 3) ++inner;
-    }
-    if (inner > 0 && depth + 1 >= kTreeDepth)
-      throw Error(source_, "an inner node lies at the leaf depth");
-    for (int i = 0; i < 8; ++i) {
-      const unsigned code = ((i < 4 ? lo : hi) >> (2 * (i % 4))) & 3u;
-      if (code == 3) binary_node(depth + 1);
-    }
+  // free leaf, 10 occupied leaf, 11 inner node, 00 no child; the records
+  // of the inner children follow, depth first. A record at depth d
+  // describes children at depth d + 1.
+  void binary_tree() {
+    std::vector<int> pending;  // inner children still to be read, per level
+    ++nodes_;                  // the root
+    do {
+      const int depth = static_cast<int>(pending.size());
+      if (!pending.empty()) --pending.back();
+      need(2);
+      const auto lo = static_cast<unsigned char>(bytes_[pos_]);
+      const auto hi = static_cast<unsigned char>(bytes_[pos_ + 1]);
+      pos_ += 2;
+      int inner = 0;
+      for (int i = 0; i < 8; ++i) {
+        const unsigned code = ((i < 4 ? lo : hi) >> (2 * (i % 4))) & 3u;
+        if (code == 0) continue;
+        ++nodes_;
+        if (code == 3) ++inner;
+      }
+      if (inner > 0) {
+        // Inner children at depth + 1 need their own children at depth + 2.
+        if (depth + 1 >= kTreeDepth) throw below_leaf_depth(depth + 2);
+        pending.push_back(inner);
+      }
+      while (!pending.empty() && pending.back() == 0) pending.pop_back();
+    } while (!pending.empty());
   }
 
  private:
+  static int count_bits(unsigned char b) {
+    int n = 0;
+    for (; b != 0; b &= static_cast<unsigned char>(b - 1)) ++n;
+    return n;
+  }
+
+  Error below_leaf_depth(int depth) const {
+    return Error(source_,
+                 "node " + std::to_string(nodes_ - 1) +
+                     " has children at depth " + std::to_string(depth) +
+                     ", below the leaf depth " + std::to_string(kTreeDepth));
+  }
+
   void need(std::size_t count) {
     if (pos_ + count > bytes_.size())
       throw Error(source_, "truncated: the tree data ends after " +
@@ -222,9 +259,9 @@ OctreeFile read_octree(std::istream& in, const std::string& source) {
   StructureCheck check(bytes, h.data_offset, source);
   if (h.size > 0) {
     if (h.binary)
-      check.binary_node(0);
+      check.binary_tree();
     else
-      check.text_node(0);
+      check.text_tree();
   }
   if (check.nodes() != h.size)
     throw Error(source, "the header announces " + std::to_string(h.size) +
@@ -243,29 +280,26 @@ OctreeFile read_octree(std::istream& in, const std::string& source) {
     file.tree = std::make_unique<octomap::OcTree>(h.resolution);
     return file;
   }
-  std::istringstream stream(bytes);
+  // OctoMap is handed only the node data the walk has checked, into a tree
+  // made from our header: its own header reader (AbstractOcTree::read,
+  // readBinary) never sees the file, so both cannot disagree on where the
+  // data starts.
+  std::istringstream stream(bytes.substr(h.data_offset));
+  file.tree = std::make_unique<octomap::OcTree>(h.resolution);
   std::string octomap_says;
   {
     CerrCapture capture;
-    if (h.binary) {
-      file.tree = std::make_unique<octomap::OcTree>(h.resolution);
-      if (!file.tree->readBinary(stream)) file.tree.reset();
-    } else {
-      std::unique_ptr<octomap::AbstractOcTree> any(
-          octomap::AbstractOcTree::read(stream));
-      if (auto* tree = dynamic_cast<octomap::OcTree*>(any.get())) {
-        any.release();
-        file.tree.reset(tree);
-      }
-    }
+    if (h.binary)
+      file.tree->readBinaryData(stream);
+    else
+      file.tree->readData(stream);
     octomap_says = capture.text();
   }
   if (!octomap_says.empty()) log_debug(source + ": OctoMap: " + octomap_says);
-  if (!file.tree)
-    throw Error(source, "OctoMap could not read the tree: " + octomap_says);
   if (stream.fail() ||
-      static_cast<std::size_t>(stream.tellg()) != bytes.size() ||
-      file.tree->size() != h.size || file.tree->getResolution() != h.resolution)
+      static_cast<std::size_t>(stream.tellg()) !=
+          bytes.size() - h.data_offset ||
+      file.tree->size() != h.size)
     throw Error(source, "OctoMap read an inconsistent tree (" +
                             std::to_string(file.tree->size()) + " of " +
                             std::to_string(h.size) + " nodes)");

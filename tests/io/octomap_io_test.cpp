@@ -167,6 +167,73 @@ void expect_error(const std::string& bytes, const std::string& needle) {
   }
 }
 
+// A chain of nested nodes, each the first child of the one before: .ot
+// bytes of `nodes` nodes, or .bt bytes of `records` inner-node records
+// ending in an occupied leaf (records + 1 nodes).
+std::string ot_chain(int nodes) {
+  std::string s = "# Octomap OcTree file\nid OcTree\nsize " +
+                  std::to_string(nodes) + "\nres 0.1\ndata\n";
+  for (int i = 0; i < nodes; ++i) {
+    const float log_odds = 0.5f;
+    s.append(reinterpret_cast<const char*>(&log_odds), sizeof(float));
+    s.push_back(i + 1 < nodes ? '\x01' : '\x00');
+  }
+  return s;
+}
+
+std::string bt_chain(int records) {
+  std::string s = "# Octomap OcTree binary file\nid OcTree\nsize " +
+                  std::to_string(records + 1) + "\nres 0.1\ndata\n";
+  for (int i = 0; i < records; ++i) {
+    s.push_back(i + 1 < records ? '\x03' : '\x02');  // inner / occupied
+    s.push_back('\x00');
+  }
+  return s;
+}
+
+TEST(OctomapIo, NodesDownToTheLeafDepthAndNoDeeper) {
+  // Root at depth 0, leaf at depth 16: the deepest valid chain. OctoMap
+  // reads it into a tree of exactly these nodes with one leaf at depth 16.
+  for (const std::string& bytes : {ot_chain(17), bt_chain(16)}) {
+    std::istringstream in(bytes);
+    const OctreeFile f = read_octree(in, "m.ot");
+    EXPECT_EQ(f.tree->size(), 17u);
+    const Leaves leaves = leaves_of(*f.tree);
+    ASSERT_EQ(leaves.size(), 1u);
+    EXPECT_EQ(std::get<3>(leaves.begin()->first), 16);
+  }
+  // One level more is refused before OctoMap sees it.
+  expect_error(ot_chain(18),
+               "node 16 has children at depth 17, below the "
+               "leaf depth 16");
+  expect_error(bt_chain(17), "below the leaf depth 16");
+  // The shape of the fuzzer's stack overflow: a run of 0xff bytes (every
+  // child an inner node) up to the end of the file. OctoMap's reader kept
+  // recursing on the last byte once the stream had failed.
+  const std::string bt_run =
+      "# Octomap OcTree binary file\nid OcTree\nsize 1000\nres 0.1\ndata\n" +
+      std::string(300, '\xff');
+  expect_error(bt_run, "below the leaf depth 16");
+  expect_error(bt_run.substr(0, bt_run.size() - 280), "truncated");
+  // .ot: nodes with a finite log-odds and all eight children.
+  std::string ot_run =
+      "# Octomap OcTree file\nid OcTree\nsize 1000\nres 0.1\ndata\n";
+  const std::size_t ot_header = ot_run.size();
+  for (int i = 0; i < 60; ++i) ot_run += std::string("\0\0\0\0\xff", 5);
+  expect_error(ot_run, "below the leaf depth 16");
+  expect_error(ot_run.substr(0, ot_header + 5 * 10), "truncated");
+}
+
+TEST(OctomapIo, DataLineWithTextIsRefused) {
+  // OctoMap would start the node data after "data 11"; we would read on.
+  const std::string ok = bt_chain(3);
+  std::string bytes = ok;
+  bytes.insert(bytes.find("res 0.1\n"), "data 11\n");
+  expect_error(bytes, "header line 4: unexpected text after 'data'");
+  std::istringstream in(ok);
+  EXPECT_EQ(read_octree(in, "m.bt").tree->size(), 4u);
+}
+
 TEST(OctomapIo, Errors) {
   const auto tree = sample_tree();
   std::stringstream ot, bt;
