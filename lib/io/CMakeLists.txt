@@ -2,7 +2,7 @@
 ts_module(io
   SOURCES tfield.cpp floor_map.cpp image_guard.cpp tum_trajectory.cpp camera_intrinsics.cpp
           depth_image.cpp point_cloud.cpp octomap_io.cpp format_table.cpp
-          scan_log.cpp mesh_assimp.cpp mesh_write.cpp artifact_info.cpp
+          scan_log.cpp mesh_assimp.cpp mesh_check.cpp mesh_write.cpp artifact_info.cpp
           scene_info.cpp house_expo.cpp
           camera_profile.cpp robot_profile.cpp scan_log_write.cpp
   PUBLIC ts_core

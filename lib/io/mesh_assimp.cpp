@@ -11,11 +11,13 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/parse.h"
 #include "io/mesh.h"
+#include "io/mesh_check.h"
 #include "io/open_input.h"
 #include "io/ply_check.h"
 
@@ -76,26 +78,56 @@ TriangleMesh to_mesh(const aiScene* scene, const Assimp::Importer& importer,
   return mesh;
 }
 
+// The extension or hint in lower case, without its dot ("obj").
+std::string lower_extension(const std::string& extension) {
+  std::string ext;
+  for (char c : extension)
+    if (c != '.') ext.push_back(static_cast<char>(std::tolower(c)));
+  return ext;
+}
+
 // assimp's PLY loader is not safe on malformed files (it reads past its
 // buffer on a header without end_header, among others): a PLY is walked
 // with our own parser first (io/ply_check.h). assimp takes the PLY loader
 // for the extension (hint) "ply" in any case, whatever the content, and
 // for content starting with "ply" in any case; so do we.
-bool looks_ply(const std::string& extension, const char* head,
-               std::size_t size) {
-  std::string ext;
-  for (char c : extension) ext.push_back(static_cast<char>(std::tolower(c)));
-  if (ext == "ply" || ext == ".ply") return true;
-  return size >= 3 && std::tolower(head[0]) == 'p' &&
-         std::tolower(head[1]) == 'l' && std::tolower(head[2]) == 'y';
+bool looks_ply(const std::string& ext, const std::string& bytes) {
+  if (ext == "ply") return true;
+  return bytes.size() >= 3 && std::tolower(bytes[0]) == 'p' &&
+         std::tolower(bytes[1]) == 'l' && std::tolower(bytes[2]) == 'y';
 }
 
-bool looks_off(const std::string& extension, const char* head,
-               std::size_t size) {
-  std::string ext;
-  for (char c : extension) ext.push_back(static_cast<char>(std::tolower(c)));
-  if (ext == "off" || ext == ".off") return true;
-  return size >= 3 && std::memcmp(head, "OFF", 3) == 0;
+bool looks_off(const std::string& ext, const std::string& bytes) {
+  if (ext == "off") return true;
+  return bytes.compare(0, 3, "OFF") == 0;
+}
+
+// For an extension no assimp loader claims, assimp asks each loader in
+// turn whether the content is its format; the OBJ loader comes before the
+// STL one and takes a file with an OBJ keyword at the start of a line in
+// its first 200 bytes, the STL loader one with "solid" or "stl" in them
+// (both in any case).
+std::string first_bytes_lower(const std::string& bytes) {
+  std::string head = bytes.substr(0, 200);
+  for (char& c : head) c = static_cast<char>(std::tolower(c));
+  return head;
+}
+
+bool obj_signature(const std::string& bytes) {
+  const std::string head = first_bytes_lower(bytes);
+  for (const char* token :
+       {"mtllib", "usemtl", "v ", "vt ", "vn ", "o ", "g ", "s ", "f "}) {
+    for (std::size_t at = head.find(token); at != std::string::npos;
+         at = head.find(token, at + 1))
+      if (at == 0 || head[at - 1] == '\n' || head[at - 1] == '\r') return true;
+  }
+  return false;
+}
+
+bool stl_signature(const std::string& bytes) {
+  const std::string head = first_bytes_lower(bytes);
+  return head.find("solid") != std::string::npos ||
+         head.find("stl") != std::string::npos;
 }
 
 // assimp's OFF loader allocates the vertex and face arrays from the
@@ -137,25 +169,38 @@ void check_off_counts(const char* bytes, std::size_t size,
                             " bytes");
 }
 
+// The checks that keep malformed files away from assimp's loaders, chosen
+// as assimp chooses the loader (by the extension, else by the content).
+void check_before_assimp(const std::string& extension, const std::string& bytes,
+                         const std::string& source) {
+  const std::string ext = lower_extension(extension);
+  if (looks_ply(ext, bytes)) {
+    std::istringstream ply(bytes);
+    check_ply_structure(ply, source);
+  } else if (looks_off(ext, bytes)) {
+    check_off_counts(bytes.data(), bytes.size(), source);
+  } else if (ext == "obj") {
+    check_obj_structure(bytes, source);
+  } else if (ext == "stl") {
+    check_stl_size(bytes, source);
+  } else if (!Assimp::Importer().IsExtensionSupported("." + ext)) {
+    if (obj_signature(bytes))
+      check_obj_structure(bytes, source);
+    else if (stl_signature(bytes))
+      check_stl_size(bytes, source);
+  }
+}
+
 }  // namespace
 
 TriangleMesh read_mesh(const std::string& path) {
   {
-    std::ifstream in = open_input(path);  // the shared wording for missing files
-    char head[3] = {0, 0, 0};
-    in.read(head, 3);
-    const std::size_t got = static_cast<std::size_t>(in.gcount());
-    if (looks_ply(file_extension(path), head, got)) {
-      in.clear();
-      in.seekg(0);
-      check_ply_structure(in, path);
-    } else if (looks_off(file_extension(path), head, got)) {
-      in.clear();
-      in.seekg(0);
-      const std::string text((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
-      check_off_counts(text.data(), text.size(), path);
-    }
+    std::ifstream in =
+        open_input(path);  // the shared wording for missing files
+    const std::string bytes((std::istreambuf_iterator<char>(in)),
+                            std::istreambuf_iterator<char>());
+    if (in.bad()) throw Error(path, "read error");
+    check_before_assimp(file_extension(path), bytes, path);
   }
   Assimp::Importer importer;
   configure(importer);
@@ -164,16 +209,11 @@ TriangleMesh read_mesh(const std::string& path) {
 
 TriangleMesh read_mesh(std::istream& in, const std::string& hint,
                        const std::string& source) {
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(in)),
+                          std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(source, "read error");
   if (bytes.empty()) throw Error(source, "empty mesh file");
-  if (looks_ply(hint, bytes.data(), bytes.size())) {
-    std::istringstream ply(std::string(bytes.begin(), bytes.end()));
-    check_ply_structure(ply, source);
-  } else if (looks_off(hint, bytes.data(), bytes.size())) {
-    check_off_counts(bytes.data(), bytes.size(), source);
-  }
+  check_before_assimp(hint, bytes, source);
   Assimp::Importer importer;
   configure(importer);
   return to_mesh(importer.ReadFileFromMemory(bytes.data(), bytes.size(),

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "core/error.h"
@@ -222,8 +223,9 @@ namespace {
 // PLY meshes pass them with their triangles, headers the data cannot back
 // are refused with ts::Error.
 TEST(ReadMesh, OffAndPlyChecksPassValidFilesAndRefuseLyingHeaders) {
-  std::istringstream off("OFF\n# a comment\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
-                         "3 0 1 2\n3 0 2 3\n");
+  std::istringstream off(
+      "OFF\n# a comment\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+      "3 0 1 2\n3 0 2 3\n");
   EXPECT_EQ(read_mesh(off, "off", "memory").triangle_count(), 2u);
   std::istringstream big("OFF\n1000 1 0\n0 0 0\n");
   EXPECT_THROW(read_mesh(big, "off", "memory"), Error);
@@ -239,6 +241,121 @@ TEST(ReadMesh, OffAndPlyChecksPassValidFilesAndRefuseLyingHeaders) {
   EXPECT_THROW(read_mesh(outside, "ply", "memory"), Error);
   std::istringstream empty_face(ply_head + "0\n");
   EXPECT_THROW(read_mesh(empty_face, "ply", "memory"), Error);
+}
+
+}  // namespace
+}  // namespace ts
+
+namespace ts {
+namespace {
+
+TriangleMesh read_text(const std::string& text, const std::string& hint) {
+  std::istringstream in(text);
+  return read_mesh(in, hint, "memory");
+}
+
+void expect_refused(const std::string& text, const std::string& hint,
+                    const std::string& needle) {
+  try {
+    read_text(text, hint);
+    ADD_FAILURE() << "accepted, expected " << needle;
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find(needle), std::string::npos) << e.message();
+    EXPECT_EQ(e.message().find('\n'), std::string::npos) << e.message();
+  }
+}
+
+// The OBJ check (io/mesh_check.h): assimp 5.2 leaks its meshes when a face
+// names a vertex that does not exist (fuzz finding), so such files are
+// refused before assimp reads them; valid files pass unchanged.
+TEST(ReadMesh, ObjCheckPassesValidFilesAndRefusesBadIndices) {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+  // Every index form, relative indices, a continued line, a comment, a byte
+  // order mark, CRLF line ends, a face before its vertices (assimp resolves
+  // positive indices after the whole file).
+  const TriangleMesh m = read_text(
+      "\xEF\xBB\xBF# square\r\n" + v +
+          "vt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n"
+          "f 1/1/1 2/2/1 3/3/1\n# the other half\nf -4//1 -2//1 \\\n -1//1\n",
+      "obj");
+  EXPECT_EQ(m.triangle_count(), 2u);
+  EXPECT_NEAR(area(m), 1.0, 1e-6);
+  EXPECT_EQ(read_text("f 1 2 3\n" + v, "obj").triangle_count(), 1u);
+
+  expect_refused(v + "f 1 2 5\n", "obj",
+                 "line 5: vertex index 5 but the file has 4 v lines");
+  expect_refused(v + "f -1 -2 -5\n", "obj",
+                 "line 5: relative vertex index -5 with only 4 defined above");
+  expect_refused("f -1 -2 -3\n" + v, "obj", "relative vertex index -1");
+  expect_refused(v + "vt 0 0\nf 1/1 2/2 3/1\n", "obj",
+                 "texture coordinate index 2 but the file has 1 vt lines");
+  // Without a vt line assimp reads "1/1" as vertex/normal.
+  expect_refused(v + "vn 0 0 1\nf 1/1 2/1 3/1\n", "obj",
+                 "a texture coordinate index before any 'vt' line");
+  expect_refused(v + "vn 0 0 1\nf 1//1 2//1 3//2\n", "obj",
+                 "normal index 2 but the file has 1 vn lines");
+  expect_refused(v + "vn 0 0 1\nf 1//1 2 3\n", "obj",
+                 "corners of different forms ('1//1', '2')");
+  expect_refused(v + "f 1 2 03\n", "obj", "'03' in corner '03' is not a");
+  expect_refused(v + "f 1 2 +3\n", "obj", "'+3' in corner '+3' is not a");
+  expect_refused(v + "f 1 2 3/\n", "obj", "ends in a '/'");
+  expect_refused(v + "f 1 2 3 4/1/1/1\n", "obj", "more than three indices");
+  expect_refused(v + "l 1\n", "obj", "a line element with one corner");
+  // Vertex lines assimp would skip or misread (so count other vertices).
+  expect_refused("v 0 0\n" + v + "f 1 2 3\n", "obj",
+                 "line 1: a 'v' line with 2 values");
+  expect_refused("v .5 0 0\n" + v, "obj", "'.5' in a 'v' line is not a number");
+  expect_refused("v 0 0 0#1\n" + v, "obj", "'0#1' in a 'v' line");
+  expect_refused("v 0 0 0 0\n" + v, "obj", "w = 0");
+  expect_refused(v + "vt 0\n", "obj", "a 'vt' line with 1 values");
+  expect_refused("cstype bspline\n" + v, "obj", "cstype");
+
+  // A file on disk: by its extension, and by its content for an extension
+  // no assimp loader claims.
+  TempDir dir;
+  for (const char* name : {"bad.obj", "bad.txt"}) {
+    write_file(dir.file(name), v + "o a\nf 1 2 3\no b\nf 1 2 9\n");
+    EXPECT_NE(error_of(dir.file(name)).find("vertex index 9"),
+              std::string::npos)
+        << name;
+  }
+}
+
+// A binary STL announcing `announced` triangles and holding `triangles`
+// records (normal 0 0 1, corners (0,0,0), (1,0,0), (0,1,0)).
+std::string binary_stl(std::uint32_t announced, int triangles) {
+  std::string s(80, ' ');
+  s.append(reinterpret_cast<const char*>(&announced), 4);
+  for (int t = 0; t < triangles; ++t) {
+    const float f[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+    s.append(reinterpret_cast<const char*>(f), sizeof f);
+    s.append(2, '\0');
+  }
+  return s;
+}
+
+TEST(ReadMesh, StlCheckPassesValidFilesAndRefusesWrongSizes) {
+  const std::string one = binary_stl(1, 1);
+  ASSERT_EQ(one.size(), 134u);
+  const TriangleMesh m = read_text(one, "stl");
+  EXPECT_EQ(m.triangle_count(), 1u);
+  EXPECT_NEAR(area(m), 0.5, 1e-6);
+  EXPECT_EQ(read_text("solid t\n facet normal 0 0 1\n  outer loop\n"
+                      "   vertex 0 0 0\n   vertex 2 0 0\n   vertex 0 1 0\n"
+                      "  endloop\n endfacet\nendsolid t\n",
+                      "stl")
+                .triangle_count(),
+            1u);
+  expect_refused(one.substr(0, 133), "stl",
+                 "a binary STL of 1 triangles is 134 bytes, this one 133");
+  expect_refused(binary_stl(3, 2), "stl", "of 3 triangles is 234 bytes");
+  // 84 + 50 n is 88 modulo 2^32: a 32-bit size test takes this 88-byte
+  // file for 85899346 triangles.
+  std::string wrapped = binary_stl(85899346u, 0) + "abcd";
+  expect_refused(wrapped, "stl",
+                 "binary STL of 85899346 triangles needs 4294967384 bytes, "
+                 "the file has 88");
+  expect_refused("not a mesh at all", "stl", "too short for a binary STL");
 }
 
 }  // namespace
