@@ -182,12 +182,12 @@ void check_before_assimp(const std::string& extension, const std::string& bytes,
   } else if (ext == "obj") {
     check_obj_structure(bytes, source);
   } else if (ext == "stl") {
-    check_stl_size(bytes, source);
+    check_stl_structure(bytes, source);
   } else if (!Assimp::Importer().IsExtensionSupported("." + ext)) {
     if (obj_signature(bytes))
       check_obj_structure(bytes, source);
     else if (stl_signature(bytes))
-      check_stl_size(bytes, source);
+      check_stl_structure(bytes, source);
   }
 }
 

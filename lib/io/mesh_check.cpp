@@ -241,7 +241,144 @@ void check_obj_structure(const std::string& bytes, const std::string& source) {
                               kKindLine[kind] + " lines");
 }
 
-void check_stl_size(const std::string& bytes, const std::string& source) {
+namespace {
+
+// A decimal number as assimp's fast_atoreal_move reads it whole:
+// [+-]? (digits [. digits?] | . digits) ([eE] [+-]? digits)?.
+bool stl_number(const std::string& w) {
+  std::size_t i = 0;
+  if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+  std::size_t digits = 0;
+  while (i < w.size() && w[i] >= '0' && w[i] <= '9') ++i, ++digits;
+  if (i < w.size() && w[i] == '.') {
+    ++i;
+    while (i < w.size() && w[i] >= '0' && w[i] <= '9') ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < w.size() && (w[i] == 'e' || w[i] == 'E')) {
+    ++i;
+    if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+    std::size_t exponent = 0;
+    while (i < w.size() && w[i] >= '0' && w[i] <= '9') ++i, ++exponent;
+    if (exponent == 0) return false;
+  }
+  return i == w.size();
+}
+
+// The ASCII STL grammar, one statement a line: "solid [name]", per facet
+// "facet normal x y z", "outer loop", three "vertex x y z", "endloop",
+// "endfacet", then "endsolid [name]"; more solids may follow. assimp's
+// parser skips words it does not know and throws when a solid ends with a
+// vertex count that is not a multiple of 3, fewer normals than corners or
+// no corners at all, or when a number does not parse; it leaks the mesh
+// it is building then (found by fuzzing: "vert^x" for "vertex").
+void check_ascii_stl(const std::string& bytes, const std::string& source) {
+  if (bytes.find('\0') != std::string::npos)
+    throw Error(source, "ASCII STL with a NUL byte");
+  enum State { kSolid, kFacet, kLoop, kVertex, kEndLoop, kEndFacet };
+  State state = kSolid;
+  int vertices = 0;    // of the current facet
+  long facets = 0;     // of the current solid
+  bool ended = false;  // an endsolid was seen, nothing open
+  std::size_t start = 0;
+  for (std::size_t n = 1; start < bytes.size(); ++n) {
+    std::size_t end = bytes.find('\n', start);
+    if (end == std::string::npos) end = bytes.size();
+    std::string line = bytes.substr(start, end - start);
+    start = end + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> w;
+    std::string word;
+    for (std::size_t i = 0; i <= line.size(); ++i) {
+      const char c = i < line.size() ? line[i] : ' ';
+      if (c == ' ' || c == '\t') {
+        if (!word.empty()) w.push_back(word);
+        word.clear();
+      } else {
+        word.push_back(c);
+      }
+    }
+    if (w.empty()) continue;
+    const std::string where = "line " + std::to_string(n);
+    auto numbers = [&](std::size_t from) {
+      if (w.size() != from + 3)
+        throw Error(source, where + ": expected '" + w[0] +
+                                (from == 2 ? " normal" : "") +
+                                "' and three numbers");
+      for (std::size_t i = from; i < w.size(); ++i)
+        if (!stl_number(w[i]))
+          throw Error(source, where + ": '" + w[i] + "' is not a number");
+    };
+    switch (state) {
+      case kSolid:
+        // assimp keeps the word after "solid" as the name, up to 1024 bytes.
+        if (w[0].compare(0, 5, "solid") != 0)
+          throw Error(source, where + ": expected 'solid'");
+        if (line.size() > 1000)
+          throw Error(source, where + ": a 'solid' line of " +
+                                  std::to_string(line.size()) + " bytes");
+        facets = 0;
+        ended = false;
+        state = kFacet;
+        break;
+      case kFacet:
+        if (w[0] == "endsolid") {
+          if (facets == 0)
+            throw Error(source, where + ": a solid without facets");
+          ended = true;
+          state = kSolid;
+          break;
+        }
+        if (w[0] != "facet" || w.size() < 2 || w[1] != "normal")
+          throw Error(source,
+                      where + ": expected 'facet normal' or 'endsolid'");
+        numbers(2);
+        state = kLoop;
+        break;
+      case kLoop:
+        if (w.size() != 2 || w[0] != "outer" || w[1] != "loop")
+          throw Error(source, where + ": expected 'outer loop'");
+        vertices = 0;
+        state = kVertex;
+        break;
+      case kVertex:
+        if (w[0] != "vertex")
+          throw Error(source, where + ": expected 'vertex' (corner " +
+                                  std::to_string(vertices + 1) + " of 3)");
+        numbers(1);
+        if (++vertices == 3) state = kEndLoop;
+        break;
+      case kEndLoop:
+        if (w.size() != 1 || w[0] != "endloop")
+          throw Error(source, where + ": expected 'endloop' after 3 corners");
+        state = kEndFacet;
+        break;
+      case kEndFacet:
+        if (w.size() != 1 || w[0] != "endfacet")
+          throw Error(source, where + ": expected 'endfacet'");
+        ++facets;
+        state = kFacet;
+        break;
+    }
+  }
+  if (!ended || state != kSolid)
+    throw Error(source,
+                "truncated ASCII STL: no 'endsolid' after the last "
+                "facet");
+}
+
+}  // namespace
+
+void check_stl_structure(const std::string& bytes, const std::string& source) {
+  // assimp converts text files by their byte order mark before it tells
+  // binary from ASCII, without adjusting the size it then reads (a UTF-8
+  // BOM removes 3 bytes of a binary STL; the UTF-32 BE swap writes past
+  // the buffer). Such files are refused.
+  for (const char* bom : {"\xEF\xBB\xBF", "\xFF\xFE", "\xFE\xFF"})
+    if (bytes.compare(0, std::strlen(bom), bom) == 0)
+      throw Error(source, "STL starting with a text byte order mark");
+  if (bytes.compare(0, 4, std::string("\0\0\xFE\xFF", 4)) == 0)
+    throw Error(source, "STL starting with a text byte order mark");
   const std::uint64_t size = bytes.size();
   if (size >= 84) {
     std::uint32_t triangles = 0;
@@ -257,7 +394,10 @@ void check_stl_size(const std::string& bytes, const std::string& source) {
   }
   std::size_t i = 0;
   while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\t')) ++i;
-  if (bytes.compare(i, 5, "solid") == 0 && i + 5 < bytes.size()) return;
+  if (bytes.compare(i, 5, "solid") == 0 && i + 5 < bytes.size()) {
+    check_ascii_stl(bytes, source);
+    return;
+  }
   if (size < 84)
     throw Error(source, "not an STL file: " + std::to_string(size) +
                             " bytes, too short for a binary STL (84 bytes "

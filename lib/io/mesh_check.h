@@ -1,11 +1,10 @@
 #pragma once
 // Structural checks of OBJ and STL files for the mesh reader
 // (mesh_assimp.cpp), in the spirit of io/ply_check.h: assimp 5.2 leaks the
-// mesh it is building when an OBJ face names a vertex that does not exist
-// (found by fuzzing, fuzz/), and its binary STL test computes 84 + 50 n in
-// 32 bits, so a short file whose triangle count wraps around is taken for
-// binary and read far past its end. read_mesh hands assimp only files that
-// pass. Internal to lib/io.
+// meshes it is building when an OBJ face names a vertex that does not exist
+// or an ASCII STL facet has other than three corners (found by fuzzing,
+// fuzz/), and its binary STL test computes 84 + 50 n in 32 bits. read_mesh
+// hands assimp only files that pass. Internal to lib/io.
 
 #include <string>
 
@@ -31,8 +30,14 @@ void check_obj_structure(const std::string& bytes, const std::string& source);
 // A binary STL is 84 bytes (an 80-byte header and a 32-bit little-endian
 // triangle count n) plus 50 bytes per triangle. Throws ts::Error(source,
 // ...) unless the size is exactly 84 + 50 n (computed in 64 bits), or the
-// file is an ASCII STL (starts with "solid" after spaces and tabs, and
-// is not also sized like a binary STL with a wrapped-around count).
-void check_stl_size(const std::string& bytes, const std::string& source);
+// file is an ASCII STL (starts with "solid" after spaces and tabs, is not
+// sized like a binary STL with a wrapped-around count) that follows the
+// grammar line by line: "facet normal x y z", "outer loop", three
+// "vertex x y z", "endloop", "endfacet" per facet, "endsolid" after each
+// solid's facets (assimp 5.2 leaks its mesh on an ASCII solid whose corner
+// count is not 3 per facet, found by fuzzing). Files starting with a text
+// byte order mark are refused (assimp strips or swaps them before it
+// measures the file).
+void check_stl_structure(const std::string& bytes, const std::string& source);
 
 }  // namespace ts

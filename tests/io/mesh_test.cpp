@@ -360,3 +360,34 @@ TEST(ReadMesh, StlCheckPassesValidFilesAndRefusesWrongSizes) {
 
 }  // namespace
 }  // namespace ts
+
+namespace ts {
+namespace {
+
+// ASCII STL: the grammar assimp needs to read a solid without throwing
+// half-way (it leaks its mesh then: a fuzz finding).
+TEST(ReadMesh, AsciiStlCheckRefusesFacetsAssimpWouldStopIn) {
+  const std::string facet =
+      "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
+      "  vertex 0 1 0\n endloop\nendfacet\n";
+  // Two solids, CRLF line ends.
+  const std::string two =
+      "solid a\r\n" + facet + "endsolid a\r\nsolid b\n" + facet + "endsolid\n";
+  EXPECT_EQ(read_text(two, "stl").triangle_count(), 2u);
+  std::string vert = "solid t\n" + facet + "endsolid t\n";
+  vert.replace(vert.find("vertex 1"), 6, "vert^x");
+  expect_refused(vert, "stl", "line 5: expected 'vertex' (corner 2 of 3)");
+  std::string no_normal = "solid t\n" + facet + "endsolid t\n";
+  no_normal.replace(no_normal.find("normal 0 0 1"), 12, "0 0 1");
+  expect_refused(no_normal, "stl", "expected 'facet normal' or 'endsolid'");
+  std::string bad_number = "solid t\n" + facet + "endsolid t\n";
+  bad_number.replace(bad_number.find("vertex 0 1 0"), 12, "vertex 0 1,5 0");
+  expect_refused(bad_number, "stl", "'1,5' is not a number");
+  expect_refused("solid t\n" + facet, "stl", "truncated ASCII STL");
+  expect_refused("solid t\nendsolid t\n", "stl", "a solid without facets");
+  expect_refused("\xEF\xBB\xBFsolid t\n" + facet + "endsolid t\n", "stl",
+                 "byte order mark");
+}
+
+}  // namespace
+}  // namespace ts
