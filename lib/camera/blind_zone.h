@@ -5,7 +5,11 @@
 // however the base turns on the spot. explore takes this disc as drivable
 // at the start pose (StartZone, core/plan_types.h), or the known-space rule
 // would keep a robot with such a camera (Fetch's 15-degree ready pose with
-// --fixed-camera) on the spot for ever.
+// --fixed-camera) on the spot for ever. The price: inside the zone an
+// obstacle lower than the camera's line of sight there is not seen before
+// the robot reaches it, so the zone assumes clear floor round the start
+// (scene-gen's starts keep >= 0.5 m from every obstacle; a zone wider than
+// that is an assumption about the scene, not a measurement).
 
 #include "core/camera.h"
 #include "io/robot_profile.h"
