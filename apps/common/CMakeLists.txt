@@ -8,4 +8,5 @@ target_link_libraries(ts_app PUBLIC ts_core CLI11::CLI11 PRIVATE TBB::tbb)
 # The stage options registered once for the stage tools and explore
 # (stage_options.h).
 add_library(ts_app_stages STATIC stage_options.cpp)
-target_link_libraries(ts_app_stages PUBLIC ts_app ts_field ts_topo)
+target_link_libraries(ts_app_stages PUBLIC ts_app ts_field ts_topo ts_map ts_recon
+  ts_plan ts_camera)

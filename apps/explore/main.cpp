@@ -51,20 +51,33 @@ struct Options {
   ts::ExploreOptions run;
   std::string start;  // "x,y,yaw"
   std::string interp = "spacetime";
+  std::string solver = "dct";
+  // The stage groups as registered (common/stage_options.h), for the step
+  // log's replay flags.
+  ts::app::StageFlags octree, key, detection, topology, simplify, solve, advect,
+      traj;
 
   void validate() {
     if (!start.empty()) {
       run.start = ts::parse_pose2d(start, "--start");
       run.has_start = true;
     }
-    if (interp == "spacetime")
-      run.interp.method = ts::InterpMethod::kSpaceTime;
-    else if (interp == "linear")
-      run.interp.method = ts::InterpMethod::kLinear;
-    else
-      throw ts::Error("--interp",
-                      "must be spacetime or linear, got '" + interp + "'");
+    ts::app::apply_interp_words(interp, solver, solve, run.interp);
+    ts::ExploreOptions::ReplayFlags& f = run.replay_flags;
+    f.map_build = octree.given();
+    f.field_build = key.given();
+    // One detection serves the topology and topological control.
+    f.topo_simplify = join(simplify.given(), detection.given());
+    f.field_interp = solve.given();
+    f.topo_extract = join(topology.given(), detection.given());
+    f.path_advect = advect.given();
+    f.traj_opt = traj.given();
     run.validate();
+  }
+
+ private:
+  static std::string join(const std::string& a, const std::string& b) {
+    return a.empty() ? b : b.empty() ? a : a + " " + b;
   }
 };
 
@@ -188,8 +201,9 @@ int main(int argc, char** argv) {
                  "Local exhaustion: no accessible edge with gain >= the stop "
                  "gain within this distance (m) sends the robot in transit "
                  "to its target (not in the paper)");
-  cli.add_option("--arrive-distance", r.arrive_distance,
-                 "Skeleton routing and transits end this near their target (m)");
+  cli.add_option(
+      "--arrive-distance", r.arrive_distance,
+      "Skeleton routing and transits end this near their target (m)");
   cli.add_option("--transit-cooldown", r.transit_cooldown,
                  "Time steps without a new transit after one ended");
   cli.add_option("--transit-stall-steps", r.transit_stall_steps,
@@ -214,23 +228,24 @@ int main(int argc, char** argv) {
   cli.add_flag("!--no-smoothing", r.smoothing,
                "Camera trajectory without the speed smoothing terms "
                "(Fig. 18)");
-  cli.add_option("--voxel", r.octree.resolution, "OctoMap voxel size (m)");
-  cli.add_option("--traj-samples", r.traj_samples,
-                 "traj-opt: path samples S per time step (paper: 10)");
-  cli.add_option("--traj-candidates", r.traj_candidates,
-                 "traj-opt: candidate views C per sample (paper: 10)");
   cli.add_option("--fuse-every", r.fuse_every,
                  "Fuse every n-th frame into the TSDF (mesh.ply)");
-  cli.add_option("--tsdf-voxel", r.tsdf.voxel_size, "TSDF voxel size (m)");
-  cli.add_option("--tsdf-truncation", r.tsdf.truncation,
-                 "TSDF truncation distance (m)");
-  // The stages' own flags, spelt as in field-build, topo-extract and
-  // topo-simplify (common/stage_options.h). One detection serves the
-  // topology and topological control (ExploreOptions::topology).
-  ts::app::add_key_frame_options(cli, r.key);
-  ts::app::add_detection_options(cli, r.topology.detection);
-  ts::app::add_topology_options(cli, r.topology);
-  ts::app::add_simplify_options(cli, r.simplify);
+  // The stages' own flags (common/stage_options.h): as in field-build,
+  // topo-extract and topo-simplify; with the stage's prefix for map-build
+  // (--octree-), recon-fuse (--tsdf-), field-interp (--interp-),
+  // path-advect (--advect-) and traj-opt (--traj-). One detection serves
+  // the topology and topological control (ExploreOptions::topology).
+  using ts::app::Spelling;
+  o.octree = ts::app::add_octree_options(cli, r.octree, Spelling::kExplore);
+  ts::app::add_tsdf_options(cli, r.tsdf, Spelling::kExplore);
+  o.key = ts::app::add_key_frame_options(cli, r.key);
+  o.detection = ts::app::add_detection_options(cli, r.topology.detection);
+  o.topology = ts::app::add_topology_options(cli, r.topology);
+  o.simplify = ts::app::add_simplify_options(cli, r.simplify);
+  o.solve =
+      ts::app::add_interp_options(cli, r.interp, o.solver, Spelling::kExplore);
+  o.advect = ts::app::add_advect_options(cli, r.advect, Spelling::kExplore);
+  o.traj = ts::app::add_traj_options(cli, r.traj, Spelling::kExplore);
   install_signal_handlers();
   const int status = tool.main(
       argc, argv, [&] { o.validate(); },

@@ -1,1 +1,1 @@
-ts_tool(field-interp ts_field)
+ts_tool(field-interp ts_field ts_app_stages)

@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "field/space_time.h"
@@ -19,31 +20,11 @@ struct Options {
   std::string output;  // .tfield, K + 1 frames
   std::string solver = "dct";
   std::string interp = "spacetime";
-  // Set from the command line: which space-time-only options were given.
-  std::string spacetime_only_given;
+  ts::app::StageFlags solve_flags;  // --solver, --alpha, --omega-s, --omega-t
   ts::InterpOptions interpolation;
 
   void validate() {
-    if (solver == "dct")
-      interpolation.solver = ts::SpaceTimeSolver::kDct;
-    else if (solver == "cholmod")
-      interpolation.solver = ts::SpaceTimeSolver::kCholmod;
-    else
-      throw ts::Error("--solver",
-                      "must be dct or cholmod, got '" + solver + "'");
-    if (interp == "spacetime")
-      interpolation.method = ts::InterpMethod::kSpaceTime;
-    else if (interp == "linear")
-      interpolation.method = ts::InterpMethod::kLinear;
-    else
-      throw ts::Error("--interp",
-                      "must be spacetime or linear, got '" + interp + "'");
-    // An option that would be silently ignored is a usage error.
-    if (interpolation.method == ts::InterpMethod::kLinear &&
-        !spacetime_only_given.empty())
-      throw ts::Error(spacetime_only_given,
-                      "only applies to --interp spacetime");
-    interpolation.validate();
+    ts::app::apply_interp_words(interp, solver, solve_flags, interpolation);
   }
 };
 
@@ -76,26 +57,13 @@ int main(int argc, char** argv) {
   cli.add_option("--interp", o.interp,
                  "spacetime (eq. 4-5) or linear (point-wise, the paper's "
                  "baseline without temporal coherence)");
-  CLI::Option* solver = cli.add_option(
-      "--solver", o.solver,
-      "spacetime solver: dct (exact, fast) or cholmod (sparse Cholesky "
-      "reference, small grids)");
-  CLI::Option* alpha = cli.add_option(
-      "--alpha", p.alpha, "Paper's alpha: weight of the key-frame terms");
-  CLI::Option* omega_s = cli.add_option(
-      "--omega-s", p.omega_s, "Paper's omega_S: spatial Laplacian weight");
-  CLI::Option* omega_t = cli.add_option(
-      "--omega-t", p.omega_t, "Paper's omega_T: temporal Laplacian weight");
+  o.solve_flags =
+      ts::app::add_interp_options(cli, p, o.solver, ts::app::Spelling::kStage);
   cli.add_option("--time-step", p.time_step,
                  "Duration of one time step (s): frame k is at t_prev + k * "
                  "time-step / K");
   return tool.main(
-      argc, argv,
-      [&] {
-        for (CLI::Option* opt : {solver, alpha, omega_s, omega_t})
-          if (opt->count() > 0) o.spacetime_only_given = opt->get_name();
-        o.validate();
-      },
+      argc, argv, [&] { o.validate(); },
       [&] {
         std::cout << ts::interpolate_key_frame_files(o.prev, o.key, o.output,
                                                      o.interpolation,

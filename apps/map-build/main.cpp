@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "core/parse.h"
 #include "io/tum_trajectory.h"
@@ -65,21 +66,7 @@ int main(int argc, char** argv) {
                  "Insert frames with timestamp >= this (s; the simple layout "
                  "counts frames 1, 2, ...)");
   cli.add_option("--until", b.until, "Insert frames with timestamp < this (s)");
-  cli.add_option("--resolution", b.octree.resolution,
-                 "OctoMap leaf size, the occupancy resolution (m)");
-  cli.add_option("--max-range", b.octree.max_range,
-                 "OctoMap maxrange (m): longer rays only clear free space; "
-                 "< 0: the camera's max_range, 0: unlimited");
-  cli.add_option("--prob-hit", b.octree.prob_hit,
-                 "OctoMap sensor model P(occupied | hit) (probHit)");
-  cli.add_option("--prob-miss", b.octree.prob_miss,
-                 "OctoMap sensor model P(occupied | miss) (probMiss)");
-  cli.add_option("--clamp-min", b.octree.clamp_min,
-                 "OctoMap lower clamping threshold (clampingThresMin, "
-                 "probability)");
-  cli.add_option("--clamp-max", b.octree.clamp_max,
-                 "OctoMap upper clamping threshold (clampingThresMax, "
-                 "probability)");
+  ts::app::add_octree_options(cli, b.octree, ts::app::Spelling::kStage);
   cli.add_option("--stride", b.stride,
                  "Use every n-th depth pixel in u and v (every n-th point of "
                  "a cloud)");

@@ -30,8 +30,8 @@ namespace {
 
 struct Options {
   ts::PathAdvectFiles files;
-  std::string pose_text;    // "x,y,yaw" (m, m, rad)
-  std::string target_text;  // --target "x,y" (m)
+  std::string pose_text;        // "x,y,yaw" (m, m, rad)
+  std::string target_text;      // --target "x,y" (m)
   std::string start_zone_text;  // --start-zone "x,y,r" (m)
   ts::Pose2D pose;
   ts::PathAdvectOptions advect;
@@ -56,8 +56,8 @@ struct Options {
       if (!files.transit && !files.skeleton)
         throw ts::Error("--target", "is for --transit or --skeleton only");
     }
-    if (files.skeleton && (!files.has_target || files.route.empty() ||
-                           files.topology.empty()))
+    if (files.skeleton &&
+        (!files.has_target || files.route.empty() || files.topology.empty()))
       throw ts::Error("--skeleton",
                       "needs --target x,y, --route route.json and --topology "
                       "topo.json");
@@ -171,20 +171,7 @@ int main(int argc, char** argv) {
                  "Pathline length in sub-steps (paper: 3, the robot "
                  "executes one)");
   cli.add_option("--step", a.step, "RK4 step along the path (m)");
-  cli.add_option("--dock-distance", a.dock_distance,
-                 "Trisector docking distance (m; paper: 0.5)");
-  cli.add_option("--wedge-distance", a.wedge_distance,
-                 "A wedge the pathline passes this close to ends the path "
-                 "(m)");
-  cli.add_option("--slow-down-distance", a.slow_down_distance,
-                 "Arc length over which the robot decelerates uniformly "
-                 "before a stop (m)");
-  cli.add_option("--wall-clearance", a.wall_clearance,
-                 "Nearer than this to a known wall, first move away along "
-                 "its normal (m; paper: 0.3)");
-  cli.add_option("--look-ahead-unknown", a.look_ahead_unknown,
-                 "Flag unknown space the pathline reaches within this arc "
-                 "length (m; paper's look-at radius: 2)");
+  ts::app::add_advect_options(cli, a, ts::app::Spelling::kStage);
   cli.add_flag("!--drive-into-unknown", a.unknown_blocks,
                "Let the robot disc reach into unknown space (the paper's "
                "rule: only the camera looks there first). Default: the disc "
@@ -194,12 +181,6 @@ int main(int argc, char** argv) {
                  "x,y,r (m): unknown cells within r of (x,y) count as known "
                  "free for the known-space rule (the sensor's blind zone "
                  "around the run's start; explore's steps.mk START_ZONE)");
-  cli.add_option("--retreat-deadband", a.retreat_deadband,
-                 "No wall retreat when the clearance is within this of "
-                 "--wall-clearance (m)");
-  cli.add_option("--branch-leave-distance", a.branch_leave_distance,
-                 "Straight move along the routed branch out of a trisector "
-                 "(m)");
   ts::app::add_detection_options(cli, a.detection);  // as topo-extract
   cli.add_option("--separatrix-check-radius",
                  a.detection.separatrix_check_radius,

@@ -8,6 +8,7 @@
 
 #include <iostream>
 
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "recon/tsdf_fusion.h"
 
@@ -31,13 +32,7 @@ int main(int argc, char** argv) {
                  "Camera of the depth images: a built-in profile (kinect-v1, "
                  "tum-fr1, tum-fr2, tum-fr3, icl-nuim) or a profile / "
                  "intrinsics .json file; overrides scans/intrinsics.json");
-  cli.add_option("--voxel-size", o.tsdf.voxel_size, "TSDF voxel edge (m)");
-  cli.add_option("--truncation", o.tsdf.truncation,
-                 "Truncation distance of the signed distance (m)");
-  cli.add_option("--min-depth", o.tsdf.min_depth,
-                 "Nearest z-depth fused (m); nearer pixels are ignored");
-  cli.add_option("--max-depth", o.tsdf.max_depth,
-                 "Farthest z-depth fused (m); farther pixels are ignored");
+  ts::app::add_tsdf_options(cli, o.tsdf, ts::app::Spelling::kStage);
   cli.add_option("--frame-stride", o.frame_stride,
                  "Fuse every n-th frame that has a pose");
   return tool.main(

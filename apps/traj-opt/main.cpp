@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "camera/traj_opt.h"
+#include "common/stage_options.h"
 #include "common/tool.h"
 #include "core/error.h"
 
@@ -66,38 +67,9 @@ int main(int argc, char** argv) {
   cli.add_option("--report", o.files.report,
                  "Write the report (.json): energies, chosen candidates, "
                  "relaxation, measured speeds");
-  cli.add_option("--samples", o.traj.samples, "S, path samples (§5.1)");
-  cli.add_option("--candidates", o.traj.candidates,
-                 "C, candidate views per path sample (§6)");
-  cli.add_option("--omega-v", o.traj.omega_v,
-                 "omega_V, weight of the view quality in eq. 8");
-  cli.add_option("--omega-l", o.traj.omega_l,
-                 "omega_L, weight of the position second differences "
-                 "(1/m^2)");
-  cli.add_option("--omega-a", o.traj.omega_a,
-                 "omega_A, weight of the angle second differences (1/rad^2)");
+  ts::app::add_traj_options(cli, o.traj, ts::app::Spelling::kStage);
   cli.add_flag("--no-smoothing", o.traj.no_smoothing,
                "omega_L = omega_A = 0 (the paper's Fig. 18 ablation)");
-  cli.add_option("--max-speed", o.traj.max_speed,
-                 "v_m, maximal camera speed (m/s, §6)");
-  cli.add_option("--max-angular-speed", o.traj.max_angular_speed_deg,
-                 "a_m, maximal camera angular speed (degrees/s, §6)");
-  cli.add_option("--rate", o.traj.rate, "Output poses per second");
-  cli.add_option("--yaw-samples", o.traj.yaw_samples,
-                 "Viewing yaws tried per candidate across the workspace's "
-                 "yaw range");
-  cli.add_option("--pitch-samples", o.traj.pitch_samples,
-                 "Viewing pitches tried per candidate across the "
-                 "workspace's pitch range");
-  cli.add_option("--look-radius", o.traj.look_radius,
-                 "Samples within this distance (m) of unknown space the path "
-                 "enters look at it (§6)");
-  cli.add_option("--tangents", o.traj.tangents,
-                 "Hermite tangents: paper (§5.2: along the look-at x up "
-                 "cross product as far as the motion runs along it, else "
-                 "along the motion; always the motion's speed) or central "
-                 "(Catmull-Rom)")
-      ->check(CLI::IsMember({"paper", "central"}));
   cli.add_flag("--fixed-camera", o.traj.fixed_camera,
                "Keep the camera at the robot's mount: base pose composed "
                "with the mount, no optimisation (ablation)");

@@ -31,7 +31,10 @@ ifeq ($(INTERRUPTED)$(ALLOW_INTERRUPTED),10)
 $(error $(LOG) is the log of an interrupted explore run (steps.mk: INTERRUPTED := 1); replay it anyway with ALLOW_INTERRUPTED=1)
 endif
 
-# Extra options per stage (empty: the options explore used).
+# Extra options per stage (empty: the options explore used). They come
+# after the stage flags explore was given (steps.mk *_STAGE_FLAGS), and the
+# last value of a repeated option wins, so FIELD_BUILD_FLAGS=--ds=0.3
+# overrides a logged --ds.
 MAP_BUILD_FLAGS ?=
 MAP_PROJECT_FLAGS ?=
 FIELD_BUILD_FLAGS ?=
@@ -81,7 +84,7 @@ $(OUT)/$(1)/path_$(2).tum: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml \
 	    --skeleton-weight $(SKELETON_WEIGHT) --skeleton-band $(SKELETON_BAND) \
 	    --arrive-distance $(ARRIVE_DISTANCE)) \
 	  $(if $(REFYAW_$(1)_$(2)),--reference-yaw $(REFYAW_$(1)_$(2))) \
-	  --events $(OUT)/$(1)/events_$(2).json $(PATH_FLAGS) $(ADVECT_FLAGS) \
+	  --events $(OUT)/$(1)/events_$(2).json $(PATH_FLAGS) $(ADVECT_STAGE_FLAGS) $(ADVECT_FLAGS) \
 	  -o $$@ $(Q)
 $(OUT)/$(1)/events_$(2).json: $(OUT)/$(1)/path_$(2).tum
 endef
@@ -96,12 +99,12 @@ STEP_FILES += $(OUT)/$(1)/map.ot $(OUT)/$(1)/floor.yaml \
 $(OUT)/$(1)/map.ot: $(LOG)/scans/depth.txt
 	@mkdir -p $$(@D)
 	$(BIN)/map-build $(LOG)/scans --until $(UNTIL_$(1)) \
-	  --stride $(MAP_STRIDE) $(MAP_BUILD_FLAGS) -o $$@ $(Q)
+	  --stride $(MAP_STRIDE) $(MAP_BUILD_STAGE_FLAGS) $(MAP_BUILD_FLAGS) -o $$@ $(Q)
 $(OUT)/$(1)/floor.yaml: $(OUT)/$(1)/map.ot
 	$(BIN)/map-project $$< --robot-height $(ROBOT_HEIGHT) \
 	  $(MAP_PROJECT_FLAGS) -o $$@ $(Q)
 $(OUT)/$(1)/key_raw.tfield: $(OUT)/$(1)/floor.yaml
-	$(BIN)/field-build $$< --time $(KEY_TIME_$(1)) $(FIELD_BUILD_FLAGS) \
+	$(BIN)/field-build $$< --time $(KEY_TIME_$(1)) $(FIELD_BUILD_STAGE_FLAGS) $(FIELD_BUILD_FLAGS) \
 	  -o $$@ $(Q)
 $(OUT)/$(1)/key.tfield: $(OUT)/$(1)/key_raw.tfield $(OUT)/$(1)/floor.yaml \
     $(if $(PREV_$(1)),$(OUT)/$(PREV_$(1))/topo.json)
@@ -109,9 +112,9 @@ $(OUT)/$(1)/key.tfield: $(OUT)/$(1)/key_raw.tfield $(OUT)/$(1)/floor.yaml \
 $(OUT)/$(1)/seq.tfield: $(if $(PREV_$(1)),$(OUT)/$(PREV_$(1))/key.tfield,$(OUT)/$(1)/prev.tfield) \
     $(OUT)/$(1)/key.tfield
 	$(BIN)/field-interp $$^ --sub-steps $(SUB_STEPS) --time-step $(TIME_STEP) \
-	  --interp $(INTERP) $(INTERP_FLAGS) -o $$@ $(Q)
+	  --interp $(INTERP) $(INTERP_STAGE_FLAGS) $(INTERP_FLAGS) -o $$@ $(Q)
 $(OUT)/$(1)/topo_raw.json: $(OUT)/$(1)/seq.tfield $(OUT)/$(1)/floor.yaml
-	$(BIN)/topo-extract $$< --map $(OUT)/$(1)/floor.yaml $(TOPO_FLAGS) \
+	$(BIN)/topo-extract $$< --map $(OUT)/$(1)/floor.yaml $(TOPO_STAGE_FLAGS) $(TOPO_FLAGS) \
 	  -o $$@ $(Q)
 $(OUT)/$(1)/topo.json: $(OUT)/$(1)/map.ot $(OUT)/$(1)/topo_raw.json
 	$(BIN)/info-gain $$^ --robot $(ROBOT) $(GAIN_FLAGS) -o $$@ $(Q)
@@ -131,20 +134,20 @@ $(OUT)/$(1)/camera.tum: $(OUT)/$(1)/path.tum $(OUT)/$(1)/map.ot \
     $(OUT)/$(1)/events.json
 	$(BIN)/traj-opt $$< --map $(OUT)/$(1)/map.ot --robot $(ROBOT) \
 	  --events $(OUT)/$(1)/events.json --samples $(TRAJ_SAMPLES) \
-	  --candidates $(TRAJ_CANDIDATES) $(TRAJ_FLAGS) -o $$@ $(Q)
+	  --candidates $(TRAJ_CANDIDATES) $(TRAJ_STAGE_FLAGS) $(TRAJ_FLAGS) -o $$@ $(Q)
 endef
 
 # $(call simplify,IN,MAP,GAIN,OUT): topological control (or a copy).
 ifeq ($(TOPO_CONTROL),1)
 simplify = $(BIN)/topo-simplify $(1) --map $(2) --robot $(ROBOT) \
-  $(if $(3),--gain $(3)) $(SIMPLIFY_FLAGS) -o $(4) $(Q)
+  $(if $(3),--gain $(3)) $(SIMPLIFY_STAGE_FLAGS) $(SIMPLIFY_FLAGS) -o $(4) $(Q)
 else
 simplify = cp $(1) $(4)
 endif
 
 # Step 0 has no previous key frame: its own, stamped FIRST_PREV_TIME.
 $(OUT)/step_000/prev_raw.tfield: $(OUT)/step_000/floor.yaml
-	$(BIN)/field-build $< --time $(FIRST_PREV_TIME) $(FIELD_BUILD_FLAGS) \
+	$(BIN)/field-build $< --time $(FIRST_PREV_TIME) $(FIELD_BUILD_STAGE_FLAGS) $(FIELD_BUILD_FLAGS) \
 	  -o $@ $(Q)
 $(OUT)/step_000/prev.tfield: $(OUT)/step_000/prev_raw.tfield \
     $(OUT)/step_000/floor.yaml

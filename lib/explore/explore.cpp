@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "baseline/planner.h"
+#include "camera/blind_zone.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -23,7 +24,6 @@
 #include "explore/explore_stages.h"
 #include "explore/run_folder.h"
 #include "explore/step_log.h"
-#include "camera/blind_zone.h"
 #include "io/camera_intrinsics.h"
 #include "io/camera_profile.h"
 #include "io/mesh.h"
@@ -359,7 +359,7 @@ class Explorer {
   // Targets a travel arrived at (within arrive_distance): their remaining
   // gain is harvested (route-plan --harvested, radius arrive_distance).
   std::vector<Eigen::Vector2d> harvested_;
-  bool frontier_left_ = false;            // the stop rule fired with frontier
+  bool frontier_left_ = false;  // the stop rule fired with frontier
   // Frontier targets given up: the robot stood within arrive_distance of
   // one for kFrontierPatience sub-steps and it still bordered unknown space
   // (floor its camera cannot see from there). Unknown cells within
@@ -439,8 +439,8 @@ const ReachableSpace& Explorer::reachable() const {
   // the set is that cell's component, the same from any of its cells).
   if (!reach_ || !reach_whole_ || !reach_->reachable(pose_.position())) {
     Part part(parts_, &StepParts::contact_ms);
-    reach_ = std::make_unique<ReachableSpace>(floor_, *contact_,
-                                              pose_.position());
+    reach_ =
+        std::make_unique<ReachableSpace>(floor_, *contact_, pose_.position());
     reach_whole_ = reach_->reachable(pose_.position());
   }
   return *reach_;
@@ -547,7 +547,7 @@ bool Explorer::inside_scene(const Eigen::Vector2d& p) const {
          p.x() <= mesh_max_.x() && p.y() <= mesh_max_.y();
 }
 
-constexpr int kFrontierPatience = 5;          // sub-steps
+constexpr int kFrontierPatience = 5;           // sub-steps
 constexpr double kFrontierGiveUpRadius = 0.5;  // m
 
 FrontierReport Explorer::frontier(bool skip_given_up) const {
@@ -689,7 +689,9 @@ bool Explorer::plan_baseline(int t, int s, const TensorField& seq, double dt,
   in.epsilon = projection_.epsilon;
   in.robot_height = projection_.robot_height;
   in.pose = pose_;
-  in.inside_scene = [this](const Eigen::Vector2d& p) { return inside_scene(p); };
+  in.inside_scene = [this](const Eigen::Vector2d& p) {
+    return inside_scene(p);
+  };
   in.step = t;
   in.sub_step = s;
   in.first_sub_step = s == o_.effective_start_frame();
@@ -722,8 +724,8 @@ bool Explorer::plan_baseline(int t, int s, const TensorField& seq, double dt,
 // (transit and frontier net). False (and the travel ended) when there is no
 // path or it has no length: the field leads again.
 bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
-                           const TensorField& seq, double dt,
-                           SubStepFiles* sub, SubPlan* plan) {
+                           const TensorField& seq, double dt, SubStepFiles* sub,
+                           SubPlan* plan) {
   Part part(parts_, &StepParts::motion_ms);
   const double t0 = seq.times[static_cast<std::size_t>(s)];
   AdvectedPath a;
@@ -835,8 +837,8 @@ void Explorer::plan_field(int t, int s, const PathAdvector& advector,
   if (plan->mode != MotionMode::kWait && p.size() > 1) {
     std::size_t k = 0;
     while (k + 1 < p.size() && p[k + 1].time <= t_end + 1e-9) ++k;
-    const bool still = (p[k].pose.translation - p[0].pose.translation).norm() <
-                       1e-6;
+    const bool still =
+        (p[k].pose.translation - p[0].pose.translation).norm() < 1e-6;
     const Pose2D end = p[k].pose.to_2d();
     const Pose2D last = p.back().pose.to_2d();
     if (still && k + 1 < p.size() &&
@@ -901,7 +903,8 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
     std::size_t k = 0;  // the executed end
     while (k + 1 < q.size() && q[k + 1].time <= t_end + 1e-9) ++k;
     auto direction = [&](std::size_t a) {
-      const Eigen::Vector3d d = q[a + 1].pose.translation - q[a].pose.translation;
+      const Eigen::Vector3d d =
+          q[a + 1].pose.translation - q[a].pose.translation;
       return std::atan2(d.y(), d.x());
     };
     auto moves = [&](std::size_t a) {
@@ -961,6 +964,7 @@ void Explorer::prepare() {
   interp_ = o_.interp;
   interp_.sub_steps = o_.sub_steps;
   interp_.time_step = o_.time_step;
+  advect_ = o_.advect;
   advect_.speed = o_.robot_speed;
   advect_.robot_radius = robot_.base_radius;
   advect_.step = advect_step_length(o_);
@@ -974,13 +978,14 @@ void Explorer::prepare() {
   transit_.angular_speed = robot_.max_angular_speed;
   transit_.unknown_blocks = o_.unknown_blocks;
   start_zone_.center = scene_.start.position();
-  start_zone_.radius =
-      o_.start_zone >= 0.0 ? o_.start_zone
-      : fixed_camera_      ? floor_blind_radius(robot_.mount, intrinsics_)
+  start_zone_.radius = o_.start_zone >= 0.0 ? o_.start_zone
+                       : fixed_camera_
+                           ? floor_blind_radius(robot_.mount, intrinsics_)
                            : 0.0;
   if (!std::isfinite(start_zone_.radius))
-    throw Error(o_.robot, "the fixed camera sees no floor (it looks above "
-                          "the horizon); give --start-zone R");
+    throw Error(o_.robot,
+                "the fixed camera sees no floor (it looks above "
+                "the horizon); give --start-zone R");
   advect_.start_zone = start_zone_;
   transit_.start_zone = start_zone_;
   advect_.validate();
@@ -990,8 +995,7 @@ void Explorer::prepare() {
   stages_.intrinsics = intrinsics_;
   stages_.stop_gain = o_.stop_gain;
   stages_.gain = make_gain_state(robot_, o_.stop_gain);
-  stages_.cam = make_camera_state(robot_, fixed_camera_, o_.smoothing,
-                                  o_.traj_samples, o_.traj_candidates);
+  stages_.cam = make_camera_state(robot_, fixed_camera_, o_.smoothing, o_.traj);
   stages_.measure =
       make_measure_state(scene_.mesh, scene_.start, o_.octree.resolution,
                          projection_.epsilon, robot_.height, o_.tsdf);
@@ -1012,7 +1016,8 @@ void Explorer::prepare() {
   // The mesh's extent in the floor plane (frontier.h rule 2 without a
   // floor map).
   if (!scene_.mesh.vertices.empty()) {
-    mesh_min_ = mesh_max_ = scene_.mesh.vertices.front().head<2>().cast<double>();
+    mesh_min_ = mesh_max_ =
+        scene_.mesh.vertices.front().head<2>().cast<double>();
     for (const Eigen::Vector3f& v : scene_.mesh.vertices) {
       mesh_min_ = mesh_min_.cwiseMin(v.head<2>().cast<double>());
       mesh_max_ = mesh_max_.cwiseMax(v.head<2>().cast<double>());
@@ -1175,7 +1180,7 @@ bool Explorer::time_step(int t) {
   advector_part.emplace(parts_, &StepParts::motion_ms);
   PathAdvector advector(seq, floor_, advect_);
   advector_part.reset();
-  std::vector<StampedPose> base;  // the executed path of the step
+  std::vector<StampedPose> base;          // the executed path of the step
   std::vector<StampedPose> base_written;  // as planned (path.tum's lines)
   std::vector<MotionMode> base_modes;
   PathEvents events;  // the events of the executed parts
@@ -1217,8 +1222,8 @@ bool Explorer::time_step(int t) {
       if (fr.has_nearest && o_.frontier_net && give_up_frontier(fr.nearest))
         fr = frontier(true);
       Eigen::Vector2d view = Eigen::Vector2d::Zero();
-      const bool has_view = !fr.has_nearest && o_.frontier_net &&
-                            o_.view_net && view_target(t, &view);
+      const bool has_view = !fr.has_nearest && o_.frontier_net && o_.view_net &&
+                            view_target(t, &view);
       if (has_view) {
         ++summary_.view_fires;
         fr.nearest = view;
@@ -1226,9 +1231,9 @@ bool Explorer::time_step(int t) {
       if ((!fr.has_nearest && !has_view) || !o_.frontier_net) {
         terminate = true;
         frontier_left_ = fr.has_nearest;
-        frontier_unobservable_ =
-            !fr.has_nearest && !frontier_given_up_.empty() &&
-            frontier(false).has_nearest;
+        frontier_unobservable_ = !fr.has_nearest &&
+                                 !frontier_given_up_.empty() &&
+                                 frontier(false).has_nearest;
         subs.push_back(std::move(sub));
         break;
       }
@@ -1239,8 +1244,7 @@ bool Explorer::time_step(int t) {
                   std::to_string(s) + ": the stop rule fired with " +
                   std::to_string(fr.frontier_cells) +
                   " reachable frontier cells left" +
-                  (has_view ? std::string(", a view target") : "") +
-                  ": to (" +
+                  (has_view ? std::string(", a view target") : "") + ": to (" +
                   format_double(fr.nearest.x()) + ", " +
                   format_double(fr.nearest.y()) + ")");
       travelling_ = true;
@@ -1257,9 +1261,7 @@ bool Explorer::time_step(int t) {
       end_travel(t);
     // Nearer than its radius to a wall the newest scans revealed, the robot
     // admits no pathline (path_advect.h): routing takes it out.
-    const bool too_near =
-        routing &&
-        contact_->touches(pose_.position());
+    const bool too_near = routing && contact_->touches(pose_.position());
     if (!travelling_ && routing && sub.route.target_edge >= 0 &&
         (too_near || t - travel_ended_step_ > o_.transit_cooldown)) {
       // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
@@ -1286,8 +1288,8 @@ bool Explorer::time_step(int t) {
           // point of the best accessible edge elsewhere (transit_goal).
           travel_mode_ = MotionMode::kSkeleton;
           travel_target_ = sub.route.target;
-          bool seen = (travel_target_ - pose_.position()).norm() <=
-                      o_.transit_radius;
+          bool seen =
+              (travel_target_ - pose_.position()).norm() <= o_.transit_radius;
           for (const Eigen::Vector2d& v : visited_)
             if ((v - travel_target_).norm() <= o_.transit_visited_radius)
               seen = true;
@@ -1313,8 +1315,7 @@ bool Explorer::time_step(int t) {
                       std::to_string(s) + ": " + why +
                       ", nowhere new to go: the gain at (" +
                       format_double(sub.route.target.x()) + ", " +
-                      format_double(sub.route.target.y()) +
-                      ") is harvested");
+                      format_double(sub.route.target.y()) + ") is harvested");
           }
         }
         if (!found && too_near) {
@@ -1577,9 +1578,10 @@ void Explorer::write_outputs() {
     p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;
-    p.traj_samples = o_.traj_samples;
-    p.traj_candidates = o_.traj_candidates;
+    p.traj_samples = o_.traj.samples;
+    p.traj_candidates = o_.traj.candidates;
     p.interrupted = summary_.stop_reason == "interrupted";
+    p.replay_flags = o_.replay_flags;
     log_->commit(p);
   }
   run_->commit();
@@ -1679,15 +1681,15 @@ void ExploreOptions::validate() const {
   require(std::isfinite(max_wall) && max_wall >= 0, "--max-wall",
           "must be >= 0 seconds (0: no limit)");
   require(fuse_every >= 1, "--fuse-every", "must be >= 1");
-  require(traj_samples >= 2 && traj_samples <= 1000, "--traj-samples",
+  require(traj.samples >= 2 && traj.samples <= 1000, "--traj-samples",
           "must lie in [2, 1000]");
-  require(traj_candidates >= 1 && traj_candidates <= 1000, "--traj-candidates",
+  require(traj.candidates >= 1 && traj.candidates <= 1000, "--traj-candidates",
           "must lie in [1, 1000]");
   tsdf.validate();
   require(std::isfinite(transit_radius) && transit_radius >= 0,
           "--transit-radius", "must be >= 0 metres");
-  require(start_zone == -1.0 || (std::isfinite(start_zone) &&
-                                 start_zone >= 0 && start_zone <= 100),
+  require(start_zone == -1.0 || (std::isfinite(start_zone) && start_zone >= 0 &&
+                                 start_zone <= 100),
           "--start-zone", "must lie in [0, 100] metres (or -1: automatic)");
   require(std::isfinite(arrive_distance) && arrive_distance >= 0,
           "--arrive-distance", "must be >= 0 metres");
@@ -1703,8 +1705,8 @@ void ExploreOptions::validate() const {
           "must be skeleton, geodesic or none, got '" + transit + "'");
   require(std::isfinite(skeleton_weight) && skeleton_weight >= 0,
           "--skeleton-weight", "must be >= 0 per metre");
-  require(std::isfinite(skeleton_band) && skeleton_band >= 0,
-          "--skeleton-band", "must be >= 0 metres");
+  require(std::isfinite(skeleton_band) && skeleton_band >= 0, "--skeleton-band",
+          "must be >= 0 metres");
   {
     PlannerKind kind;
     std::string names;
@@ -1771,9 +1773,9 @@ std::string ExploreSummary::to_json() const {
   nlohmann::json modes = nlohmann::json::object();
   const int subs = motion.sub_steps();
   const double metres = motion.metres();
-  for (MotionMode m : {MotionMode::kField, MotionMode::kRouted,
-                       MotionMode::kSkeleton, MotionMode::kGeodesic,
-                       MotionMode::kFrontier, MotionMode::kWait}) {
+  for (MotionMode m :
+       {MotionMode::kField, MotionMode::kRouted, MotionMode::kSkeleton,
+        MotionMode::kGeodesic, MotionMode::kFrontier, MotionMode::kWait}) {
     const MotionShare& share = motion[m];
     modes[to_string(m)] = {
         {"sub_steps", share.sub_steps},

@@ -32,11 +32,11 @@
 //     entropy fell by less than transit_stall_fraction of its value over
 //     the last transit_stall_steps time steps (all after the last travel
 //     ended; a map whose entropy grew stalled too: scanning new space only
-//     lowers it, the sensor noise on known surfaces raises it); or (b) no accessible edge (a sample
-//     reachable by the robot disc, route_plan.h rule 1) of mean gain >=
-//     stop_gain has a sample (its polyline points without samples) within
-//     transit_radius; or (c) the robot disc touches an occupied cell (a
-//     wall the newest scans revealed: no pathline can start there; (c)
+//     lowers it, the sensor noise on known surfaces raises it); or (b) no
+//     accessible edge (a sample reachable by the robot disc, route_plan.h rule
+//     1) of mean gain >= stop_gain has a sample (its polyline points without
+//     samples) within transit_radius; or (c) the robot disc touches an occupied
+//     cell (a wall the newest scans revealed: no pathline can start there; (c)
 //     ignores the cooldown); or (d) the last pathline stopped the robot at
 //     a wedge (wedge_stop, it moved less than half a sub-step) and the
 //     route's target lies farther than transit_radius; or (e) at the first
@@ -60,13 +60,13 @@
 //     sample of largest gain of the accessible edge of largest mean gain
 //     whose sample lies farther than transit_visited_radius from every
 //     visited travel target and farther than
-//     arrive_distance from the robot. A travel ends at the start of the first sub-step where the
-//     robot is within arrive_distance of the target, transit_max_steps
-//     time steps after it began, or when its path has no length; that
-//     sub-step already advects. Trigger (c) without a target farther than
-//     arrive_distance travels, by the routing in use, to the robot's own
-//     position: the drivable point nearest to it, clear of the wall.
-//     Harvested gain (§4.3's dead end "whose round trip gains nothing"):
+//     arrive_distance from the robot. A travel ends at the start of the first
+//     sub-step where the robot is within arrive_distance of the target,
+//     transit_max_steps time steps after it began, or when its path has no
+//     length; that sub-step already advects. Trigger (c) without a target
+//     farther than arrive_distance travels, by the routing in use, to the
+//     robot's own position: the drivable point nearest to it, clear of the
+//     wall. Harvested gain (§4.3's dead end "whose round trip gains nothing"):
 //     route-plan sees every gain sample within arrive_distance of a travel
 //     target the robot arrived at (ended within arrive_distance of it) as
 //     0 (RoutePlanOptions::harvested), for the branch and for the stop
@@ -106,16 +106,16 @@
 //     one of largest gain / (1 + distance), and waits there (mode "wait")
 //     so that traj-opt turns the camera to it. A target the robot has
 //     stood at since the previous time step while it still has gain is
-//     given up (gain >= view_gain within 0.5 m of it no longer counts). Counted as
-//     view_fires / view_targets / view_given_up in the run's report.
-//     Motion a base can execute (item 4): every path starts with an
-//     in-place turn from the robot's heading and slows down in curves, so
-//     that the heading never turns faster than the robot profile's
-//     max_angular_speed (lib/plan/turn_rate.h); turning round after a stop
-//     is such a turn, not a jump of the heading. The field is oriented by
-//     the direction of travel (the way the last path moved at or after its
-//     executed end), which the base's yaw follows with a lag during a turn;
-//     turning round reverses the direction of travel (path-advect
+//     given up (gain >= view_gain within 0.5 m of it no longer counts). Counted
+//     as view_fires / view_targets / view_given_up in the run's report. Motion
+//     a base can execute (item 4): every path starts with an in-place turn from
+//     the robot's heading and slows down in curves, so that the heading never
+//     turns faster than the robot profile's max_angular_speed
+//     (lib/plan/turn_rate.h); turning round after a stop is such a turn, not a
+//     jump of the heading. The field is oriented by the direction of travel
+//     (the way the last path moved at or after its executed end), which the
+//     base's yaw follows with a lag during a turn; turning round reverses the
+//     direction of travel (path-advect
 //     --reference-yaw), and a turn the sub-step ends in goes on in the next.
 //     Every executed sub-step is counted by its motion mode (field,
 //     routed, skeleton, geodesic, frontier, wait) with its metres, plus the
@@ -143,6 +143,7 @@
 #include <utility>
 #include <vector>
 
+#include "camera/traj_opt.h"
 #include "core/plan_types.h"
 #include "core/pose.h"
 #include "field/key_frame.h"
@@ -150,6 +151,7 @@
 #include "io/timeline_csv.h"
 #include "map/floor_projection.h"
 #include "map/map_build.h"
+#include "plan/path_advect.h"
 #include "recon/tsdf_fusion.h"
 #include "topo/topo_graph.h"
 #include "topo/topo_simplify.h"
@@ -166,7 +168,7 @@ struct ExploreOptions {
   // finds the floor (the mesh is moved so that it lies at z = 0), the
   // ground-truth map and the start pose.
   bool has_start = false;
-  Pose2D start;            // floor frame, metres / radians
+  Pose2D start;  // floor frame, metres / radians
 
   // Who chooses the robot's path (issue 16, lib/baseline/planner.h):
   // "tensor" (the paper's loop above) or a baseline ("frontier",
@@ -201,10 +203,6 @@ struct ExploreOptions {
   // scans (--save-scans) gives the fine mesh afterwards.
   int fuse_every = 5;
   TsdfOptions tsdf;
-  // traj-opt: path samples S and candidate views C per sample (§6: 10 and
-  // 10); fewer make the camera stage cheaper (tests).
-  int traj_samples = 10;
-  int traj_candidates = 10;
   std::uint64_t seed = 0;  // noise seed
   // Budgets: the run stops (and says so) when one is used up; 0: none.
   int max_steps = 400;
@@ -235,11 +233,11 @@ struct ExploreOptions {
   double start_zone = -1.0;
   // Honest termination's safety net (see 2. above; not in the paper).
   bool frontier_net = true;
-  int frontier_min_cells = 1;  // frontier clusters smaller are ignored
-  bool view_net = true;        // view targets when no frontier is left
-  double view_spacing = 0.25;  // m, lattice of the view net's candidates
-  double view_gain = 0.05;     // point gain a view target needs
-  double stop_gain = 0.01;     // §4.2 termination threshold on edge gain
+  int frontier_min_cells = 1;    // frontier clusters smaller are ignored
+  bool view_net = true;          // view targets when no frontier is left
+  double view_spacing = 0.25;    // m, lattice of the view net's candidates
+  double view_gain = 0.05;       // point gain a view target needs
+  double stop_gain = 0.01;       // §4.2 termination threshold on edge gain
   double transit_radius = 1.5;   // m, R of the local exhaustion test
   double arrive_distance = 0.5;  // m, transit ends this near the target
   int transit_cooldown = 2;      // time steps without a new transit after
@@ -266,6 +264,29 @@ struct ExploreOptions {
   // The topology of every frame; its detection also verifies the edits of
   // topological control (simplify.topology.detection is not used).
   TopologyOptions topology;
+  // Path advection's rules (dock, wedge and slow-down distances, wall
+  // clearance and retreat dead band, look-ahead, branch leave). Speed,
+  // frames, RK4 step, radius, turn rate and the known-space rule are set
+  // from the fields above and the robot profile (advect.speed etc. unused).
+  PathAdvectOptions advect;
+  // traj-opt (§6: S = 10 path samples, C = 10 candidate views per sample;
+  // fewer make the camera stage cheaper in tests). fixed_camera and
+  // no_smoothing are set from fixed_camera and smoothing above.
+  TrajOptOptions traj;
+
+  // The stage flags given on explore's command line, spelt as the stage
+  // tools take them ("--ds 0.35 --no-repair"; apps/common/stage_options.h),
+  // per tool of the replay. The step log writes them into steps.mk so that
+  // examples/replay runs every stage with them; nothing else reads them.
+  struct ReplayFlags {
+    std::string map_build;      // OctoMap options
+    std::string field_build;    // key frame
+    std::string topo_simplify;  // simplification and detection
+    std::string field_interp;   // space-time solve
+    std::string topo_extract;   // topology and detection
+    std::string path_advect;    // advection rules
+    std::string traj_opt;       // traj-opt
+  } replay_flags;
 
   ExploreOptions() {
     tsdf.voxel_size = 0.02;
@@ -313,17 +334,17 @@ struct ExploreSummary {
   // Where the motion came from (all steps; the initial turn separately).
   MotionTally motion;
   double initial_turn_s = 0.0;
-  int skeleton_routes = 0;   // skeleton routings started
+  int skeleton_routes = 0;    // skeleton routings started
   int geodesic_transits = 0;  // geodesic transits started
-  int frontier_fires = 0;    // sub-steps where the graph rule fired with
-                             // reachable frontier left
+  int frontier_fires = 0;     // sub-steps where the graph rule fired with
+                              // reachable frontier left
   int frontier_given_up = 0;  // frontier targets the robot stood at for 5
                               // sub-steps without seeing them
-  int seen_harvests = 0;  // targets harvested when seen and nowhere new
-  int view_fires = 0;     // sub-steps where the graph rule fired with no
-                          // frontier but a view target left
-  int view_targets = 0;   // distinct view targets driven to
-  int view_given_up = 0;  // view targets given up (gain left after a step)
+  int seen_harvests = 0;      // targets harvested when seen and nowhere new
+  int view_fires = 0;         // sub-steps where the graph rule fired with no
+                              // frontier but a view target left
+  int view_targets = 0;       // distinct view targets driven to
+  int view_given_up = 0;      // view targets given up (gain left after a step)
 
   // One JSON object (without wall-clock figures, so that re-runs print the
   // same text; they are in run.json and on stderr).

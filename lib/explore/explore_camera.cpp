@@ -10,18 +10,17 @@
 namespace ts {
 
 struct CameraState {
-  TrajOptOptions options;      // the traj-opt tool's defaults
+  TrajOptOptions options;      // explore's (the traj-opt tool's defaults)
   ViewQualityOptions quality;  // ... and its volume's
   std::unique_ptr<EntropyVolume> volume;
 };
 
 std::shared_ptr<CameraState> make_camera_state(const RobotProfile& robot,
                                                bool fixed_camera,
-                                               bool smoothing, int samples,
-                                               int candidates) {
+                                               bool smoothing,
+                                               const TrajOptOptions& traj) {
   auto s = std::make_shared<CameraState>();
-  s->options.samples = samples;
-  s->options.candidates = candidates;
+  s->options = traj;
   s->options.fixed_camera = fixed_camera;
   s->options.no_smoothing = !smoothing;
   s->options.validate();

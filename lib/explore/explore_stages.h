@@ -80,8 +80,8 @@ std::vector<double> view_gains(GainState& state, const CameraIntrinsics& camera,
 // --- explore_camera.cpp ----------------------------------------------------
 std::shared_ptr<CameraState> make_camera_state(const RobotProfile& robot,
                                                bool fixed_camera,
-                                               bool smoothing, int samples,
-                                               int candidates);
+                                               bool smoothing,
+                                               const TrajOptOptions& traj);
 // Rebuilds traj-opt's entropy volume (not needed with a fixed camera);
 // `same_map` (may be null): a volume of `tree` already built, copied when
 // it differs in its ray grid only.

@@ -133,7 +133,15 @@ void StepLog::commit(const StepLogParams& p) {
      << "TRAJ_SAMPLES := " << p.traj_samples << "\n"
      << "TRAJ_CANDIDATES := " << p.traj_candidates << "\n"
      << "TAU0 := " << format_double(tau0_) << "\n"
-     << "INTERRUPTED := " << (p.interrupted ? 1 : 0) << "\n";
+     << "INTERRUPTED := " << (p.interrupted ? 1 : 0) << "\n"
+     << "# The stage flags given to explore, as the stage tools take them.\n"
+     << "MAP_BUILD_STAGE_FLAGS := " << p.replay_flags.map_build << "\n"
+     << "FIELD_BUILD_STAGE_FLAGS := " << p.replay_flags.field_build << "\n"
+     << "SIMPLIFY_STAGE_FLAGS := " << p.replay_flags.topo_simplify << "\n"
+     << "INTERP_STAGE_FLAGS := " << p.replay_flags.field_interp << "\n"
+     << "TOPO_STAGE_FLAGS := " << p.replay_flags.topo_extract << "\n"
+     << "ADVECT_STAGE_FLAGS := " << p.replay_flags.path_advect << "\n"
+     << "TRAJ_STAGE_FLAGS := " << p.replay_flags.traj_opt << "\n";
   mk << "STEPS :=";
   for (std::size_t t = 0; t < clocks_.size(); ++t)
     mk << " " << step_name(static_cast<int>(t));
@@ -178,8 +186,8 @@ void StepLog::commit(const StepLogParams& p) {
                  ? std::string()
                  : " " + format_double(sub.reference_yaw))
          << "\n"
-         << "MODE_" << s << "_" << sub.sub_step
-         << " := " << to_string(sub.mode) << "\n";
+         << "MODE_" << s << "_" << sub.sub_step << " := " << to_string(sub.mode)
+         << "\n";
     if (t == 0)
       mk << "FIRST_PREV_TIME := " << format_double(c.first_prev_time) << "\n";
     if (t > 0)

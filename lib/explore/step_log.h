@@ -37,6 +37,7 @@
 #include "core/pose.h"
 #include "core/tensor_field.h"
 #include "core/topology.h"
+#include "explore/explore.h"
 #include "explore/run_folder.h"
 #include "io/floor_map.h"
 
@@ -53,9 +54,9 @@ struct SubStepFiles {
   int sub_step = 0;
   Pose2D pose;  // at the sub-step's start (TUM-rounded)
   RoutePlan route;
-  bool routed = false;   // the route was given to path-advect
-  bool transit = false;  // a geodesic path (transit or frontier net;
-                         // path-advect --transit), not an advected one
+  bool routed = false;    // the route was given to path-advect
+  bool transit = false;   // a geodesic path (transit or frontier net;
+                          // path-advect --transit), not an advected one
   bool skeleton = false;  // a skeleton-routing path (path-advect
                           // --skeleton --topology --route)
   Eigen::Vector2d transit_target = Eigen::Vector2d::Zero();  // their target
@@ -108,7 +109,7 @@ struct StepLogParams {
   bool global_routing = true;
   bool fixed_camera = false;
   bool smoothing = true;
-  double stop_gain = 0.01;  // route-plan --stop-gain
+  double stop_gain = 0.01;        // route-plan --stop-gain
   double skeleton_weight = 10.0;  // path-advect --skeleton-weight
   double skeleton_band = 0.3;     // path-advect --skeleton-band
   double arrive_distance = 0.5;   // path-advect --arrive-distance
@@ -120,6 +121,9 @@ struct StepLogParams {
   // The run was stopped by a signal (stop_reason "interrupted"): steps.mk
   // says INTERRUPTED := 1 and the replay Makefile refuses the log.
   bool interrupted = false;
+  // The stage flags given on explore's command line, per replay tool
+  // (ExploreOptions::ReplayFlags), written as *_STAGE_FLAGS.
+  ExploreOptions::ReplayFlags replay_flags;
 };
 
 class StepLog {

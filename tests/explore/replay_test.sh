@@ -60,4 +60,30 @@ else
   fail "replay with a fixed camera: $(cat "$WORK/fcompare.out")"
 fi
 
+# Stage flags given to explore (one of each group, apps/common/stage_options.h)
+# reach steps.mk as the stage tools take them, and the replay uses them:
+# without that, the replay would run the tools with their defaults.
+SLOG="$WORK/slog"
+"$TS_BIN/explore" --preset small --scene-seed 2 --max-steps 3 $LIGHT \
+  --ds 0.35 --no-repair --merge-radius 2 --corner-angle 80 --octree-prob-hit 0.75 \
+  --interp-omega-t 3 --advect-wall-clearance 0.35 --traj-omega-v 2 \
+  --log-steps "$SLOG" -o "$WORK/srun" >/dev/null 2>"$WORK/sexplore.err" ||
+  fail "explore with stage flags: $(cat "$WORK/sexplore.err")"
+for want in 'MAP_BUILD_STAGE_FLAGS := --octree-prob-hit 0.75' \
+            'FIELD_BUILD_STAGE_FLAGS := --ds 0.35' \
+            'SIMPLIFY_STAGE_FLAGS := --corner-angle 80 --merge-radius 2' \
+            'INTERP_STAGE_FLAGS := --interp-omega-t 3' \
+            'TOPO_STAGE_FLAGS := --no-repair --merge-radius 2' \
+            'ADVECT_STAGE_FLAGS := --advect-wall-clearance 0.35' \
+            'TRAJ_STAGE_FLAGS := --traj-samples 5 --traj-candidates 5 --traj-omega-v 2'; do
+  grep -qxF "$want" "$SLOG/steps.mk" || fail "steps.mk lacks '$want': $(grep "^${want%% :=*}" "$SLOG/steps.mk")"
+done
+make -s -f "$TS_SOURCE/examples/replay/Makefile" LOG="$SLOG" OUT="$WORK/sreplay" \
+  BIN="$TS_BIN" -j2 >"$WORK/smake.out" 2>&1 || fail "make (stage flags): $(tail -5 "$WORK/smake.out")"
+if "$TS_SOURCE/examples/replay/compare.sh" "$SLOG" "$WORK/sreplay" >"$WORK/scompare.out"; then
+  pass "replay with explore's stage flags: $(tail -1 "$WORK/scompare.out")"
+else
+  fail "replay with explore's stage flags: $(cat "$WORK/scompare.out")"
+fi
+
 finish
