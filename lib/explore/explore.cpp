@@ -285,6 +285,18 @@ class Explorer {
   }
   void initial_turn();
   bool time_step(int t);  // false: stop (reason set)
+  // time_step's stages (see each definition).
+  struct StepFields {
+    KeyFrame key_frame;   // the raw key frame (the step log's key_raw)
+    TensorField key;      // after topological control
+    TensorField seq;      // frames 0..K, T^{t-1} -> T^t
+    TopologyGraph graph;  // of frame K, without gains
+  };
+  StepFields build_fields(int t, double tau_next, StepFiles* files);
+  bool aim_safety_net(int t, int s);
+  void start_routing(int t, int s, const TopologyGraph& graph,
+                     const RoutePlan& route, bool too_near);
+  bool stop_checks(bool terminate);
   void refresh_measures();
   void write_outputs();
 
@@ -1099,6 +1111,214 @@ void Explorer::initial_turn() {
   if (log_) log_->initial_scan(base, camera, frames, duration);
 }
 
+// The §4.2 rule fired at sub-step s of step t: aims the safety nets
+// (explore.h, 2.; not in the paper) at the nearest reachable frontier, else
+// at a view target. Returns false when neither is left or the nets are off
+// (the run ends; frontier_left_ / frontier_unobservable_ say why).
+bool Explorer::aim_safety_net(int t, int s) {
+  FrontierReport fr = frontier(true);
+  if (fr.has_nearest && o_.frontier_net && give_up_frontier(fr.nearest))
+    fr = frontier(true);
+  Eigen::Vector2d view = Eigen::Vector2d::Zero();
+  const bool has_view = !fr.has_nearest && o_.frontier_net && o_.view_net &&
+                        view_target(t, &view);
+  if (has_view) {
+    ++summary_.view_fires;
+    fr.nearest = view;
+  }
+  if ((!fr.has_nearest && !has_view) || !o_.frontier_net) {
+    frontier_left_ = fr.has_nearest;
+    frontier_unobservable_ = !fr.has_nearest && !frontier_given_up_.empty() &&
+                             frontier(false).has_nearest;
+    return false;
+  }
+  if (!has_view) ++summary_.frontier_fires;
+  view_travel_ = has_view;
+  if (!travelling_ || travel_mode_ != MotionMode::kFrontier)
+    log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+              ": the stop rule fired with " +
+              std::to_string(fr.frontier_cells) +
+              " reachable frontier cells left" +
+              (has_view ? std::string(", a view target") : "") + ": to (" +
+              format_double(fr.nearest.x()) + ", " +
+              format_double(fr.nearest.y()) + ")");
+  travelling_ = true;
+  travel_mode_ = MotionMode::kFrontier;
+  travel_target_ = fr.nearest;
+  travel_started_step_ = t;
+  return true;
+}
+
+// The routing triggers (explore.h, 2.) at sub-step s of step t, with the
+// route at the robot's pose: (a) the map's entropy stalled, (b) local
+// exhaustion, (c) too near a wall, (d) a wedge stop far from the target,
+// (e) no progress. One that fires starts a travel (skeleton routing or
+// geodesic transit, o_.transit) to the route's target or the best target
+// elsewhere; a target already seen with nothing else left is harvested.
+void Explorer::start_routing(int t, int s, const TopologyGraph& graph,
+                             const RoutePlan& route, bool too_near) {
+  const int m = o_.effective_start_frame();
+  // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
+  // (c) too near a wall, (d) a wedge stop far from the target, (e) no
+  // progress.
+  const bool wedge_stop =
+      !moved_ && last_end_ == PathEventType::kWedgeStop &&
+      (route.target - pose_.position()).norm() > o_.transit_radius;
+  const bool stall = !too_near && s == m && entropy_stalled(t);
+  const bool no_progress = !too_near && s == m && no_progress_at(t);
+  const char* why = too_near      ? "too near a wall"
+                    : stall       ? "the map's entropy stalled"
+                    : wedge_stop  ? "a wedge stop far from the target"
+                    : no_progress ? "no progress"
+                                  : "nothing to gain nearby";
+  if (too_near || stall || wedge_stop || no_progress ||
+      locally_exhausted(graph)) {
+    bool found = false;
+    int edge = route.target_edge;
+    if (o_.transit == "skeleton") {
+      // The route's target, unless the robot is near it already or a
+      // travel ended near it before (it was there and the gain stayed:
+      // what is left cannot be seen from there); then the target
+      // point of the best accessible edge elsewhere (transit_goal).
+      travel_mode_ = MotionMode::kSkeleton;
+      travel_target_ = route.target;
+      bool seen =
+          (travel_target_ - pose_.position()).norm() <= o_.transit_radius;
+      for (const Eigen::Vector2d& v : visited_)
+        if ((v - travel_target_).norm() <= o_.transit_visited_radius)
+          seen = true;
+      found = !seen || transit_goal(graph, &edge, &travel_target_);
+    } else {
+      travel_mode_ = MotionMode::kGeodesic;
+      found = transit_goal(graph, &edge, &travel_target_);
+    }
+    if (!found && !too_near && o_.transit == "skeleton") {
+      // The best edge's target was seen (the robot was near it, or a
+      // travel ended near it) and no other target is left: its gain
+      // stayed while the robot was there, so it cannot be scanned from
+      // the skeleton (§4.3's round trip that gains nothing). It is
+      // harvested, as a target arrived at is; without this the field
+      // circles for good while that gain keeps the stop rule off.
+      bool known = false;
+      for (const Eigen::Vector2d& h : harvested_)
+        if ((h - route.target).norm() <= 1e-9) known = true;
+      if (!known) {
+        harvested_.push_back(route.target);
+        ++summary_.seen_harvests;
+        log_debug("step " + std::to_string(t) + " sub-step " +
+                  std::to_string(s) + ": " + why +
+                  ", nowhere new to go: the gain at (" +
+                  format_double(route.target.x()) + ", " +
+                  format_double(route.target.y()) + ") is harvested");
+      }
+    }
+    if (!found && too_near) {
+      // Nowhere new to go: just get clear of the wall, by the routing
+      // in use, to the robot's own position (the drivable point nearest
+      // to it, transit.h rule 5).
+      travel_target_ = pose_.position();
+      found = true;
+    }
+    if (found) {
+      travelling_ = true;
+      travel_started_step_ = t;
+      if (travel_mode_ == MotionMode::kSkeleton)
+        ++summary_.skeleton_routes;
+      else
+        ++summary_.geodesic_transits;
+      log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+                ": " + why + ": " + to_string(travel_mode_) + " to edge " +
+                std::to_string(edge) + " at (" +
+                format_double(travel_target_.x()) + ", " +
+                format_double(travel_target_.y()) + ")");
+    }
+  }
+}
+
+// After a step: the stop reason when the step ended the run (`terminate`:
+// the stop rule fired with no safety-net target left), or "stuck" when the
+// robot stayed within stuck_distance of where it was stuck_steps steps ago.
+// Returns false to stop.
+bool Explorer::stop_checks(bool terminate) {
+  if (terminate) {
+    if (frontier_left_) {
+      summary_.stop_reason = "stop rule with frontier left";
+    } else if (frontier_unobservable_) {
+      summary_.stop_reason = "stop rule with unobservable frontier left";
+    } else {
+      summary_.stop_reason = "terminated";
+      summary_.terminated = true;
+    }
+    return false;
+  }
+  // Stuck: over the last stuck_steps steps the robot stayed within
+  // stuck_distance of where it was (it may jitter on the spot).
+  step_positions_.push_back(pose_.position());
+  if (o_.stuck_steps > 0 &&
+      static_cast<int>(step_positions_.size()) > o_.stuck_steps) {
+    const Eigen::Vector2d from =
+        step_positions_[step_positions_.size() - 1 - o_.stuck_steps];
+    double farthest = 0.0;
+    for (std::size_t k = step_positions_.size() - o_.stuck_steps;
+         k < step_positions_.size(); ++k)
+      farthest = std::max(farthest, (step_positions_[k] - from).norm());
+    if (farthest < o_.stuck_distance) {
+      summary_.stop_reason = "stuck";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The field stage of step t: floor projection, the step's contact test,
+// key frame, topological control, the sequence T^{t-1} -> T^t and the
+// topology of frame K (map-project .. topo-extract). Sets floor_ and
+// contact_, resets reach_; files gets the key frame's times.
+Explorer::StepFields Explorer::build_fields(int t, double tau_next,
+                                            StepFiles* files) {
+  const int K = o_.sub_steps, m = o_.effective_start_frame();
+  const double dt = o_.time_step / K;
+  {
+    Part part(parts_, &StepParts::floor_ms);
+    floor_ = project_floor(*tree_, projection_);
+  }
+  {
+    Part part(parts_, &StepParts::contact_ms);
+    contact_ = std::make_unique<ContactTest>(floor_, robot_.base_radius);
+  }
+  reach_.reset();
+  std::optional<Part> key_part;
+  key_part.emplace(parts_, &StepParts::key_ms);
+  KeyFrameOptions key_options = o_.key;
+  key_options.time = tau_next - m * dt;
+  files->key_time = key_options.time;
+  StepFields f;
+  f.key_frame = build_key_frame(floor_, key_options, provenance_,
+                                "the map of step " + std::to_string(t));
+  f.key = f.key_frame.field;
+  if (o_.topo_control) {
+    SimplifyResult simplified = simplify_topology(
+        f.key_frame.field, floor_, has_gains_ ? &gains_ : nullptr, simplify_);
+    f.key = std::move(simplified.field);
+    f.key.provenance = provenance_;
+  }
+  TensorField prev = has_prev_key_ ? prev_key_ : f.key;
+  if (!has_prev_key_) {
+    prev.times[0] = tau_ - m * dt;
+    files->first_prev_time = prev.times[0];
+  }
+  f.seq = interpolate_key_frames(prev, f.key, interp_);
+  f.seq.provenance = provenance_;
+  key_part.reset();
+  std::optional<Part> topology_part;
+  topology_part.emplace(parts_, &StepParts::topology_ms);
+  f.graph = extract_topology(f.seq, K, &floor_, o_.topology);
+  topology_part.reset();
+  f.graph.provenance = provenance_;
+  f.graph = json_round_trip(f.graph);
+  return f;
+}
+
 bool Explorer::time_step(int t) {
   const int K = o_.sub_steps, m = o_.effective_start_frame();
   const double dt = o_.time_step / K;
@@ -1122,43 +1342,11 @@ bool Explorer::time_step(int t) {
   // Field: floor projection, key frame, topological control, sequence,
   // topology (DESIGN.md §1, map-project .. topo-extract).
   auto start = Clock::now();
-  {
-    Part part(parts_, &StepParts::floor_ms);
-    floor_ = project_floor(*tree_, projection_);
-  }
-  {
-    Part part(parts_, &StepParts::contact_ms);
-    contact_ = std::make_unique<ContactTest>(floor_, robot_.base_radius);
-  }
-  reach_.reset();
-  std::optional<Part> key_part;
-  key_part.emplace(parts_, &StepParts::key_ms);
-  KeyFrameOptions key_options = o_.key;
-  key_options.time = tau_next - m * dt;
-  files.key_time = key_options.time;
-  KeyFrame key_frame = build_key_frame(floor_, key_options, provenance_,
-                                       "the map of step " + std::to_string(t));
-  TensorField key = key_frame.field;
-  if (o_.topo_control) {
-    SimplifyResult simplified = simplify_topology(
-        key_frame.field, floor_, has_gains_ ? &gains_ : nullptr, simplify_);
-    key = std::move(simplified.field);
-    key.provenance = provenance_;
-  }
-  TensorField prev = has_prev_key_ ? prev_key_ : key;
-  if (!has_prev_key_) {
-    prev.times[0] = tau_ - m * dt;
-    files.first_prev_time = prev.times[0];
-  }
-  TensorField seq = interpolate_key_frames(prev, key, interp_);
-  seq.provenance = provenance_;
-  key_part.reset();
-  std::optional<Part> topology_part;
-  topology_part.emplace(parts_, &StepParts::topology_ms);
-  TopologyGraph graph = extract_topology(seq, K, &floor_, o_.topology);
-  topology_part.reset();
-  graph.provenance = provenance_;
-  graph = json_round_trip(graph);
+  StepFields fields = build_fields(t, tau_next, &files);
+  KeyFrame& key_frame = fields.key_frame;
+  TensorField& key = fields.key;
+  const TensorField& seq = fields.seq;
+  TopologyGraph& graph = fields.graph;
   row.field_ms = ms_since(start);
 
   // Path: gains of the graph's edges, then for every sub-step s = m..K-1
@@ -1218,39 +1406,11 @@ bool Explorer::time_step(int t) {
     // when no reachable floor borders unknown space; else the frontier net
     // (re-aimed at the nearest frontier every sub-step).
     if (sub.route.terminate) {
-      FrontierReport fr = frontier(true);
-      if (fr.has_nearest && o_.frontier_net && give_up_frontier(fr.nearest))
-        fr = frontier(true);
-      Eigen::Vector2d view = Eigen::Vector2d::Zero();
-      const bool has_view = !fr.has_nearest && o_.frontier_net && o_.view_net &&
-                            view_target(t, &view);
-      if (has_view) {
-        ++summary_.view_fires;
-        fr.nearest = view;
-      }
-      if ((!fr.has_nearest && !has_view) || !o_.frontier_net) {
+      if (!aim_safety_net(t, s)) {
         terminate = true;
-        frontier_left_ = fr.has_nearest;
-        frontier_unobservable_ = !fr.has_nearest &&
-                                 !frontier_given_up_.empty() &&
-                                 frontier(false).has_nearest;
         subs.push_back(std::move(sub));
         break;
       }
-      if (!has_view) ++summary_.frontier_fires;
-      view_travel_ = has_view;
-      if (!travelling_ || travel_mode_ != MotionMode::kFrontier)
-        log_debug("step " + std::to_string(t) + " sub-step " +
-                  std::to_string(s) + ": the stop rule fired with " +
-                  std::to_string(fr.frontier_cells) +
-                  " reachable frontier cells left" +
-                  (has_view ? std::string(", a view target") : "") + ": to (" +
-                  format_double(fr.nearest.x()) + ", " +
-                  format_double(fr.nearest.y()) + ")");
-      travelling_ = true;
-      travel_mode_ = MotionMode::kFrontier;
-      travel_target_ = fr.nearest;
-      travel_started_step_ = t;
     } else if (travelling_ && travel_mode_ == MotionMode::kFrontier) {
       end_travel(t);  // the graph has gain again: the paper's loop leads
     }
@@ -1263,84 +1423,8 @@ bool Explorer::time_step(int t) {
     // admits no pathline (path_advect.h): routing takes it out.
     const bool too_near = routing && contact_->touches(pose_.position());
     if (!travelling_ && routing && sub.route.target_edge >= 0 &&
-        (too_near || t - travel_ended_step_ > o_.transit_cooldown)) {
-      // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
-      // (c) too near a wall, (d) a wedge stop far from the target, (e) no
-      // progress.
-      const bool wedge_stop =
-          !moved_ && last_end_ == PathEventType::kWedgeStop &&
-          (sub.route.target - pose_.position()).norm() > o_.transit_radius;
-      const bool stall = !too_near && s == m && entropy_stalled(t);
-      const bool no_progress = !too_near && s == m && no_progress_at(t);
-      const char* why = too_near      ? "too near a wall"
-                        : stall       ? "the map's entropy stalled"
-                        : wedge_stop  ? "a wedge stop far from the target"
-                        : no_progress ? "no progress"
-                                      : "nothing to gain nearby";
-      if (too_near || stall || wedge_stop || no_progress ||
-          locally_exhausted(graph)) {
-        bool found = false;
-        int edge = sub.route.target_edge;
-        if (o_.transit == "skeleton") {
-          // The route's target, unless the robot is near it already or a
-          // travel ended near it before (it was there and the gain stayed:
-          // what is left cannot be seen from there); then the target
-          // point of the best accessible edge elsewhere (transit_goal).
-          travel_mode_ = MotionMode::kSkeleton;
-          travel_target_ = sub.route.target;
-          bool seen =
-              (travel_target_ - pose_.position()).norm() <= o_.transit_radius;
-          for (const Eigen::Vector2d& v : visited_)
-            if ((v - travel_target_).norm() <= o_.transit_visited_radius)
-              seen = true;
-          found = !seen || transit_goal(graph, &edge, &travel_target_);
-        } else {
-          travel_mode_ = MotionMode::kGeodesic;
-          found = transit_goal(graph, &edge, &travel_target_);
-        }
-        if (!found && !too_near && o_.transit == "skeleton") {
-          // The best edge's target was seen (the robot was near it, or a
-          // travel ended near it) and no other target is left: its gain
-          // stayed while the robot was there, so it cannot be scanned from
-          // the skeleton (§4.3's round trip that gains nothing). It is
-          // harvested, as a target arrived at is; without this the field
-          // circles for good while that gain keeps the stop rule off.
-          bool known = false;
-          for (const Eigen::Vector2d& h : harvested_)
-            if ((h - sub.route.target).norm() <= 1e-9) known = true;
-          if (!known) {
-            harvested_.push_back(sub.route.target);
-            ++summary_.seen_harvests;
-            log_debug("step " + std::to_string(t) + " sub-step " +
-                      std::to_string(s) + ": " + why +
-                      ", nowhere new to go: the gain at (" +
-                      format_double(sub.route.target.x()) + ", " +
-                      format_double(sub.route.target.y()) + ") is harvested");
-          }
-        }
-        if (!found && too_near) {
-          // Nowhere new to go: just get clear of the wall, by the routing
-          // in use, to the robot's own position (the drivable point nearest
-          // to it, transit.h rule 5).
-          travel_target_ = pose_.position();
-          found = true;
-        }
-        if (found) {
-          travelling_ = true;
-          travel_started_step_ = t;
-          if (travel_mode_ == MotionMode::kSkeleton)
-            ++summary_.skeleton_routes;
-          else
-            ++summary_.geodesic_transits;
-          log_debug("step " + std::to_string(t) + " sub-step " +
-                    std::to_string(s) + ": " + why + ": " +
-                    to_string(travel_mode_) + " to edge " +
-                    std::to_string(edge) + " at (" +
-                    format_double(travel_target_.x()) + ", " +
-                    format_double(travel_target_.y()) + ")");
-        }
-      }
-    }
+        (too_near || t - travel_ended_step_ > o_.transit_cooldown))
+      start_routing(t, s, graph, sub.route, too_near);
     SubPlan plan;
     if (!(travelling_ && plan_travel(t, s, graph, seq, dt, &sub, &plan))) {
       plan_field(t, s, advector, seq, too_near, &sub, &plan);
@@ -1436,34 +1520,7 @@ bool Explorer::time_step(int t) {
   last_key_ = prev_key_;
   last_graph_ = std::move(graph);
   summary_.steps = t + 1;
-  if (terminate) {
-    if (frontier_left_) {
-      summary_.stop_reason = "stop rule with frontier left";
-    } else if (frontier_unobservable_) {
-      summary_.stop_reason = "stop rule with unobservable frontier left";
-    } else {
-      summary_.stop_reason = "terminated";
-      summary_.terminated = true;
-    }
-    return false;
-  }
-  // Stuck: over the last stuck_steps steps the robot stayed within
-  // stuck_distance of where it was (it may jitter on the spot).
-  step_positions_.push_back(pose_.position());
-  if (o_.stuck_steps > 0 &&
-      static_cast<int>(step_positions_.size()) > o_.stuck_steps) {
-    const Eigen::Vector2d from =
-        step_positions_[step_positions_.size() - 1 - o_.stuck_steps];
-    double farthest = 0.0;
-    for (std::size_t k = step_positions_.size() - o_.stuck_steps;
-         k < step_positions_.size(); ++k)
-      farthest = std::max(farthest, (step_positions_[k] - from).norm());
-    if (farthest < o_.stuck_distance) {
-      summary_.stop_reason = "stuck";
-      return false;
-    }
-  }
-  return true;
+  return stop_checks(terminate);
 }
 
 // The entropy volumes of the next step's planning and the measures of the
