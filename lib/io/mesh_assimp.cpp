@@ -5,10 +5,17 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -171,7 +178,9 @@ void check_off_counts(const char* bytes, std::size_t size,
 
 // The checks that keep malformed files away from assimp's loaders, chosen
 // as assimp chooses the loader (by the extension, else by the content).
-void check_before_assimp(const std::string& extension, const std::string& bytes,
+// Returns false for a format no check covers (COLLADA, glTF, 3DS, FBX, ...):
+// read_mesh then runs assimp in a child process (read_isolated).
+bool check_before_assimp(const std::string& extension, const std::string& bytes,
                          const std::string& source) {
   const std::string ext = lower_extension(extension);
   if (looks_ply(ext, bytes)) {
@@ -188,23 +197,143 @@ void check_before_assimp(const std::string& extension, const std::string& bytes,
       check_obj_structure(bytes, source);
     else if (stl_signature(bytes))
       check_stl_structure(bytes, source);
+    else
+      return false;
+  } else {
+    return false;
   }
+  return true;
+}
+
+// One import: the scene assimp makes with `importer` (null on failure).
+using Import = std::function<const aiScene*(Assimp::Importer&)>;
+
+TriangleMesh read_in_process(const Import& import, const std::string& source) {
+  Assimp::Importer importer;
+  configure(importer);
+  return to_mesh(import(importer), importer, source);
+}
+
+// write(2) / read(2) of a whole buffer, retrying short transfers and EINTR.
+bool write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// assimp's loaders for the formats no check covers are not safe on
+// malformed files: fuzzing found a leak in the glTF loader within two
+// seconds (docs/fuzzing.md), and assimp's bug tracker lists crashes in
+// COLLADA, 3DS and FBX. So they run in a child process (fork), which sends
+// the triangles back through a pipe: a crash, abort or leak there cannot
+// touch the caller, which reports a crash as one ts::Error. The child
+// writes one status byte, then either the message of its ts::Error or the
+// counts (two uint64) and the raw vertices (3 float each) and triangles
+// (3 int32 each), and leaves with _exit (no exit handlers, no leak check
+// of what assimp did not free).
+TriangleMesh read_isolated(const Import& import, const std::string& source) {
+  int fds[2];
+  if (::pipe(fds) != 0)
+    throw Error(source,
+                std::string("cannot make a pipe: ") + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw Error(source, std::string("cannot fork: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    std::string out;
+    try {
+      const TriangleMesh mesh = read_in_process(import, source);
+      const std::uint64_t counts[2] = {mesh.vertices.size(),
+                                       mesh.triangles.size()};
+      out.push_back('\0');
+      out.append(reinterpret_cast<const char*>(counts), sizeof(counts));
+      for (const Eigen::Vector3f& v : mesh.vertices)
+        out.append(reinterpret_cast<const char*>(v.data()), 3 * sizeof(float));
+      for (const Eigen::Vector3i& t : mesh.triangles)
+        out.append(reinterpret_cast<const char*>(t.data()), 3 * sizeof(int));
+    } catch (const Error& e) {
+      out = std::string(1, '\1') + e.what();
+    } catch (const std::exception& e) {
+      out = std::string(1, '\1') + "cannot read the mesh: " + e.what();
+    }
+    const bool ok = write_all(fds[1], out.data(), out.size());
+    ::close(fds[1]);
+    ::_exit(ok ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string in;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    in.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw Error(source, "assimp crashed reading it (signal " +
+                            std::to_string(WTERMSIG(status)) +
+                            "): a malformed or unsupported mesh file");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || in.empty())
+    throw Error(source, "the mesh reader process failed");
+  if (in[0] == '\1') {
+    std::string message = in.substr(1);
+    for (char& c : message)
+      if (c == '\n' || c == '\r') c = ' ';
+    throw Error(source, message);
+  }
+  std::uint64_t counts[2];
+  if (in.size() < 1 + sizeof(counts))
+    throw Error(source, "the mesh reader process sent a short answer");
+  std::memcpy(counts, in.data() + 1, sizeof(counts));
+  const std::size_t vbytes = 3 * sizeof(float), tbytes = 3 * sizeof(int);
+  if (counts[0] > in.size() / vbytes || counts[1] > in.size() / tbytes ||
+      in.size() != 1 + sizeof(counts) + counts[0] * vbytes + counts[1] * tbytes)
+    throw Error(source, "the mesh reader process sent a short answer");
+  TriangleMesh mesh;
+  mesh.vertices.resize(counts[0]);
+  mesh.triangles.resize(counts[1]);
+  const char* p = in.data() + 1 + sizeof(counts);
+  for (Eigen::Vector3f& v : mesh.vertices) {
+    std::memcpy(v.data(), p, vbytes);
+    p += vbytes;
+  }
+  for (Eigen::Vector3i& t : mesh.triangles) {
+    std::memcpy(t.data(), p, tbytes);
+    p += tbytes;
+  }
+  return mesh;
 }
 
 }  // namespace
 
 TriangleMesh read_mesh(const std::string& path) {
+  bool checked = false;
   {
     std::ifstream in =
         open_input(path);  // the shared wording for missing files
     const std::string bytes((std::istreambuf_iterator<char>(in)),
                             std::istreambuf_iterator<char>());
     if (in.bad()) throw Error(path, "read error");
-    check_before_assimp(file_extension(path), bytes, path);
+    checked = check_before_assimp(file_extension(path), bytes, path);
   }
-  Assimp::Importer importer;
-  configure(importer);
-  return to_mesh(importer.ReadFile(path, kImportFlags), importer, path);
+  const Import import = [&](Assimp::Importer& importer) {
+    return importer.ReadFile(path, kImportFlags);
+  };
+  return checked ? read_in_process(import, path) : read_isolated(import, path);
 }
 
 TriangleMesh read_mesh(std::istream& in, const std::string& hint,
@@ -213,12 +342,13 @@ TriangleMesh read_mesh(std::istream& in, const std::string& hint,
                           std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(source, "read error");
   if (bytes.empty()) throw Error(source, "empty mesh file");
-  check_before_assimp(hint, bytes, source);
-  Assimp::Importer importer;
-  configure(importer);
-  return to_mesh(importer.ReadFileFromMemory(bytes.data(), bytes.size(),
-                                             kImportFlags, hint.c_str()),
-                 importer, source);
+  const bool checked = check_before_assimp(hint, bytes, source);
+  const Import import = [&](Assimp::Importer& importer) {
+    return importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags,
+                                       hint.c_str());
+  };
+  return checked ? read_in_process(import, source)
+                 : read_isolated(import, source);
 }
 
 }  // namespace ts

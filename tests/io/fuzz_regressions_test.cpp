@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The number of saved findings (update when adding one).
-constexpr int kSavedInputs = 16;
+constexpr int kSavedInputs = 17;
 
 const fs::path kRegressions = fs::path(TS_TEST_DATA_DIR) / "fuzz_regressions";
 

@@ -195,6 +195,45 @@ std::string error_of(const std::string& path) {
   return "";
 }
 
+// The formats no structure check covers are read by assimp in a child
+// process (read_isolated): the triangles come back through a pipe intact.
+TEST(ReadMesh, UncheckedFormatsComeBackFromTheIsolatedReader) {
+  for (const char* name : {"tetra.dae", "tetra.glb", "tetra.3ds"}) {
+    // assimp's 3DS exporter and loader disagree on the sign of z (the
+    // loader mirrors it), so for 3DS the corners are compared up to it.
+    const bool mirrored_z = std::string(name) == "tetra.3ds";
+    const TriangleMesh m =
+        read_mesh(testing::data_path(std::string("meshes/") + name));
+    ASSERT_EQ(m.triangle_count(), 4u) << name;
+    ASSERT_EQ(m.vertices.size(), 4u) << name;
+    expect_valid_indices(m);
+    // The tetrahedron's corners, as exported: the origin and the three unit
+    // points.
+    std::vector<std::array<float, 3>> corners;
+    for (const Eigen::Vector3f& v : m.vertices)
+      corners.push_back(
+          {std::round(v.x() * 1e4f) / 1e4f, std::round(v.y() * 1e4f) / 1e4f,
+           std::round((mirrored_z ? std::abs(v.z()) : v.z()) * 1e4f) / 1e4f});
+    std::sort(corners.begin(), corners.end());
+    const std::vector<std::array<float, 3>> want = {
+        {0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
+    EXPECT_EQ(corners, want) << name;
+  }
+  const TriangleMesh tri = read_mesh(testing::data_path("meshes/tri.gltf"));
+  ASSERT_EQ(tri.triangle_count(), 1u);
+  EXPECT_FLOAT_EQ(tri.vertices[1].x() + tri.vertices[2].x(), 1.0f);
+  // A reader error in the child arrives as one ts::Error naming the file.
+  std::istringstream broken(
+      "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": 7}");
+  try {
+    (void)read_mesh(broken, "gltf", "broken.gltf");
+    FAIL() << "a broken glTF was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "broken.gltf");
+    EXPECT_EQ(e.message().find('\n'), std::string::npos);
+  }
+}
+
 TEST(ReadMesh, Errors) {
   TempDir dir;
   EXPECT_NE(error_of(dir.file("missing.obj")).find("cannot open"),
