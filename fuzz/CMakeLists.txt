@@ -6,7 +6,7 @@
 set(TS_FUZZ_HARNESSES
   tfield floor_map tum scan_index intrinsics camera_profile robot_profile
   topology_json route_json path_events_json scene_json metrics_json
-  house_expo constraints_csv timeline_csv depth_image pcd ply octree mesh)
+  house_expo constraints_csv timeline_csv depth_image pcd ply octree mesh mesh_other)
 
 # The reader table (fuzz_readers.cpp), shared with tests/io's regression
 # test of the saved findings.
@@ -25,7 +25,10 @@ endforeach()
 # The seed corpora, written at build time into <build>/fuzz/seeds/<harness>/
 # from the repository's real files and the project's writers.
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE ts_io ts_info ${OCTOMAP_LIBRARIES})
+# assimp's exporters write the seeds of the formats we do not write.
+find_package(assimp REQUIRED)
+target_link_libraries(fuzz_make_seeds PRIVATE ts_io ts_info ${OCTOMAP_LIBRARIES}
+  assimp::assimp)
 target_compile_definitions(fuzz_make_seeds PRIVATE
   TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fuzz_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY

@@ -110,6 +110,17 @@ void mesh(const std::string& bytes) {
   (void)read_mesh(in, kHints[static_cast<std::uint8_t>(bytes[0]) % 4], kSource);
 }
 
+// The other mesh formats of the format table, for which read_mesh has no
+// structure check of its own. First byte mod 5: the hint (dae, gltf, glb,
+// 3ds, fbx); the rest the file. Kept apart from `mesh` so that the saved
+// inputs of that harness keep their hints.
+void mesh_other(const std::string& bytes) {
+  if (bytes.empty()) return;
+  static const char* const kHints[] = {"dae", "gltf", "glb", "3ds", "fbx"};
+  std::istringstream in(bytes.substr(1));
+  (void)read_mesh(in, kHints[static_cast<std::uint8_t>(bytes[0]) % 5], kSource);
+}
+
 // info's JSON dispatch (metrics.json, and scene, topo, route, events and
 // intrinsics told apart by content): the bytes as a file metrics.json.
 void metrics_json(const std::string& bytes) {
@@ -199,6 +210,7 @@ const std::vector<FuzzReader>& fuzz_readers() {
       {"ply", stream_reader<PointList, read_ply>},
       {"octree", octree},
       {"mesh", mesh},
+      {"mesh_other", mesh_other},
   };
   return readers;
 }

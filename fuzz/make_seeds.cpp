@@ -8,6 +8,8 @@
 // meshes), so every seed is a valid file of its format. Harnesses with a
 // selector byte (floor_map, mesh, scan_index) get it prepended.
 
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
 #include <octomap/OcTree.h>
 #include <Eigen/Geometry>
 #include <sys/stat.h>
@@ -79,6 +81,58 @@ void written(const std::string& harness, const std::string& name,
   } catch (const Error& e) {
     std::cerr << "fuzz_make_seeds: " << harness << "/" << name << ": "
               << e.message() << "\n";
+  }
+}
+
+// A tetrahedron as an assimp scene, for assimp's exporters (the seeds of
+// the mesh formats the project does not write itself).
+void exported_seeds(const TriangleMesh& mesh) {
+  aiScene scene;
+  scene.mRootNode = new aiNode();
+  scene.mRootNode->mNumMeshes = 1;
+  scene.mRootNode->mMeshes = new unsigned[1]{0};
+  scene.mNumMeshes = 1;
+  scene.mMeshes = new aiMesh*[1];
+  aiMesh* m = new aiMesh();
+  scene.mMeshes[0] = m;
+  scene.mNumMaterials = 1;
+  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  m->mMaterialIndex = 0;
+  m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  m->mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+  m->mVertices = new aiVector3D[m->mNumVertices];
+  for (unsigned i = 0; i < m->mNumVertices; ++i)
+    m->mVertices[i] = aiVector3D(mesh.vertices[i].x(), mesh.vertices[i].y(),
+                                 mesh.vertices[i].z());
+  m->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+  m->mFaces = new aiFace[m->mNumFaces];
+  for (unsigned f = 0; f < m->mNumFaces; ++f) {
+    m->mFaces[f].mNumIndices = 3;
+    m->mFaces[f].mIndices = new unsigned[3];
+    for (int k = 0; k < 3; ++k)
+      m->mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
+  }
+  // Selector bytes as fuzz_readers.cpp's mesh_other reads them.
+  const struct {
+    const char* format;
+    const char* name;
+    char selector;
+  } kExports[] = {{"collada", "tetra.dae", 0}, {"gltf2", "tetra.gltf", 1},
+                  {"glb2", "tetra.glb", 2},     {"3ds", "tetra.3ds", 3},
+                  {"fbx", "tetra.fbx", 4}};
+  Assimp::Exporter exporter;
+  for (const auto& e : kExports) {
+    const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, e.format);
+    if (blob == nullptr) {
+      std::cerr << "fuzz_make_seeds: mesh_other/" << e.name << ": "
+                << exporter.GetErrorString() << "\n";
+      continue;
+    }
+    // A format whose export has several files (glTF's .bin) keeps only the
+    // first: the buffer goes missing, which the reader must report.
+    seed("mesh_other", e.name,
+         std::string(1, e.selector) +
+             std::string(static_cast<const char*>(blob->data), blob->size));
   }
 }
 
@@ -320,6 +374,10 @@ int main(int argc, char** argv) {
          "\x02solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 "
          "0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
     seed("mesh", "tri.off", "\x03OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    exported_seeds(mesh);
+    // A glTF whose buffer is a data URI, so that it stands alone.
+    seed("mesh_other", "tri.gltf",
+         "\x01" R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"scene":0,"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"buffers":[{"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA","byteLength":36}],"bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})");
 
     // An octree of a few rays, in both formats.
     octomap::OcTree tree(0.2);
