@@ -32,7 +32,8 @@ void add_key_frame_options(CLI::App& cli, KeyFrameOptions& key) {
                  "dominant wall orientation of the map exactly that "
                  "orientation, so perpendicular walls get exactly "
                  "perpendicular tangents and the field turns with the room "
-                 "(degrees, at most 10; 0: no snap)");
+                 "(degrees at a tangent radius of 8 cells or more, widened as "
+                 "8 / radius on coarser maps, at most 10; 0: no snap)");
   cli.add_option("--snap-min-length", key.snap_min_length,
                  "Wall length (m) of line samples a dominant orientation "
                  "needs at least");
@@ -67,7 +68,8 @@ void add_topology_options(CLI::App& cli, TopologyOptions& topology) {
 
 void add_simplify_options(CLI::App& cli, SimplifyOptions& simplify) {
   cli.add_flag("!--no-cancel", simplify.cancel, "Do not cancel pairs (rule d)");
-  cli.add_flag("!--no-corner", simplify.corner, "Do not move corner wedges (rule a)");
+  cli.add_flag("!--no-corner", simplify.corner,
+               "Do not move corner wedges (rule a)");
   cli.add_flag("!--no-trisector", simplify.trisector,
                "Do not move trisectors away from obstacles (rule c)");
   cli.add_option("--corner-angle", simplify.corner_angle,

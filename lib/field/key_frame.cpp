@@ -367,9 +367,15 @@ namespace {
 // are sorted, the fullest window wins, ties to the lowest angle.
 constexpr double kPeakRatio = 3.0;
 
-// The snap tolerance of step 3b, radians.
-double snap_tolerance(const KeyFrameOptions& options, double /*res*/) {
-  return options.snap_tolerance_deg * M_PI / 180.0;
+// The snap tolerance of step 3b, radians: snap_tolerance_deg on discs of
+// at least kSnapRadiusCells cells (the default 0.4 m at 0.05 m), widened in
+// proportion on smaller ones (the staircase error of the disc fit grows as
+// 1 / radius in cells: up to 5 degrees at 8 cells, 10 at 4), at most 10
+// degrees.
+constexpr double kSnapRadiusCells = 8.0;
+double snap_tolerance(const KeyFrameOptions& options, double radius_cells) {
+  const double scale = std::max(1.0, kSnapRadiusCells / radius_cells);
+  return std::min(10.0, options.snap_tolerance_deg * scale) * M_PI / 180.0;
 }
 
 std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
@@ -645,13 +651,45 @@ void regularise_walls(const Grid2D<std::uint8_t>& boundary,
           (cand[k].x - at[2 * cand[k].a + cand[k].ea]).norm() <= 2.0 * res &&
           (cand[k].x - at[2 * cand[k].b + cand[k].eb]).norm() <= 2.0 * res;
   }
-  // Candidates sharing a run end, or crossing within 2 cells, form one
+  // Candidates crossing within 2 cells of each other (chained) form one
   // junction at their mean crossing.
   UnionFind uf(cand.size());
+  {
+    // Kept candidates bucketed by their crossing (2-cell buckets): pairs
+    // only from neighbouring buckets, so the work stays linear.
+    const double cell = 2.0 * res;
+    std::vector<std::tuple<long, long, std::size_t>> at;
+    for (std::size_t k = 0; k < cand.size(); ++k)
+      if (keep[k])
+        at.emplace_back(std::lround(std::floor(cand[k].x.x() / cell)),
+                        std::lround(std::floor(cand[k].x.y() / cell)), k);
+    std::sort(at.begin(), at.end());
+    for (const auto& [bx, by, k] : at)
+      for (long oy = -1; oy <= 1; ++oy)
+        for (long ox = -1; ox <= 1; ++ox)
+          for (auto it = std::lower_bound(
+                   at.begin(), at.end(),
+                   std::make_tuple(bx + ox, by + oy, std::size_t{0}));
+               it != at.end() && std::get<0>(*it) == bx + ox &&
+               std::get<1>(*it) == by + oy;
+               ++it) {
+            const std::size_t l = std::get<2>(*it);
+            if (l > k && (cand[k].x - cand[l].x).norm() <= cell) uf.unite(k, l);
+          }
+  }
+  // The members of each junction, in candidate order.
+  std::vector<std::vector<std::size_t>> members_of(cand.size());
   for (std::size_t k = 0; k < cand.size(); ++k)
-    for (std::size_t l = k + 1; l < cand.size(); ++l)
-      if (keep[k] && keep[l] && (cand[k].x - cand[l].x).norm() <= 2.0 * res)
-        uf.unite(k, l);
+    if (keep[k]) members_of[uf.find(k)].push_back(k);
+  // Corner samples by cell of `radius` + 2 cells, for the drop below.
+  const double drop = radius + 2.0 * res;
+  std::vector<std::tuple<long, long, std::size_t>> corners_at;
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (corner[k])
+      corners_at.emplace_back(
+          std::lround(std::floor(out[k].position.x() / drop)),
+          std::lround(std::floor(out[k].position.y() / drop)), k);
+  std::sort(corners_at.begin(), corners_at.end());
   std::vector<KeyFrameConstraint> junctions;
   std::size_t junction_count = 0;
   for (std::size_t root = 0; root < cand.size(); ++root) {
@@ -659,8 +697,7 @@ void regularise_walls(const Grid2D<std::uint8_t>& boundary,
     Eigen::Vector2d x = Eigen::Vector2d::Zero();
     std::vector<std::pair<std::size_t, int>> arms;
     std::size_t members = 0;
-    for (std::size_t k = 0; k < cand.size(); ++k) {
-      if (!keep[k] || uf.find(k) != root) continue;
+    for (std::size_t k : members_of[root]) {
       x += cand[k].x;
       ++members;
       for (auto arm : {std::make_pair(cand[k].a, cand[k].ea),
@@ -689,9 +726,19 @@ void regularise_walls(const Grid2D<std::uint8_t>& boundary,
     if (!chamfer) continue;  // both walls keep their own tangent to the apex
     // The junction's own sample: the chamfer of its arms.
     const Eigen::Vector2d d = arms_axis(dirs);
-    for (std::size_t k = 0; k < out.size(); ++k)
-      if (corner[k] && (out[k].position - x).norm() <= radius + 2.0 * res)
-        replaced[k] = 1;
+    const long cx = std::lround(std::floor(x.x() / drop));
+    const long cy = std::lround(std::floor(x.y() / drop));
+    for (long oy = -1; oy <= 1; ++oy)
+      for (long ox = -1; ox <= 1; ++ox)
+        for (auto it = std::lower_bound(
+                 corners_at.begin(), corners_at.end(),
+                 std::make_tuple(cx + ox, cy + oy, std::size_t{0}));
+             it != corners_at.end() && std::get<0>(*it) == cx + ox &&
+             std::get<1>(*it) == cy + oy;
+             ++it) {
+          const std::size_t k = std::get<2>(*it);
+          if ((out[k].position - x).norm() <= drop) replaced[k] = 1;
+        }
     if (d.isZero()) continue;
     KeyFrameConstraint kc;
     kc.position = x;
@@ -749,7 +796,7 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
       line_angles.push_back(0.5 * std::atan2(t.doubled.y(), t.doubled.x()));
   }
   // Step 3b: the dominant orientations and the snap of the line tangents.
-  const double tol = snap_tolerance(options, res);
+  const double tol = snap_tolerance(options, radius_cells);
   std::vector<double> modes;
   if (tol > 0.0) {
     const std::size_t support = static_cast<std::size_t>(
@@ -1179,6 +1226,10 @@ std::string build_key_frame_file(const std::string& input,
       {"min_coherence", options.min_coherence},
       {"corner_own_wall", options.corner_own_wall},
       {"snap_tolerance_deg", options.snap_tolerance_deg},
+      {"snap_tolerance_used_deg",
+       snap_tolerance(options,
+                      std::max(1.0, options.effective_tangent_radius() / res)) *
+           180.0 / M_PI},
       {"snap_min_length_m", options.snap_min_length},
       {"wall_orientations_deg", orientations_deg},
       {"snapped", key.snapped_count},

@@ -206,6 +206,9 @@ struct KeyFrameOptions {
   bool corner_own_wall = false;
   // Step 3b: line tangents within this many degrees (modulo 90) of a
   // dominant wall orientation of the map are replaced by it; 0: no snap.
+  // For tangent discs of fewer than 8 cells radius (coarser maps: 4 cells
+  // at 0.1 m) the tolerance grows as 8 / radius (the disc fit's staircase
+  // error does), to at most 10 degrees.
   double snap_tolerance_deg = 5.0;
   // A dominant orientation needs line samples covering at least this much
   // wall (metres; in samples: snap_min_length / d_s, at least 2).
