@@ -119,8 +119,7 @@ StageFlags add_key_frame_options(CLI::App& cli, KeyFrameOptions& key) {
       "dominant wall orientation of the map exactly that "
       "orientation, so perpendicular walls get exactly "
       "perpendicular tangents and the field turns with the room "
-      "(degrees at a tangent radius of 8 cells or more, widened as 8 / "
-      "radius on coarser maps, at most 10; 0: no snap)"));
+      "(degrees, at most 10; 0: no snap)"));
   f.add(cli.add_option("--snap-min-length", key.snap_min_length,
                        "Wall length (m) of line samples a dominant orientation "
                        "needs at least"));
