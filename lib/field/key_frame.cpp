@@ -8,14 +8,12 @@
 #include <nanoflann.hpp>
 #include <nlohmann/json.hpp>
 #include <queue>
-#include <tuple>
 #include <utility>
 
 #include "core/atomic_file.h"
 #include "core/cell_class.h"
 #include "core/error.h"
 #include "core/parse.h"
-#include "core/union_find.h"
 #include "info/artifact_info.h"
 #include "io/tfield.h"
 
@@ -214,8 +212,9 @@ Grid2D<std::uint8_t> boundary_cells(const FloorMap& map) {
   };
   for (int j = 0; j < c.height(); ++j)
     for (int i = 0; i < c.width(); ++i)
-      if (cls.at(i, j) == kOcc && (free_at(i - 1, j) || free_at(i + 1, j) ||
-                                   free_at(i, j - 1) || free_at(i, j + 1)))
+      if (cls.at(i, j) == kOcc &&
+          (free_at(i - 1, j) || free_at(i + 1, j) || free_at(i, j - 1) ||
+           free_at(i, j + 1)))
         boundary.at(i, j) = 1;
   return boundary;
 }
@@ -367,17 +366,6 @@ namespace {
 // are sorted, the fullest window wins, ties to the lowest angle.
 constexpr double kPeakRatio = 3.0;
 
-// The snap tolerance of step 3b, radians: snap_tolerance_deg on discs of
-// at least kSnapRadiusCells cells (the default 0.4 m at 0.05 m), widened in
-// proportion on smaller ones (the staircase error of the disc fit grows as
-// 1 / radius in cells: up to 5 degrees at 8 cells, 10 at 4), at most 10
-// degrees.
-constexpr double kSnapRadiusCells = 8.0;
-double snap_tolerance(const KeyFrameOptions& options, double radius_cells) {
-  const double scale = std::max(1.0, kSnapRadiusCells / radius_cells);
-  return std::min(10.0, options.snap_tolerance_deg * scale) * M_PI / 180.0;
-}
-
 std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
                                           std::size_t min_support) {
   const double quarter = 0.5 * M_PI;
@@ -446,331 +434,6 @@ std::vector<double> dominant_orientations(std::vector<double> phi, double tol,
   return modes;
 }
 
-// A snapped sample of step 3b: which orientation (mode) and quarter turn q
-// its tangent took, and its position on its fitted line (metres).
-struct SnappedSample {
-  std::size_t mode = 0;
-  int q = 0;  // tangent = mode + q pi/2, q in {0, 1}
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();
-};
-
-// Step 3c: a wall run, collinear snapped samples (key_frame.h).
-struct WallRun {
-  Eigen::Vector2d u, n;  // along the wall, its normal
-  Eigen::Vector2d doubled;
-  double c = 0.0;                   // offset n . p of the wall line (m)
-  double s0 = 0.0, s1 = 0.0;        // extent along u (m)
-  bool joined[2] = {false, false};  // end 0 / 1 ends at a junction
-};
-
-// The principal axis of arms of equal length leaving a point along the unit
-// directions `arms`, as (cos 2θ, sin 2θ); zero when it has no direction
-// (the moments of uniform segments [0, 1] d: sum d/2 and sum d d^T/3).
-Eigen::Vector2d arms_axis(const std::vector<Eigen::Vector2d>& arms) {
-  Eigen::Vector2d m1 = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d m2 = Eigen::Matrix2d::Zero();
-  for (const Eigen::Vector2d& d : arms) {
-    m1 += 0.5 * d;
-    m2 += d * d.transpose() / 3.0;
-  }
-  const double k = static_cast<double>(arms.size());
-  const Eigen::Matrix2d c = m2 / k - (m1 / k) * (m1 / k).transpose();
-  const Eigen::Vector2d a(c(0, 0) - c(1, 1), 2.0 * c(0, 1));
-  const double norm = a.norm();
-  if (!(norm > 1e-9 * (c(0, 0) + c(1, 1)))) return Eigen::Vector2d::Zero();
-  return a / norm;
-}
-
-// Step 3c: the snapped samples regrouped into wall runs, resampled at even
-// spacing between the runs' ends, and the junctions where runs meet.
-// `snapped[k]` belongs to constraint `index[k]` of `constraints`; corner
-// samples (not line) are `corner`. Rewrites `constraints`.
-void regularise_walls(const Grid2D<std::uint8_t>& boundary,
-                      const std::vector<double>& modes,
-                      const std::vector<SnappedSample>& snapped,
-                      const std::vector<std::size_t>& index,
-                      const std::vector<char>& corner, double ds, double radius,
-                      bool chamfer, std::vector<KeyFrameConstraint>& out,
-                      SamplingReport* report) {
-  const double res = boundary.resolution();
-  // Runs: same orientation and quarter turn, offsets within a cell
-  // (chained), then split along the wall where samples are farther apart
-  // than the sampling allows inside one wall (2 d_s, plus a cell each
-  // side for the projection).
-  std::vector<std::size_t> order(snapped.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  auto dir_of = [&](const SnappedSample& a) {
-    const double phi = modes[a.mode] + a.q * 0.5 * M_PI;
-    return Eigen::Vector2d(std::cos(phi), std::sin(phi));
-  };
-  auto normal_of = [&](const SnappedSample& a) {
-    const Eigen::Vector2d u = dir_of(a);
-    return Eigen::Vector2d(-u.y(), u.x());
-  };
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const SnappedSample &x = snapped[a], &y = snapped[b];
-    if (x.mode != y.mode) return x.mode < y.mode;
-    if (x.q != y.q) return x.q < y.q;
-    const double cx = normal_of(x).dot(x.position);
-    const double cy = normal_of(y).dot(y.position);
-    return cx < cy || (cx == cy && a < b);
-  });
-  std::vector<WallRun> runs;
-  std::vector<char> replaced(out.size(), 0);
-  std::vector<std::vector<std::size_t>> groups;
-  for (std::size_t k = 0; k < order.size();) {
-    const SnappedSample& first = snapped[order[k]];
-    const Eigen::Vector2d nrm = normal_of(first);
-    std::size_t e = k + 1;
-    while (e < order.size() && snapped[order[e]].mode == first.mode &&
-           snapped[order[e]].q == first.q &&
-           nrm.dot(snapped[order[e]].position) -
-                   nrm.dot(snapped[order[e - 1]].position) <=
-               res)
-      ++e;
-    std::vector<std::size_t> line(order.begin() + k, order.begin() + e);
-    const Eigen::Vector2d u = dir_of(first);
-    std::sort(line.begin(), line.end(), [&](std::size_t a, std::size_t b) {
-      const double sa = u.dot(snapped[a].position);
-      const double sb = u.dot(snapped[b].position);
-      return sa < sb || (sa == sb && a < b);
-    });
-    std::size_t b = 0;
-    for (std::size_t m = 1; m <= line.size(); ++m) {
-      if (m < line.size() && u.dot(snapped[line[m]].position) -
-                                     u.dot(snapped[line[m - 1]].position) <=
-                                 2.0 * ds + 2.0 * res)
-        continue;
-      if (m - b >= 2) groups.emplace_back(line.begin() + b, line.begin() + m);
-      b = m;
-    }
-    k = e;
-  }
-  for (const std::vector<std::size_t>& g : groups) {
-    WallRun r;
-    r.u = dir_of(snapped[g[0]]);
-    r.n = normal_of(snapped[g[0]]);
-    r.doubled = out[index[g[0]]].doubled;
-    for (std::size_t k : g) r.c += r.n.dot(snapped[k].position);
-    r.c /= static_cast<double>(g.size());
-    r.s0 = r.u.dot(snapped[g.front()].position);
-    r.s1 = r.u.dot(snapped[g.back()].position);
-    // The ends: the farthest boundary cells on the line (within a cell of
-    // it) beyond the end samples; every boundary cell lies within d_s of a
-    // sample (step 2).
-    const int reach = static_cast<int>(std::ceil(ds / res)) + 2;
-    for (int end = 0; end < 2; ++end) {
-      const std::size_t k = end == 0 ? g.front() : g.back();
-      const Eigen::Vector2i c = boundary.world_to_cell(snapped[k].position);
-      for (int dj = -reach; dj <= reach; ++dj)
-        for (int di = -reach; di <= reach; ++di) {
-          const int i = c.x() + di, j = c.y() + dj;
-          if (!boundary.inside(i, j) || !boundary.at(i, j)) continue;
-          const Eigen::Vector2d x = boundary.cell_center(i, j);
-          if (std::abs(r.n.dot(x) - r.c) > res) continue;
-          const double s = r.u.dot(x);
-          if (end == 0)
-            r.s0 = std::min(r.s0, s);
-          else
-            r.s1 = std::max(r.s1, s);
-        }
-    }
-    for (std::size_t k : g) replaced[index[k]] = 1;
-    runs.push_back(r);
-  }
-  // Junctions: two run ends of walls at least 30 degrees apart whose lines
-  // cross within `radius` + d_s of both ends (the corner samples' discs
-  // reach the other wall within `radius`).
-  const double join = radius + ds;
-  struct Candidate {
-    std::size_t a, b;
-    int ea, eb;
-    Eigen::Vector2d x;
-  };
-  std::vector<Candidate> cand;
-  auto end_point = [&](const WallRun& r, int e) -> Eigen::Vector2d {
-    return r.c * r.n + (e == 0 ? r.s0 : r.s1) * r.u;
-  };
-  {
-    // Buckets of run ends, `join` wide: pairs only from neighbouring ones.
-    std::vector<std::tuple<long, long, std::size_t, int>> ends;
-    for (std::size_t k = 0; k < runs.size(); ++k)
-      for (int e = 0; e < 2; ++e) {
-        const Eigen::Vector2d p = end_point(runs[k], e);
-        ends.emplace_back(std::lround(std::floor(p.x() / join)),
-                          std::lround(std::floor(p.y() / join)), k, e);
-      }
-    std::sort(ends.begin(), ends.end());
-    for (std::size_t p = 0; p < ends.size(); ++p) {
-      const auto [bx, by, a, ea] = ends[p];
-      for (long oy = -1; oy <= 1; ++oy)
-        for (long ox = -1; ox <= 1; ++ox) {
-          auto it = std::lower_bound(
-              ends.begin(), ends.end(),
-              std::make_tuple(bx + ox, by + oy, std::size_t{0}, 0));
-          for (; it != ends.end() && std::get<0>(*it) == bx + ox &&
-                 std::get<1>(*it) == by + oy;
-               ++it) {
-            const std::size_t b = std::get<2>(*it);
-            const int eb = std::get<3>(*it);
-            if (b <= a) continue;
-            const WallRun &ra = runs[a], &rb = runs[b];
-            const double cross = ra.u.x() * rb.u.y() - ra.u.y() * rb.u.x();
-            if (std::abs(cross) < 0.5) continue;  // < 30 degrees apart
-            // x = ra.c ra.n + t ra.u on both lines.
-            Eigen::Matrix2d m;
-            m << ra.n.x(), ra.n.y(), rb.n.x(), rb.n.y();
-            const Eigen::Vector2d x = m.inverse() * Eigen::Vector2d(ra.c, rb.c);
-            if ((x - end_point(ra, ea)).norm() > join ||
-                (x - end_point(rb, eb)).norm() > join)
-              continue;
-            cand.push_back({a, b, ea, eb, x});
-          }
-        }
-    }
-  }
-  // Each run end joins the candidates crossing within 2 cells of its
-  // nearest one (a T joins one end to two others at one point).
-  std::vector<char> keep(cand.size(), 1);
-  {
-    std::vector<double> best(2 * runs.size(),
-                             std::numeric_limits<double>::infinity());
-    std::vector<Eigen::Vector2d> at(2 * runs.size());
-    for (const Candidate& c : cand)
-      for (int side = 0; side < 2; ++side) {
-        const std::size_t r = side == 0 ? c.a : c.b;
-        const int e = side == 0 ? c.ea : c.eb;
-        const double d = (c.x - end_point(runs[r], e)).norm();
-        if (d < best[2 * r + e]) {
-          best[2 * r + e] = d;
-          at[2 * r + e] = c.x;
-        }
-      }
-    for (std::size_t k = 0; k < cand.size(); ++k)
-      keep[k] =
-          (cand[k].x - at[2 * cand[k].a + cand[k].ea]).norm() <= 2.0 * res &&
-          (cand[k].x - at[2 * cand[k].b + cand[k].eb]).norm() <= 2.0 * res;
-  }
-  // Candidates crossing within 2 cells of each other (chained) form one
-  // junction at their mean crossing.
-  UnionFind uf(cand.size());
-  {
-    // Kept candidates bucketed by their crossing (2-cell buckets): pairs
-    // only from neighbouring buckets, so the work stays linear.
-    const double cell = 2.0 * res;
-    std::vector<std::tuple<long, long, std::size_t>> at;
-    for (std::size_t k = 0; k < cand.size(); ++k)
-      if (keep[k])
-        at.emplace_back(std::lround(std::floor(cand[k].x.x() / cell)),
-                        std::lround(std::floor(cand[k].x.y() / cell)), k);
-    std::sort(at.begin(), at.end());
-    for (const auto& [bx, by, k] : at)
-      for (long oy = -1; oy <= 1; ++oy)
-        for (long ox = -1; ox <= 1; ++ox)
-          for (auto it = std::lower_bound(
-                   at.begin(), at.end(),
-                   std::make_tuple(bx + ox, by + oy, std::size_t{0}));
-               it != at.end() && std::get<0>(*it) == bx + ox &&
-               std::get<1>(*it) == by + oy;
-               ++it) {
-            const std::size_t l = std::get<2>(*it);
-            if (l > k && (cand[k].x - cand[l].x).norm() <= cell) uf.unite(k, l);
-          }
-  }
-  // The members of each junction, in candidate order.
-  std::vector<std::vector<std::size_t>> members_of(cand.size());
-  for (std::size_t k = 0; k < cand.size(); ++k)
-    if (keep[k]) members_of[uf.find(k)].push_back(k);
-  // Corner samples by cell of `radius` + 2 cells, for the drop below.
-  const double drop = radius + 2.0 * res;
-  std::vector<std::tuple<long, long, std::size_t>> corners_at;
-  for (std::size_t k = 0; k < out.size(); ++k)
-    if (corner[k])
-      corners_at.emplace_back(
-          std::lround(std::floor(out[k].position.x() / drop)),
-          std::lround(std::floor(out[k].position.y() / drop)), k);
-  std::sort(corners_at.begin(), corners_at.end());
-  std::vector<KeyFrameConstraint> junctions;
-  std::size_t junction_count = 0;
-  for (std::size_t root = 0; root < cand.size(); ++root) {
-    if (!keep[root] || uf.find(root) != root) continue;
-    Eigen::Vector2d x = Eigen::Vector2d::Zero();
-    std::vector<std::pair<std::size_t, int>> arms;
-    std::size_t members = 0;
-    for (std::size_t k : members_of[root]) {
-      x += cand[k].x;
-      ++members;
-      for (auto arm : {std::make_pair(cand[k].a, cand[k].ea),
-                       std::make_pair(cand[k].b, cand[k].eb)})
-        if (std::find(arms.begin(), arms.end(), arm) == arms.end())
-          arms.push_back(arm);
-    }
-    x /= static_cast<double>(members);
-    // Only two walls meeting: a T or a cross of a thin wall is two or more
-    // corners of different rooms at one crossing, whose tangents would
-    // cancel; its runs end freely and its corner samples stay.
-    if (arms.size() != 2) continue;
-    std::vector<Eigen::Vector2d> dirs;
-    for (const auto& [r, e] : arms) {
-      WallRun& w = runs[r];
-      // The run now ends at the junction's foot on its line.
-      const double s = w.u.dot(x);
-      if (e == 0)
-        w.s0 = std::min(s, w.s1);
-      else
-        w.s1 = std::max(s, w.s0);
-      w.joined[e] = true;
-      dirs.push_back(e == 0 ? w.u : Eigen::Vector2d(-w.u));
-    }
-    ++junction_count;
-    if (!chamfer) continue;  // both walls keep their own tangent to the apex
-    // The junction's own sample: the chamfer of its arms.
-    const Eigen::Vector2d d = arms_axis(dirs);
-    const long cx = std::lround(std::floor(x.x() / drop));
-    const long cy = std::lround(std::floor(x.y() / drop));
-    for (long oy = -1; oy <= 1; ++oy)
-      for (long ox = -1; ox <= 1; ++ox)
-        for (auto it = std::lower_bound(
-                 corners_at.begin(), corners_at.end(),
-                 std::make_tuple(cx + ox, cy + oy, std::size_t{0}));
-             it != corners_at.end() && std::get<0>(*it) == cx + ox &&
-             std::get<1>(*it) == cy + oy;
-             ++it) {
-          const std::size_t k = std::get<2>(*it);
-          if ((out[k].position - x).norm() <= drop) replaced[k] = 1;
-        }
-    if (d.isZero()) continue;
-    KeyFrameConstraint kc;
-    kc.position = x;
-    kc.doubled = d;
-    junctions.push_back(kc);
-  }
-  // Even spacing of at most d_s between the ends; a junction end has the
-  // junction's sample instead.
-  std::vector<KeyFrameConstraint> result;
-  for (const WallRun& w : runs) {
-    const double len = w.s1 - w.s0;
-    const long n = std::max(1L, static_cast<long>(std::ceil(len / ds - 1e-9)));
-    const double h = len / static_cast<double>(n);
-    for (long k = 0; k <= n; ++k) {
-      if (chamfer && ((k == 0 && w.joined[0]) || (k == n && w.joined[1])))
-        continue;
-      KeyFrameConstraint kc;
-      kc.position = w.c * w.n + (w.s0 + h * static_cast<double>(k)) * w.u;
-      kc.doubled = w.doubled;
-      result.push_back(kc);
-    }
-  }
-  result.insert(result.end(), junctions.begin(), junctions.end());
-  for (std::size_t k = 0; k < out.size(); ++k)
-    if (!replaced[k]) result.push_back(out[k]);
-  out.swap(result);
-  if (report) {
-    report->walls = runs.size();
-    report->junctions = junction_count;
-  }
-}
-
 std::vector<KeyFrameConstraint> sample_from_boundary(
     const Grid2D<std::uint8_t>& boundary, const KeyFrameOptions& options,
     std::size_t* samples, SamplingReport* report) {
@@ -796,7 +459,7 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
       line_angles.push_back(0.5 * std::atan2(t.doubled.y(), t.doubled.x()));
   }
   // Step 3b: the dominant orientations and the snap of the line tangents.
-  const double tol = snap_tolerance(options, radius_cells);
+  const double tol = options.snap_tolerance_deg * M_PI / 180.0;
   std::vector<double> modes;
   if (tol > 0.0) {
     const std::size_t support = static_cast<std::size_t>(
@@ -805,9 +468,6 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
   }
   std::size_t snapped = 0;
   std::vector<KeyFrameConstraint> constraints;
-  std::vector<SnappedSample> snaps;
-  std::vector<std::size_t> snap_index;
-  std::vector<char> corner;
   constraints.reserve(picked.size());
   for (std::size_t k = 0; k < picked.size(); ++k) {
     const Eigen::Vector2i c = cells[picked[k]];
@@ -815,11 +475,10 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
     if (t.coherence == 0.0 || t.coherence < options.min_coherence) continue;
     KeyFrameConstraint kc;
     kc.position = boundary.cell_center(c.x(), c.y());
-    int which = -1;
-    long q = 0;
     if (t.line) {
       const double theta = 0.5 * std::atan2(t.doubled.y(), t.doubled.x());
       double best = tol;
+      int which = -1;
       for (std::size_t m = 0; m < modes.size(); ++m) {
         const double d = std::abs(std::remainder(theta - modes[m], 0.5 * M_PI));
         if (d <= best) {
@@ -831,39 +490,25 @@ std::vector<KeyFrameConstraint> sample_from_boundary(
         // theta = mode + q pi/2 exactly: T_i = (-1)^q T(mode), so that
         // perpendicular walls get exactly opposite basis tensors.
         const double m = modes[static_cast<std::size_t>(which)];
-        q = std::lround((theta - m) / (0.5 * M_PI));
+        const long q = std::lround((theta - m) / (0.5 * M_PI));
         const double sign = (q % 2 == 0) ? 1.0 : -1.0;
-        t.doubled =
-            sign * Eigen::Vector2d(std::cos(2.0 * m), std::sin(2.0 * m));
+        t.doubled = sign * Eigen::Vector2d(std::cos(2.0 * m), std::sin(2.0 * m));
         ++snapped;
       }
       // On the wall's line: the projection of the cell centre onto the
       // line through the disc's centroid along the tangent.
       const double phi = 0.5 * std::atan2(t.doubled.y(), t.doubled.x());
       const Eigen::Vector2d u(std::cos(phi), std::sin(phi));
-      const Eigen::Vector2d p = t.centroid + (-t.centroid).dot(u) * u;
-      kc.position += p * res;
+      const Eigen::Vector2d q = t.centroid + (-t.centroid).dot(u) * u;
+      kc.position += q * res;
     }
     kc.doubled = t.doubled;
-    if (which >= 0) {
-      SnappedSample ss;
-      ss.mode = static_cast<std::size_t>(which);
-      ss.q = static_cast<int>(((q % 2) + 2) % 2);
-      ss.position = kc.position;
-      snaps.push_back(ss);
-      snap_index.push_back(constraints.size());
-    }
-    corner.push_back(!t.line);
     constraints.push_back(kc);
   }
   if (report) {
     report->orientations = modes;
     report->snapped = snapped;
   }
-  if (!modes.empty())
-    regularise_walls(boundary, modes, snaps, snap_index, corner, options.ds,
-                     radius_cells * res, !options.corner_own_wall, constraints,
-                     report);
   return constraints;
 }
 
@@ -935,8 +580,8 @@ double tile_candidates(const KdTree& tree,
   const double radius = std::sqrt(reach * reach + cut) + h;
   found.clear();
   // nanoflann keeps d^2 < radius^2 strictly: widen by a hair.
-  tree.radiusSearch(centre.data(), radius * radius * (1 + 1e-12) + 1e-12, found,
-                    nanoflann::SearchParams(32, 0.0f, false));
+  tree.radiusSearch(centre.data(), radius * radius * (1 + 1e-12) + 1e-12,
+                    found, nanoflann::SearchParams(32, 0.0f, false));
   // Keep those within reach of the rectangle of the tile's cell centres
   // (the disc around the centre is a superset).
   const Eigen::Vector2d lo = grid.cell_center(i0, j0);
@@ -1126,8 +771,8 @@ KeyFrame build_key_frame(const FloorMap& map, const KeyFrameOptions& options,
   if (key.boundary_cell_count == 0) {
     std::size_t free = 0, occupied = 0;
     for (std::int8_t v : map.cells.data()) {
-      const SpaceClass k =
-          classify_occupancy(v, map.meta.free_thresh, map.meta.occupied_thresh);
+      const SpaceClass k = classify_occupancy(v, map.meta.free_thresh,
+                                              map.meta.occupied_thresh);
       free += k == SpaceClass::kFree;
       occupied += k == SpaceClass::kOccupied;
     }
@@ -1142,8 +787,6 @@ KeyFrame build_key_frame(const FloorMap& map, const KeyFrameOptions& options,
       sample_from_boundary(boundary, options, &key.sample_count, &report);
   key.wall_orientations = report.orientations;
   key.snapped_count = report.snapped;
-  key.wall_count = report.walls;
-  key.junction_count = report.junctions;
   if (key.constraints.empty())
     throw Error(source, "none of the " + std::to_string(key.sample_count) +
                             " boundary samples has a tangent (coherence >= " +
@@ -1212,8 +855,7 @@ std::string build_key_frame_file(const std::string& input,
       nlohmann::ordered_json::parse(tensor_field_info(key.field, output));
   const double res = map.cells.resolution();
   nlohmann::ordered_json orientations_deg = nlohmann::ordered_json::array();
-  for (double m : key.wall_orientations)
-    orientations_deg.push_back(m * 180.0 / M_PI);
+  for (double m : key.wall_orientations) orientations_deg.push_back(m * 180.0 / M_PI);
   j["key_frame"] = {
       {"boundary_cells", key.boundary_cell_count},
       {"boundary_length_m", key.boundary_cell_count * res},
@@ -1226,15 +868,9 @@ std::string build_key_frame_file(const std::string& input,
       {"min_coherence", options.min_coherence},
       {"corner_own_wall", options.corner_own_wall},
       {"snap_tolerance_deg", options.snap_tolerance_deg},
-      {"snap_tolerance_used_deg",
-       snap_tolerance(options,
-                      std::max(1.0, options.effective_tangent_radius() / res)) *
-           180.0 / M_PI},
       {"snap_min_length_m", options.snap_min_length},
       {"wall_orientations_deg", orientations_deg},
       {"snapped", key.snapped_count},
-      {"wall_runs", key.wall_count},
-      {"junctions", key.junction_count},
       {"constraints_path", with_csv ? nlohmann::ordered_json(constraints_output)
                                     : nlohmann::ordered_json(nullptr)}};
   return j.dump(2);

@@ -85,48 +85,6 @@
 //     projection of its cell centre onto the line through the centroid of
 //     the disc's cells along the tangent), not left on a stair step; corner
 //     samples stay at their cell centre.
-//  3c. Wall runs and corners (whenever step 3b found an orientation). Why:
-//     the samples of 2-3b sit where the farthest-point sampling happens to
-//     put them, so the comb of samples along a wall, and the corner samples
-//     whose disc fits turn through the corner, shift with the lattice and
-//     the room's angle; next to a corner the field's direction is set by the
-//     balance of the two walls' weights and of the corner samples, and it
-//     turned by more than 2 degrees in up to 30 % of the free cells
-//     (tests/topo/rotation_test.cpp). So, in the wall's own geometry:
-//      - runs: snapped samples of one orientation and quarter turn whose
-//        line offsets (n . p) chain within one cell, split along the wall
-//        where neighbours lie more than 2 d_s + 2 cells apart; a run needs
-//        two samples. Its line: the mean offset of its samples (each on its
-//        disc's fitted line, step 3b); its ends: the farthest boundary cells
-//        within a cell of the line near its end samples. The line's offset
-//        is that of the boundary cells' centres: on a grid axis it is known
-//        to +-half a cell only (a rasterised wall covers the same cells
-//        wherever it lies in a cell), turned it averages over the staircase
-//        (a bias of 0.35-0.5 cell towards the occupied side);
-//      - junctions: two run ends of walls at least 30 degrees apart whose
-//        lines cross within tangent radius + d_s of both ends; candidates
-//        crossing within 2 cells of each other form one junction (an end
-//        keeps only the candidates within 2 cells of its nearest). A
-//        junction of exactly two walls becomes a corner: both runs end at
-//        the crossing X (its foot on each line), the corner samples (not
-//        "one line") within tangent radius + 2 cells of X are dropped, and
-//        X gets one sample whose tangent is the principal axis of the two
-//        walls' arms from X (equal arms, continuous moments): the chamfer,
-//        perpendicular to the corner's bisector, as the disc fit gives it at
-//        the apex of an ideal corner, but from the fitted lines (exact to
-//        the orientation's 0.5 degree) instead of the staircase. With
-//        corner_own_wall no chamfer: both walls are sampled up to X. A T or
-//        a cross (the faces of a thin wall meeting another wall, which the
-//        disc fit merges into one line) is left to its corner samples: its
-//        rooms' corners would get opposite chamfers at one point;
-//      - each run is resampled evenly between its ends at the spacing
-//        L / ceil(L / d_s) <= d_s (its end samples dropped where it ends at
-//        a corner), with the run's snapped tangent, on its line.
-//     So a turned room gets the turned samples to the accuracy of its
-//     fitted lines and their crossings (the offsets above), independently
-//     of the sampling phase. Other samples (unsnapped, single, corner
-//     samples away from corners) are kept as they are, after the runs and
-//     the corners.
 //  4. Blend (eq. 3) at every cell centre p of the field grid, stored
 //     NORMALISED by the total weight (a normalised convolution):
 //
@@ -206,9 +164,6 @@ struct KeyFrameOptions {
   bool corner_own_wall = false;
   // Step 3b: line tangents within this many degrees (modulo 90) of a
   // dominant wall orientation of the map are replaced by it; 0: no snap.
-  // For tangent discs of fewer than 8 cells radius (coarser maps: 4 cells
-  // at 0.1 m) the tolerance grows as 8 / radius (the disc fit's staircase
-  // error does), to at most 10 degrees.
   double snap_tolerance_deg = 5.0;
   // A dominant orientation needs line samples covering at least this much
   // wall (metres; in samples: snap_min_length / d_s, at least 2).
@@ -247,8 +202,6 @@ Grid2D<std::uint8_t> boundary_cells(const FloorMap& map);
 struct SamplingReport {
   std::vector<double> orientations;  // radians in [0, pi/2), ascending
   std::size_t snapped = 0;
-  std::size_t walls = 0;      // step 3c: wall runs resampled
-  std::size_t junctions = 0;  // step 3c: corners and other junctions
 };
 std::vector<KeyFrameConstraint> sample_constraints(
     const FloorMap& map, const KeyFrameOptions& options,
@@ -294,8 +247,6 @@ struct KeyFrame {
   std::size_t sample_count = 0;  // farthest-point samples (>= constraints)
   std::vector<double> wall_orientations;  // step 3b, radians in [0, pi/2)
   std::size_t snapped_count = 0;          // constraints snapped in step 3b
-  std::size_t wall_count = 0;             // step 3c: wall runs
-  std::size_t junction_count = 0;         // step 3c: junctions of runs
 };
 
 // Steps 1-5 on `map`. The field's provenance is `provenance` followed by

@@ -106,10 +106,7 @@ TEST(FarthestPointSampling, ExactOrderOnALineWithLowestIndexTies) {
 
 TEST(FarthestPointSampling, SpacingAndCoverageOnARotatedRoom) {
   const FloorMap map = testing::room_map(6, 6, 17 * kDeg, 0.075, 0.05);
-  // The farthest-point samples themselves: no snap, so no resampling of
-  // the walls (step 3c).
   KeyFrameOptions o;
-  o.snap_tolerance_deg = 0.0;
   std::size_t samples = 0;
   const auto cs = sample_constraints(map, o, &samples);
   ASSERT_GT(cs.size(), 50u);
@@ -134,45 +131,6 @@ TEST(FarthestPointSampling, SpacingAndCoverageOnARotatedRoom) {
   EXPECT_GE(cs.size(), static_cast<std::size_t>(24.0 / 0.4));
   EXPECT_LE(cs.size(), static_cast<std::size_t>(24.0 / 0.2) + 8);
   EXPECT_GT(cells, 400u);
-}
-
-TEST(WallRuns, EvenSamplesOnTheWallLinesAndOneChamferPerCorner) {
-  // Step 3c on the turned room: four runs joined at four corners; every
-  // boundary cell within d_s of a constraint; the wall samples at most d_s
-  // apart along their line and on it (within half a cell of every sample
-  // of the same run's line), the corner samples at the lines' crossings.
-  const FloorMap map = testing::room_map(6, 6, 17 * kDeg, 0.075, 0.05);
-  SamplingReport report;
-  const auto cs = sample_constraints(map, KeyFrameOptions{}, nullptr, &report);
-  EXPECT_EQ(report.walls, 4u);
-  EXPECT_EQ(report.junctions, 4u);
-  const Grid2D<std::uint8_t> boundary = boundary_cells(map);
-  double worst = 0.0;
-  for (int j = 0; j < boundary.height(); ++j)
-    for (int i = 0; i < boundary.width(); ++i) {
-      if (!boundary.at(i, j)) continue;
-      double best = INFINITY;
-      for (const auto& c : cs)
-        best = std::min(best, (c.position - boundary.cell_center(i, j)).norm());
-      worst = std::max(worst, best);
-    }
-  EXPECT_LT(worst, 0.2);
-  // Nearest neighbour of each constraint: at most d_s away (even spacing
-  // L / ceil(L / d_s)), and not much closer (a 6 m wall: 0.1935 m).
-  std::size_t chamfers = 0;
-  for (std::size_t a = 0; a < cs.size(); ++a) {
-    double nearest = INFINITY;
-    for (std::size_t b = 0; b < cs.size(); ++b)
-      if (b != a)
-        nearest = std::min(nearest, (cs[a].position - cs[b].position).norm());
-    EXPECT_LE(nearest, 0.2 + 1e-9) << a;
-    EXPECT_GE(nearest, 0.19) << a;
-    // The chamfer of a right angle: 45 degrees off both walls.
-    const double off = std::abs(
-        std::remainder(cs[a].theta() - report.orientations.at(0), M_PI / 2));
-    if (std::abs(off - M_PI / 4) < 1e-9) ++chamfers;
-  }
-  EXPECT_EQ(chamfers, 4u);
 }
 
 TEST(Tangent, FollowsARotatedWallNotTheGridAxis) {
