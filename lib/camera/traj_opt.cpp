@@ -11,6 +11,7 @@
 #include "camera/workspace.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/geometry2d.h"
 #include "core/log.h"
 #include "core/parse.h"
 #include "io/octomap_io.h"
@@ -32,12 +33,6 @@ constexpr double kLimitSlack = 1e-9;
 // Rounds of halving the blend weights of the continuous stage; after the
 // last one the weight is 0 (the straight / geodesic fallback).
 constexpr int kBlendRounds = 6;
-
-double wrap(double a) {
-  while (a > kPi) a -= 2.0 * kPi;
-  while (a <= -kPi) a += 2.0 * kPi;
-  return a;
-}
 
 // `n` angles covering [lo, hi]: the centres of n equal bins (n = 1: the
 // middle; never the extremes, where half of the view leaves the range),
@@ -466,10 +461,11 @@ CameraTrajectory optimise_camera_trajectory(
       double yaw = 0.0, pitch = 0.0, quality = 0.0;
       if (look_target[s] >= 0) {
         const Eigen::Vector2d u = events[look_target[s]].target;
-        const double rel = std::clamp(
-            wrap(std::atan2(u.y() - v.position.y(), u.x() - v.position.x()) -
-                 b.yaw),
-            ws.min_yaw, ws.max_yaw);
+        const double rel =
+            std::clamp(wrap_angle_pi(std::atan2(u.y() - v.position.y(),
+                                                u.x() - v.position.x()) -
+                                     b.yaw),
+                       ws.min_yaw, ws.max_yaw);
         const double d = (u - v.position.head<2>()).norm();
         pitch = std::clamp(std::atan2(v.position.z() - 0.5 * robot.height, d),
                            ws.min_pitch, ws.max_pitch);
@@ -494,7 +490,7 @@ CameraTrajectory optimise_camera_trajectory(
         pitch = best.pitch;
         quality = best.quality;
       }
-      v = make_candidate(v.position, wrap(yaw), pitch, quality);
+      v = make_candidate(v.position, wrap_angle_pi(yaw), pitch, quality);
     }
 
     Selection sel = select_views(cands, sp);

@@ -5,20 +5,13 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/geometry2d.h"
 #include "io/robot_profile.h"
 
 namespace ts {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
-
-// Into (-pi, pi]; a no-op (so exact) for angles already in range.
-double wrap(double a) {
-  while (a > kPi) a -= 2.0 * kPi;
-  while (a <= -kPi) a += 2.0 * kPi;
-  return a;
-}
 
 void check_problem(const CandidateSets& candidates,
                    const SelectionParams& params) {
@@ -76,7 +69,8 @@ double pair_speed_ratio(const CandidateView& a, const CandidateView& b,
 
 double angle_second_difference2(const CandidateView& a, const CandidateView& b,
                                 const CandidateView& c) {
-  const double dyaw = wrap(c.yaw - b.yaw) - wrap(b.yaw - a.yaw);
+  const double dyaw =
+      wrap_angle_pi(c.yaw - b.yaw) - wrap_angle_pi(b.yaw - a.yaw);
   const double dpitch = a.pitch - 2.0 * b.pitch + c.pitch;
   return dyaw * dyaw + dpitch * dpitch;
 }

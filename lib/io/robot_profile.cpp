@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/geometry2d.h"
 #include "io/camera_profile.h"
 #include "io/json_fields.h"
 #include "io/open_input.h"
@@ -14,14 +15,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-
-// Angle in (-pi, pi].
-double wrap_angle(double a) {
-  a = std::fmod(a, 2.0 * kPi);
-  if (a <= -kPi) a += 2.0 * kPi;
-  if (a > kPi) a -= 2.0 * kPi;
-  return a;
-}
 
 // A [min, max] pair under `key`, each value in [lo, hi]; scaled by `unit`.
 std::pair<double, double> range_at(const JsonFields& f, const char* key,
@@ -91,7 +84,7 @@ bool ArmWorkspace::contains(const Eigen::Vector3d& p, double yaw,
   // The bearing of the base centre itself is undefined; it is inside when
   // the radius range starts at 0.
   const double bearing = r > 0.0 ? std::atan2(p.y(), p.x()) : min_bearing;
-  const double y = wrap_angle(yaw);
+  const double y = wrap_angle_pi(yaw);
   return r >= min_radius && r <= max_radius && bearing >= min_bearing &&
          bearing <= max_bearing && p.z() >= min_height && p.z() <= max_height &&
          y >= min_yaw && y <= max_yaw && pitch >= min_pitch &&

@@ -3,19 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry2d.h"
+
 namespace ts {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // In-place turns are written as poses at most this far apart in time (s),
 // so that a camera interpolated between them follows the turn.
 constexpr double kTurnPoseSpacing = 0.1;
-
-// Into (-pi, pi].
-double wrap(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
 
 double yaw(const StampedPose& p) { return p.pose.to_2d().yaw; }
 
@@ -34,8 +29,8 @@ double remap(double t, const std::vector<double>& old,
 
 }  // namespace
 
-void limit_turn_rate(AdvectedPath* path, double start_yaw,
-                     double angular_speed, double sub_step) {
+void limit_turn_rate(AdvectedPath* path, double start_yaw, double angular_speed,
+                     double sub_step) {
   if (!(angular_speed > 0.0) || !std::isfinite(angular_speed) ||
       path->poses.empty())
     return;
@@ -47,13 +42,15 @@ void limit_turn_rate(AdvectedPath* path, double start_yaw,
 
   // Rule 2 on the original poses, then rule 1 in front of them.
   std::vector<StampedPose> out;
-  const double d0 = poses.size() > 1 ? wrap(yaw(poses.front()) - start_yaw) : 0;
+  const double d0 =
+      poses.size() > 1 ? wrap_angle_pi(yaw(poses.front()) - start_yaw) : 0;
   const double turn = std::abs(d0) / angular_speed;
   if (turn > 0.0) {
-    const int n = std::max(1, static_cast<int>(std::ceil(turn / kTurnPoseSpacing - 1e-9)));
+    const int n = std::max(
+        1, static_cast<int>(std::ceil(turn / kTurnPoseSpacing - 1e-9)));
     Pose2D base = poses.front().pose.to_2d();
     for (int j = 0; j < n; ++j) {
-      base.yaw = wrap(start_yaw + d0 * j / n);
+      base.yaw = wrap_angle_pi(start_yaw + d0 * j / n);
       out.push_back({t0 + turn * j / n, Pose3D::from_2d(base)});
     }
   }
@@ -64,7 +61,8 @@ void limit_turn_rate(AdvectedPath* path, double start_yaw,
   for (std::size_t k = 1; k < poses.size(); ++k) {
     const double nominal = old_times[k] - old_times[k - 1];
     const double need =
-        std::abs(wrap(yaw(poses[k]) - yaw(poses[k - 1]))) / angular_speed;
+        std::abs(wrap_angle_pi(yaw(poses[k]) - yaw(poses[k - 1]))) /
+        angular_speed;
     t += std::max(nominal, need);
     new_times.push_back(t);
     out.push_back(poses[k]);
@@ -87,7 +85,7 @@ void limit_turn_rate(AdvectedPath* path, double start_yaw,
     const double u = (t_exec - out[k].time) / (out[k + 1].time - out[k].time);
     const Pose2D a = out[k].pose.to_2d(), b = out[k + 1].pose.to_2d();
     const Pose2D q{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
-                   wrap(a.yaw + u * wrap(b.yaw - a.yaw))};
+                   wrap_angle_pi(a.yaw + u * wrap_angle_pi(b.yaw - a.yaw))};
     out.insert(out.begin() + static_cast<std::ptrdiff_t>(k + 1),
                StampedPose{t_exec, Pose3D::from_2d(q)});
     path->sub_step_end = k + 1;
@@ -105,7 +103,8 @@ StandingTime standing_time(const std::vector<StampedPose>& poses) {
     const double moved =
         (poses[k].pose.translation - poses[k - 1].pose.translation).norm();
     if (moved >= 1e-6) continue;
-    const double turned = std::abs(wrap(yaw(poses[k]) - yaw(poses[k - 1])));
+    const double turned =
+        std::abs(wrap_angle_pi(yaw(poses[k]) - yaw(poses[k - 1])));
     (turned > 1e-9 ? s.turning_s : s.waiting_s) += dt;
   }
   return s;
