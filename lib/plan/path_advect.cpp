@@ -264,6 +264,36 @@ struct PathAdvector::Impl {
 
   AdvectedPath advect(const Pose2D& start, const RoutePlan* route,
                       int frame) const;
+
+  // advect's stages (see each definition).
+  struct Trace;
+  struct Minimum;
+  struct NearPoints;
+  struct PathEnd;
+  struct Polyline;
+  class KnownSpace;
+  int first_frame(int frame) const;
+  double check_start(const Pose2D& start, Eigen::Vector2d* wall_point) const;
+  void retreat_from_wall(Trace& tr, double c0,
+                         const Eigen::Vector2d& wall_point) const;
+  bool extend(Trace& tr, const Eigen::Vector2d& q, double s_q) const;
+  void leave_along_branch(Trace& tr, const RoutePlan& route) const;
+  void trace_pathline(Trace& tr, double s_probe) const;
+  int first_unknown_node(const std::vector<Node>& line) const;
+  NearPoints points_near(const Trace& tr) const;
+  PathEnd choose_end(const Trace& tr, const NearPoints& near,
+                     bool probe_blocked_before_end) const;
+  void cut_at_unknown(Trace& tr, const KnownSpace& known, PathEnd& end) const;
+  Polyline polyline(const Trace& tr, const PathEnd& end,
+                    const KnownSpace& known) const;
+  double travel_time(const Polyline& pl, double x) const;
+  void time_poses(const Trace& tr, const Polyline& pl, double start_yaw,
+                  AdvectedPath* out) const;
+  void add_events(const Trace& tr, const Polyline& pl, const PathEnd& end,
+                  const NearPoints& near, int unknown_node, int m,
+                  AdvectedPath* out) const;
+  void mark_sub_step_end(const Trace& tr, const Polyline& pl,
+                         AdvectedPath* out) const;
 };
 
 PathAdvector::PathAdvector(const TensorField& sequence, const FloorMap& map,
@@ -301,243 +331,53 @@ AdvectedPath PathAdvector::advect(const Pose2D& start, const RoutePlan* route,
   oriented.yaw = reference_yaw;
   AdvectedPath out = impl_->advect(oriented, route, start_frame);
   // A path without length keeps the robot's own heading.
-  if (out.poses.size() == 1)
-    out.poses.front().pose = Pose3D::from_2d(start);
+  if (out.poses.size() == 1) out.poses.front().pose = Pose3D::from_2d(start);
   // Rule 12: from the robot's physical heading.
   limit_turn_rate(&out, start.yaw, impl_->options.angular_speed,
                   impl_->sub_step);
   return out;
 }
 
-AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
-                                        const RoutePlan* route,
-                                        int frame) const {
-  const PathAdvectOptions& o = options;
-  const int K = static_cast<int>(seq.frame_count()) - 1;
-  const int m =
-      frame >= 0 ? frame : (o.start_frame >= 0 ? o.start_frame : K / 2);
-  if (m > K)
-    throw Error("--start-frame", "sub-step " + std::to_string(m) +
-                                     " is out of range: the sequence has "
-                                     "frames 0.." +
-                                     std::to_string(K));
-  const Eigen::Vector2d p0 = start.position();
-  if (!p0.allFinite() || !std::isfinite(start.yaw))
-    throw Error("--pose", "the start pose must be finite");
-  // ----- the start -----
-  if (!in_map(p0)) {
-    const Eigen::Vector2d lo = map.cells.origin(),
-                          hi = map.cells.geometry().max_corner();
-    throw Error("--pose", "the start " + fmt_point(p0) +
-                              " is outside the floor map " + fmt_point(lo) +
-                              " .. " + fmt_point(hi));
-  }
-  {
-    const Eigen::Vector2i c = seq.grid.world_to_cell(p0);
-    if (!seq.grid.inside(c.x(), c.y()))
-      throw Error("--pose", "the start " + fmt_point(p0) +
-                                " is outside the grid of the field " + source);
-  }
-  if (space.classify(p0) == SpaceClass::kOccupied)
-    throw Error("--pose", "the start " + fmt_point(p0) +
-                              " lies in an occupied cell of the floor map");
-  Eigen::Vector2d wall_point = p0;
-  const double reach0 = std::max(o.robot_radius, o.wall_clearance);
-  const double c0 = obstacles.clearance(p0, p0, reach0, &wall_point);
-  if (c0 < o.robot_radius)
-    throw Error("--pose", "the start " + fmt_point(p0) + " is " + fmt(c0) +
-                              " m from an occupied cell, nearer than the "
-                              "robot radius " +
-                              fmt(o.robot_radius) + " m");
-  Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
-  bool leave = false;
-  if (route) {
-    if (route->terminate)
-      throw Error("route", "the route plan terminates the exploration (" +
-                               route->reason +
-                               "): there is no branch to "
-                               "follow");
-    if (route->branch < 0)
-      throw Error("route", "the route plan has no branch to follow (" +
-                               route->reason + ")");
-    heading = Eigen::Vector2d(std::cos(route->branch_angle),
-                              std::sin(route->branch_angle));
-    leave = route->trisector >= 0 && o.branch_leave_distance > 0.0;
-  }
+// ---------------------------------------------------------------------------
+// The stages of Impl::advect, in order. A Trace carries what one advection
+// has found so far from stage to stage.
 
-  const double t_m = seq.times[static_cast<std::size_t>(m)];
-  const double S = o.sub_steps * sub_step * o.speed;  // path arc length
-  const double s_probe =
-      std::max(S + o.slow_down_distance, std::max(S, o.look_ahead_unknown));
-  const double h_max = o.step;
-  const double res = map.cells.resolution();
-
-  AdvectedPath out;
-  out.start_frame = m;
-  out.start_time = t_m;
-  std::vector<PathEvent> start_events;
-  std::vector<Node> line{{p0, 0.0}};
-
-  // ----- rule 3: wall retreat -----
-  if (c0 < o.wall_clearance - o.retreat_deadband && c0 > 0.0 &&
-      std::isfinite(c0)) {
-    const Eigen::Vector2d n = (p0 - wall_point) / c0;
-    const double want = o.wall_clearance - c0;
-    const double inc = std::min(h_max, 0.5 * res);
-    double moved = 0.0, clear = c0;
-    Eigen::Vector2d at = p0;
-    while (moved < want - 1e-12) {
-      const double l = std::min(inc, want - moved);
-      const Eigen::Vector2d q = at + l * n;
-      if (!in_map(q) || space.classify(q) != SpaceClass::kFree) break;
-      const double cq = obstacles.clearance(q, q, reach0 + h_max);
-      if (!(cq > clear)) break;
-      if (obstacles.clearance(at, q, o.robot_radius) < o.robot_radius) break;
-      at = q;
-      moved += l;
-      clear = cq;
-    }
-    if (moved > 0.0) {
-      line.push_back({at, moved});
-      start_events.push_back(make_event(
-          PathEventType::kWallRetreat, p0, wall_point,
-          "moved " + fmt(moved) + " m along the wall normal: clearance " +
-              fmt(c0) + " -> " + fmt(std::min(clear, reach0)) + " m"));
-    }
-  }
-
+struct PathAdvector::Impl::Trace {
+  Eigen::Vector2d p0;       // the start position (m, floor frame)
+  Eigen::Vector2d heading;  // unit; the route's branch or the start yaw
+  double t_m = 0.0;         // time of frame m (s)
+  double S = 0.0;           // arc length of the path (m)
+  std::vector<Node> line;   // the pathline, path and probe, from p0
+  std::vector<PathEvent> start_events;  // wall retreat, route branch
   // The end of the pathline by blocking: kBlocked event data.
   bool blocked = false;
   std::string blocked_detail;
-  Eigen::Vector2d blocked_wall = p0;
-  // Appends the straight move line.back() -> q unless it is blocked; on a
-  // block, appends the last safe point and sets `blocked`.
-  auto extend = [&](const Eigen::Vector2d& q, double s_q) {
-    const Node a = line.back();
-    auto safe = [&](const Eigen::Vector2d& x) {
-      return in_map(x) &&
-             !(obstacles.clearance(a.p, x, o.robot_radius) < o.robot_radius);
-    };
-    if (safe(q)) {
-      line.push_back({q, s_q});
-      return true;
-    }
-    double hi = 1.0;
-    const double lo = last_safe_fraction(a.p, q, safe, &hi);
-    const Eigen::Vector2d cut = a.p + lo * (q - a.p);
-    if (lo > 0.0) line.push_back({cut, a.s + lo * (s_q - a.s)});
-    blocked = true;
-    if (!in_map(a.p + hi * (q - a.p))) {
-      blocked_detail = "the path leaves the floor map at " + fmt_point(cut);
-      blocked_wall = cut;
-    } else {
-      obstacles.clearance(cut, cut, o.robot_radius + h_max, &blocked_wall);
-      blocked_detail = "cut at " + fmt_point(cut) +
-                       ": going on would bring the robot nearer than " +
-                       fmt(o.robot_radius) + " m to an occupied cell";
-    }
-    return false;
-  };
+  Eigen::Vector2d blocked_wall = Eigen::Vector2d::Zero();
+};
 
-  // ----- rule 4: leaving a trisector along the routed branch -----
-  if (route) {
-    Eigen::Vector2d end = line.back().p;
-    if (leave) {
-      const Eigen::Vector2d base = line.back().p;
-      const double s0 = line.back().s;
-      const int n = std::max(
-          1, static_cast<int>(std::ceil(o.branch_leave_distance / h_max)));
-      for (int k = 1; k <= n && !blocked; ++k) {
-        const double l = o.branch_leave_distance * k / n;
-        extend(base + l * heading, s0 + l);
-      }
-      end = line.back().p;
-    }
-    start_events.insert(
-        start_events.begin(),
-        make_event(PathEventType::kRouteBranch, p0, end,
-                   "branch along edge " + std::to_string(route->branch_edge) +
-                       " at " + fmt(route->branch_angle * 180.0 / M_PI) +
-                       " deg towards edge " +
-                       std::to_string(route->target_edge),
-                   route->trisector));
-  }
+// The first approach-minimum of a distance along the pathline (rules 7
+// and 9): node, nearest point of the line, the degenerate point.
+struct PathAdvector::Impl::Minimum {
+  bool found = false;
+  Closest closest;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  double distance = kInf;
+};
 
-  // ----- rules 1-2, 5, 8: the pathline (path and probe) by RK4 -----
-  {
-    Eigen::Vector2d ref = heading;
-    while (!blocked && line.back().s < s_probe - 1e-12) {
-      const Node a = line.back();
-      double h = std::min(h_max, s_probe - a.s);
-      if (a.s < S - 1e-12 && a.s + h > S) h = S - a.s;  // S is a node
-      const double t = t_m + a.s / o.speed, dt = h / o.speed;
-      auto dir = [&](const Eigen::Vector2d& p, double tt,
-                     const Eigen::Vector2d& r) {
-        return oriented(sampler.major_direction(p, tt), r);
-      };
-      const Eigen::Vector2d k1 = dir(a.p, t, ref);
-      const Eigen::Vector2d k2 = dir(a.p + 0.5 * h * k1, t + 0.5 * dt, k1);
-      const Eigen::Vector2d k3 = dir(a.p + 0.5 * h * k2, t + 0.5 * dt, k2);
-      const Eigen::Vector2d k4 = dir(a.p + h * k3, t + dt, k3);
-      const Eigen::Vector2d q =
-          a.p + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-      if (!extend(q, a.s + h)) break;
-      ref = k4;
-    }
-  }
-  const bool probe_blocked_before_end = blocked;
+// Rule 6: the degenerate points of each frame near the nodes tested for
+// wedges and docks (s <= S + slow-down), per node the frame nearest its
+// time.
+struct PathAdvector::Impl::NearPoints {
+  std::size_t n_test = 0;               // nodes [0, n_test) are tested
+  std::vector<std::size_t> node_frame;  // per node of the line
+  std::vector<std::vector<DegeneratePoint>> points;  // per frame
 
-  // ----- rule 10: the first pathline point outside known space -----
-  int unknown_node = -1;
-  for (std::size_t n = 0; n < line.size(); ++n) {
-    if (line[n].s > o.look_ahead_unknown + 1e-12) break;
-    const SpaceClass c = space.classify(line[n].p);
-    if (c != SpaceClass::kFree && c != SpaceClass::kOccupied) {
-      unknown_node = static_cast<int>(n);
-      break;
-    }
-  }
-
-  // ----- rule 6: degenerate points near the pathline, per frame -----
-  // The nodes that wedge and dock tests look at: s <= S + slow-down.
-  std::size_t n_test = 0;
-  while (n_test < line.size() &&
-         line[n_test].s <= S + o.slow_down_distance + 1e-9)
-    ++n_test;
-  std::vector<std::size_t> node_frame(line.size());
-  for (std::size_t n = 0; n < line.size(); ++n)
-    node_frame[n] = nearest_frame(t_m + line[n].s / o.speed);
-  struct FramePoints {
-    bool used = false;
-    Eigen::Vector2d lo, hi;
-    std::vector<DegeneratePoint> points;
-  };
-  std::vector<FramePoints> frames(seq.frame_count());
-  for (std::size_t n = 0; n < n_test; ++n) {
-    FramePoints& f = frames[node_frame[n]];
-    if (!f.used) {
-      f.used = true;
-      f.lo = f.hi = line[n].p;
-    }
-    f.lo = f.lo.cwiseMin(line[n].p);
-    f.hi = f.hi.cwiseMax(line[n].p);
-  }
-  const double radius = std::max(o.dock_distance, o.wedge_distance) + res;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    FramePoints& f = frames[k];
-    if (!f.used) continue;
-    std::vector<DegeneratePoint> found = detect_in_window(
-        seq.frames[k], seq.grid, scales[k], f.lo.array() - radius,
-        f.hi.array() + radius, o.detection);
-    for (DegeneratePoint& p : found)
-      if (p.winding != 0 && space.classify(p.position) == SpaceClass::kFree)
-        f.points.push_back(p);
-  }
   // Distance from node n to the nearest point of its frame with winding of
   // sign `sign`; `at` receives that point's position.
-  auto distance_to = [&](std::size_t n, int sign, Eigen::Vector2d* at) {
+  double distance_to(const std::vector<Node>& line, std::size_t n, int sign,
+                     Eigen::Vector2d* at) const {
     double best = kInf;
-    for (const DegeneratePoint& p : frames[node_frame[n]].points) {
+    for (const DegeneratePoint& p : points[node_frame[n]]) {
       if ((p.winding > 0 ? 1 : -1) != sign) continue;
       const double d = (p.position - line[n].p).norm();
       if (d < best) {
@@ -546,22 +386,18 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
       }
     }
     return best;
-  };
-  // The first approach-minimum (rules 7 and 9) among nodes [0, n_end):
-  // d[n] < limit, d[n] <= d[n - 1], a larger distance before, and d[n + 1]
-  // > d[n] (or n the last node when `last_counts`).
-  struct Minimum {
-    bool found = false;
-    Closest closest;
-    Eigen::Vector2d point;
-    double distance = kInf;
-  };
-  auto first_minimum = [&](int sign, double limit, std::size_t n_end,
-                           bool last_counts) {
+  }
+
+  // The first approach-minimum among nodes [0, n_end): d[n] < limit,
+  // d[n] <= d[n - 1], a larger distance before, and d[n + 1] > d[n] (or n
+  // the last node when `last_counts`).
+  Minimum first_minimum(const std::vector<Node>& line, int sign, double limit,
+                        std::size_t n_end, bool last_counts) const {
     Minimum best;
     std::vector<double> d(n_end);
     std::vector<Eigen::Vector2d> at(n_end);
-    for (std::size_t n = 0; n < n_end; ++n) d[n] = distance_to(n, sign, &at[n]);
+    for (std::size_t n = 0; n < n_end; ++n)
+      d[n] = distance_to(line, n, sign, &at[n]);
     double before = -kInf;  // largest distance before n
     for (std::size_t n = 0; n < n_end; ++n) {
       if (n > 0 && std::isfinite(d[n]) && d[n] < limit && d[n] <= d[n - 1] &&
@@ -578,212 +414,495 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
       before = std::max(before, d[n]);
     }
     return best;
-  };
-
-  // ----- rule 7: the closest wedge ahead -----
-  const bool line_ends_blocked =
-      probe_blocked_before_end && n_test == line.size();
-  const Minimum wedge =
-      first_minimum(+1, o.wedge_distance, n_test, line_ends_blocked);
-  // ----- the end of the path -----
-  double s_end = std::min(S, line.back().s);
-  PathEventType end_type = PathEventType::kEnd;
-  if (blocked && line.back().s <= S + 1e-12) end_type = PathEventType::kBlocked;
-  if (wedge.found && wedge.closest.s <= s_end + 1e-12) {
-    s_end = wedge.closest.s;
-    end_type = PathEventType::kWedgeStop;
   }
-  // ----- rule 9: docking along the path (before its end) -----
-  std::size_t n_path = 0;
-  while (n_path < line.size() && line[n_path].s <= s_end + 1e-12) ++n_path;
-  const Minimum dock =
-      first_minimum(-1, o.dock_distance, std::min(n_path, n_test), false);
-  if (dock.found && dock.closest.s < s_end - 1e-12) {
-    s_end = dock.closest.s;
-    end_type = PathEventType::kTrisectorDock;
-  }
+};
 
-  // ----- rule 13: the disc stays in known space -----
-  Obstacles unknown(space, SpaceClass::kUnknown);
-  unknown.exclude_disc(p0, o.robot_radius);
-  unknown.exclude_disc(o.start_zone.center, o.start_zone.radius);
-  auto known_clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return !o.unknown_blocks ||
-           !(unknown.clearance(a, b, o.robot_radius) < o.robot_radius);
-  };
-  bool unknown_cut = false;
-  Eigen::Vector2d unknown_point = p0;
-  for (std::size_t n = 1; o.unknown_blocks && n < line.size(); ++n) {
-    const Node& a = line[n - 1];
-    if (a.s >= s_end - 1e-12) break;
-    const Node& b = line[n];
-    const double s_b = std::min(b.s, s_end);
-    const Eigen::Vector2d q =
-        b.s > a.s ? Eigen::Vector2d(a.p + (s_b - a.s) / (b.s - a.s) * (b.p - a.p))
-                  : b.p;
-    if (known_clear(a.p, q)) continue;
-    const double lo = last_safe_fraction(
-        a.p, q, [&](const Eigen::Vector2d& x) { return known_clear(a.p, x); });
-    s_end = a.s + lo * (s_b - a.s);
-    end_type = PathEventType::kBlocked;
-    unknown_cut = true;
-    const Eigen::Vector2d cut = a.p + lo * (q - a.p);
-    unknown.clearance(cut, cut, o.robot_radius + h_max, &unknown_point);
-    blocked_wall = unknown_point;
-    blocked_detail = "cut at " + fmt_point(cut) +
-                     ": going on would bring the robot nearer than " +
-                     fmt(o.robot_radius) +
-                     " m to unknown space (the known-space rule)";
-    break;
-  }
+// How the path ends (rules 7, 9, 13) and where (arc length of the line).
+struct PathAdvector::Impl::PathEnd {
+  double s_end = 0.0;
+  PathEventType type = PathEventType::kEnd;
+  Minimum wedge, dock;
+  bool unknown_cut = false;  // rule 13 cut the path
+  Eigen::Vector2d unknown_point = Eigen::Vector2d::Zero();
+};
 
-  // ----- the path polyline -----
+// The path polyline with its arc lengths and time profile.
+struct PathAdvector::Impl::Polyline {
   std::vector<Eigen::Vector2d> path;
-  std::vector<double> sigma;  // polyline arc length
-  auto push = [&](const Eigen::Vector2d& p) {
+  std::vector<double> sigma;  // polyline arc length (m)
+  bool docked_at_point = false;
+  double sigma_stop = kInf;  // arc length of the stop point, +inf: none
+
+  void push(const Eigen::Vector2d& p) {
     if (!path.empty() && (p - path.back()).norm() < 1e-9) return;
     sigma.push_back(path.empty() ? 0.0
                                  : sigma.back() + (p - path.back()).norm());
     path.push_back(p);
+  }
+};
+
+// Rule 13's test: the disc moving a -> b keeps out of space unknown at the
+// step's start, but for the start disc and the start zone (always true
+// when the rule is off).
+class PathAdvector::Impl::KnownSpace {
+ public:
+  KnownSpace(const FreeSpace& space, const PathAdvectOptions& o,
+             const Eigen::Vector2d& p0)
+      : unknown_(space, SpaceClass::kUnknown), o_(o) {
+    unknown_.exclude_disc(p0, o.robot_radius);
+    unknown_.exclude_disc(o.start_zone.center, o.start_zone.radius);
+  }
+  bool clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    return !o_.unknown_blocks ||
+           !(unknown_.clearance(a, b, o_.robot_radius) < o_.robot_radius);
+  }
+  const Obstacles& unknown() const { return unknown_; }
+
+ private:
+  Obstacles unknown_;
+  const PathAdvectOptions& o_;
+};
+
+int PathAdvector::Impl::first_frame(int frame) const {
+  const int K = static_cast<int>(seq.frame_count()) - 1;
+  const int m = frame >= 0
+                    ? frame
+                    : (options.start_frame >= 0 ? options.start_frame : K / 2);
+  if (m > K)
+    throw Error("--start-frame", "sub-step " + std::to_string(m) +
+                                     " is out of range: the sequence has "
+                                     "frames 0.." +
+                                     std::to_string(K));
+  return m;
+}
+
+double PathAdvector::Impl::check_start(const Pose2D& start,
+                                       Eigen::Vector2d* wall_point) const {
+  const PathAdvectOptions& o = options;
+  const Eigen::Vector2d p0 = start.position();
+  if (!p0.allFinite() || !std::isfinite(start.yaw))
+    throw Error("--pose", "the start pose must be finite");
+  if (!in_map(p0)) {
+    const Eigen::Vector2d lo = map.cells.origin(),
+                          hi = map.cells.geometry().max_corner();
+    throw Error("--pose", "the start " + fmt_point(p0) +
+                              " is outside the floor map " + fmt_point(lo) +
+                              " .. " + fmt_point(hi));
+  }
+  {
+    const Eigen::Vector2i c = seq.grid.world_to_cell(p0);
+    if (!seq.grid.inside(c.x(), c.y()))
+      throw Error("--pose", "the start " + fmt_point(p0) +
+                                " is outside the grid of the field " + source);
+  }
+  if (space.classify(p0) == SpaceClass::kOccupied)
+    throw Error("--pose", "the start " + fmt_point(p0) +
+                              " lies in an occupied cell of the floor map");
+  *wall_point = p0;
+  const double reach0 = std::max(o.robot_radius, o.wall_clearance);
+  const double c0 = obstacles.clearance(p0, p0, reach0, wall_point);
+  if (c0 < o.robot_radius)
+    throw Error("--pose", "the start " + fmt_point(p0) + " is " + fmt(c0) +
+                              " m from an occupied cell, nearer than the "
+                              "robot radius " +
+                              fmt(o.robot_radius) + " m");
+  return c0;
+}
+
+// Rule 3: nearer than wall_clearance to a wall (clearance c0, nearest wall
+// point wall_point), the robot first moves away along the wall's normal.
+void PathAdvector::Impl::retreat_from_wall(
+    Trace& tr, double c0, const Eigen::Vector2d& wall_point) const {
+  const PathAdvectOptions& o = options;
+  if (!(c0 < o.wall_clearance - o.retreat_deadband && c0 > 0.0 &&
+        std::isfinite(c0)))
+    return;
+  const double reach0 = std::max(o.robot_radius, o.wall_clearance);
+  const double h_max = o.step;
+  const Eigen::Vector2d n = (tr.p0 - wall_point) / c0;
+  const double want = o.wall_clearance - c0;
+  const double inc = std::min(h_max, 0.5 * map.cells.resolution());
+  double moved = 0.0, clear = c0;
+  Eigen::Vector2d at = tr.p0;
+  while (moved < want - 1e-12) {
+    const double l = std::min(inc, want - moved);
+    const Eigen::Vector2d q = at + l * n;
+    if (!in_map(q) || space.classify(q) != SpaceClass::kFree) break;
+    const double cq = obstacles.clearance(q, q, reach0 + h_max);
+    if (!(cq > clear)) break;
+    if (obstacles.clearance(at, q, o.robot_radius) < o.robot_radius) break;
+    at = q;
+    moved += l;
+    clear = cq;
+  }
+  if (moved > 0.0) {
+    tr.line.push_back({at, moved});
+    tr.start_events.push_back(make_event(
+        PathEventType::kWallRetreat, tr.p0, wall_point,
+        "moved " + fmt(moved) + " m along the wall normal: clearance " +
+            fmt(c0) + " -> " + fmt(std::min(clear, reach0)) + " m"));
+  }
+}
+
+// Appends the straight move line.back() -> q (arc length s_q) unless it is
+// blocked; on a block, appends the last safe point, sets tr.blocked and
+// returns false.
+bool PathAdvector::Impl::extend(Trace& tr, const Eigen::Vector2d& q,
+                                double s_q) const {
+  const PathAdvectOptions& o = options;
+  const Node a = tr.line.back();
+  auto safe = [&](const Eigen::Vector2d& x) {
+    return in_map(x) &&
+           !(obstacles.clearance(a.p, x, o.robot_radius) < o.robot_radius);
   };
+  if (safe(q)) {
+    tr.line.push_back({q, s_q});
+    return true;
+  }
+  double hi = 1.0;
+  const double lo = last_safe_fraction(a.p, q, safe, &hi);
+  const Eigen::Vector2d cut = a.p + lo * (q - a.p);
+  if (lo > 0.0) tr.line.push_back({cut, a.s + lo * (s_q - a.s)});
+  tr.blocked = true;
+  if (!in_map(a.p + hi * (q - a.p))) {
+    tr.blocked_detail = "the path leaves the floor map at " + fmt_point(cut);
+    tr.blocked_wall = cut;
+  } else {
+    obstacles.clearance(cut, cut, o.robot_radius + o.step, &tr.blocked_wall);
+    tr.blocked_detail = "cut at " + fmt_point(cut) +
+                        ": going on would bring the robot nearer than " +
+                        fmt(o.robot_radius) + " m to an occupied cell";
+  }
+  return false;
+}
+
+// Rule 4: out of a trisector, straight along the routed branch first; the
+// route_branch event either way.
+void PathAdvector::Impl::leave_along_branch(Trace& tr,
+                                            const RoutePlan& route) const {
+  const PathAdvectOptions& o = options;
+  Eigen::Vector2d end = tr.line.back().p;
+  if (route.trisector >= 0 && o.branch_leave_distance > 0.0) {
+    const Eigen::Vector2d base = tr.line.back().p;
+    const double s0 = tr.line.back().s;
+    const int n = std::max(
+        1, static_cast<int>(std::ceil(o.branch_leave_distance / o.step)));
+    for (int k = 1; k <= n && !tr.blocked; ++k) {
+      const double l = o.branch_leave_distance * k / n;
+      extend(tr, base + l * tr.heading, s0 + l);
+    }
+    end = tr.line.back().p;
+  }
+  tr.start_events.insert(
+      tr.start_events.begin(),
+      make_event(PathEventType::kRouteBranch, tr.p0, end,
+                 "branch along edge " + std::to_string(route.branch_edge) +
+                     " at " + fmt(route.branch_angle * 180.0 / M_PI) +
+                     " deg towards edge " + std::to_string(route.target_edge),
+                 route.trisector));
+}
+
+// Rules 1-2, 5, 8: the pathline (path and probe, up to arc length s_probe)
+// by RK4 along the major eigenvector field of the time-varying sequence,
+// oriented continuously from the heading; S is a node.
+void PathAdvector::Impl::trace_pathline(Trace& tr, double s_probe) const {
+  const PathAdvectOptions& o = options;
+  Eigen::Vector2d ref = tr.heading;
+  while (!tr.blocked && tr.line.back().s < s_probe - 1e-12) {
+    const Node a = tr.line.back();
+    double h = std::min(o.step, s_probe - a.s);
+    if (a.s < tr.S - 1e-12 && a.s + h > tr.S) h = tr.S - a.s;
+    const double t = tr.t_m + a.s / o.speed, dt = h / o.speed;
+    auto dir = [&](const Eigen::Vector2d& p, double tt,
+                   const Eigen::Vector2d& r) {
+      return oriented(sampler.major_direction(p, tt), r);
+    };
+    const Eigen::Vector2d k1 = dir(a.p, t, ref);
+    const Eigen::Vector2d k2 = dir(a.p + 0.5 * h * k1, t + 0.5 * dt, k1);
+    const Eigen::Vector2d k3 = dir(a.p + 0.5 * h * k2, t + 0.5 * dt, k2);
+    const Eigen::Vector2d k4 = dir(a.p + h * k3, t + dt, k3);
+    const Eigen::Vector2d q = a.p + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    if (!extend(tr, q, a.s + h)) break;
+    ref = k4;
+  }
+}
+
+// Rule 10: the first pathline node within look_ahead_unknown outside known
+// space, or -1.
+int PathAdvector::Impl::first_unknown_node(
+    const std::vector<Node>& line) const {
+  for (std::size_t n = 0; n < line.size(); ++n) {
+    if (line[n].s > options.look_ahead_unknown + 1e-12) break;
+    const SpaceClass c = space.classify(line[n].p);
+    if (c != SpaceClass::kFree && c != SpaceClass::kOccupied)
+      return static_cast<int>(n);
+  }
+  return -1;
+}
+
+PathAdvector::Impl::NearPoints PathAdvector::Impl::points_near(
+    const Trace& tr) const {
+  const PathAdvectOptions& o = options;
+  const std::vector<Node>& line = tr.line;
+  NearPoints near;
+  while (near.n_test < line.size() &&
+         line[near.n_test].s <= tr.S + o.slow_down_distance + 1e-9)
+    ++near.n_test;
+  near.node_frame.resize(line.size());
+  for (std::size_t n = 0; n < line.size(); ++n)
+    near.node_frame[n] = nearest_frame(tr.t_m + line[n].s / o.speed);
+  struct Box {
+    bool used = false;
+    Eigen::Vector2d lo, hi;
+  };
+  std::vector<Box> boxes(seq.frame_count());
+  for (std::size_t n = 0; n < near.n_test; ++n) {
+    Box& b = boxes[near.node_frame[n]];
+    if (!b.used) {
+      b.used = true;
+      b.lo = b.hi = line[n].p;
+    }
+    b.lo = b.lo.cwiseMin(line[n].p);
+    b.hi = b.hi.cwiseMax(line[n].p);
+  }
+  near.points.resize(seq.frame_count());
+  const double radius =
+      std::max(o.dock_distance, o.wedge_distance) + map.cells.resolution();
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    const Box& b = boxes[k];
+    if (!b.used) continue;
+    std::vector<DegeneratePoint> found = detect_in_window(
+        seq.frames[k], seq.grid, scales[k], b.lo.array() - radius,
+        b.hi.array() + radius, o.detection);
+    for (DegeneratePoint& p : found)
+      if (p.winding != 0 && space.classify(p.position) == SpaceClass::kFree)
+        near.points[k].push_back(p);
+  }
+  return near;
+}
+
+// Rules 7 and 9: the end of the path at S, at the line's blocked end, at
+// the closest wedge ahead or at a trisector passed before that.
+PathAdvector::Impl::PathEnd PathAdvector::Impl::choose_end(
+    const Trace& tr, const NearPoints& near,
+    bool probe_blocked_before_end) const {
+  const PathAdvectOptions& o = options;
+  const std::vector<Node>& line = tr.line;
+  PathEnd end;
+  const bool line_ends_blocked =
+      probe_blocked_before_end && near.n_test == line.size();
+  end.wedge = near.first_minimum(line, +1, o.wedge_distance, near.n_test,
+                                 line_ends_blocked);
+  end.s_end = std::min(tr.S, line.back().s);
+  if (tr.blocked && line.back().s <= tr.S + 1e-12)
+    end.type = PathEventType::kBlocked;
+  if (end.wedge.found && end.wedge.closest.s <= end.s_end + 1e-12) {
+    end.s_end = end.wedge.closest.s;
+    end.type = PathEventType::kWedgeStop;
+  }
+  std::size_t n_path = 0;
+  while (n_path < line.size() && line[n_path].s <= end.s_end + 1e-12) ++n_path;
+  end.dock = near.first_minimum(line, -1, o.dock_distance,
+                                std::min(n_path, near.n_test), false);
+  if (end.dock.found && end.dock.closest.s < end.s_end - 1e-12) {
+    end.s_end = end.dock.closest.s;
+    end.type = PathEventType::kTrisectorDock;
+  }
+  return end;
+}
+
+// Rule 13: the path is cut where the disc would reach into unknown space.
+void PathAdvector::Impl::cut_at_unknown(Trace& tr, const KnownSpace& known,
+                                        PathEnd& end) const {
+  const PathAdvectOptions& o = options;
+  const std::vector<Node>& line = tr.line;
+  end.unknown_point = tr.p0;
+  for (std::size_t n = 1; o.unknown_blocks && n < line.size(); ++n) {
+    const Node& a = line[n - 1];
+    if (a.s >= end.s_end - 1e-12) break;
+    const Node& b = line[n];
+    const double s_b = std::min(b.s, end.s_end);
+    const Eigen::Vector2d q =
+        b.s > a.s
+            ? Eigen::Vector2d(a.p + (s_b - a.s) / (b.s - a.s) * (b.p - a.p))
+            : b.p;
+    if (known.clear(a.p, q)) continue;
+    const double lo = last_safe_fraction(
+        a.p, q, [&](const Eigen::Vector2d& x) { return known.clear(a.p, x); });
+    end.s_end = a.s + lo * (s_b - a.s);
+    end.type = PathEventType::kBlocked;
+    end.unknown_cut = true;
+    const Eigen::Vector2d cut = a.p + lo * (q - a.p);
+    known.unknown().clearance(cut, cut, o.robot_radius + o.step,
+                              &end.unknown_point);
+    tr.blocked_wall = end.unknown_point;
+    tr.blocked_detail = "cut at " + fmt_point(cut) +
+                        ": going on would bring the robot nearer than " +
+                        fmt(o.robot_radius) +
+                        " m to unknown space (the known-space rule)";
+    break;
+  }
+}
+
+// The path polyline up to the end, with the stop point (wedge stop) or the
+// trisector itself (dock, when the disc can reach it).
+PathAdvector::Impl::Polyline PathAdvector::Impl::polyline(
+    const Trace& tr, const PathEnd& end, const KnownSpace& known) const {
+  const PathAdvectOptions& o = options;
+  const std::vector<Node>& line = tr.line;
+  Polyline pl;
   for (const Node& n : line) {
-    if (n.s > s_end + 1e-12) break;
-    push(n.p);
+    if (n.s > end.s_end + 1e-12) break;
+    pl.push(n.p);
   }
   // The end point inside a segment (wedge stop, dock, or S itself).
   {
     std::size_t k = 0;
-    while (k + 1 < line.size() && line[k + 1].s <= s_end + 1e-12) ++k;
-    if (k + 1 < line.size() && line[k].s < s_end - 1e-12) {
-      const double u = (s_end - line[k].s) / (line[k + 1].s - line[k].s);
-      push(line[k].p + u * (line[k + 1].p - line[k].p));
+    while (k + 1 < line.size() && line[k + 1].s <= end.s_end + 1e-12) ++k;
+    if (k + 1 < line.size() && line[k].s < end.s_end - 1e-12) {
+      const double u = (end.s_end - line[k].s) / (line[k + 1].s - line[k].s);
+      pl.push(line[k].p + u * (line[k + 1].p - line[k].p));
     }
   }
-  if (end_type == PathEventType::kWedgeStop) push(wedge.closest.p);
-  bool docked_at_point = false;
-  if (end_type == PathEventType::kTrisectorDock) {
-    push(dock.closest.p);
-    const Eigen::Vector2d a = path.back();
-    if (in_map(dock.point) &&
-        !(obstacles.clearance(a, dock.point, o.robot_radius) <
+  if (end.type == PathEventType::kWedgeStop) pl.push(end.wedge.closest.p);
+  if (end.type == PathEventType::kTrisectorDock) {
+    pl.push(end.dock.closest.p);
+    const Eigen::Vector2d a = pl.path.back();
+    if (in_map(end.dock.point) &&
+        !(obstacles.clearance(a, end.dock.point, o.robot_radius) <
           o.robot_radius) &&
-        known_clear(a, dock.point)) {
-      push(dock.point);
-      docked_at_point = true;
+        known.clear(a, end.dock.point)) {
+      pl.push(end.dock.point);
+      pl.docked_at_point = true;
     }
   }
-
-  // ----- timestamps (rule 7's slow-down before a stop) -----
-  // The arc length (polyline) of the stop point, or +inf without one.
-  double sigma_stop = kInf;
-  if (end_type == PathEventType::kTrisectorDock) {
-    sigma_stop = sigma.back();
-  } else if (wedge.found) {
+  // Rule 7's slow-down ends at the stop point: its polyline arc length.
+  if (end.type == PathEventType::kTrisectorDock) {
+    pl.sigma_stop = pl.sigma.back();
+  } else if (end.wedge.found) {
     // Polyline length of the pathline up to the stop point (it may lie in
     // the probe beyond the path).
     double acc = 0.0;
     for (std::size_t n = 1; n < line.size(); ++n) {
-      if (line[n].s > wedge.closest.s) {
-        acc += (wedge.closest.p - line[n - 1].p).norm();
+      if (line[n].s > end.wedge.closest.s) {
+        acc += (end.wedge.closest.p - line[n - 1].p).norm();
         break;
       }
       acc += (line[n].p - line[n - 1].p).norm();
     }
-    sigma_stop = acc;
+    pl.sigma_stop = acc;
   }
-  const double D = o.slow_down_distance, v0 = o.speed;
-  // Travel time from arc length 0 to x at the profile.
-  auto travel = [&](double x) {
-    const double zone = sigma_stop - D;  // deceleration starts here
-    if (!(D > 0.0) || x <= zone) return x / v0;
-    const double before = std::max(0.0, zone);
-    const double d0 = sigma_stop - before, d1 = std::max(0.0, sigma_stop - x);
-    return before / v0 +
-           2.0 * std::sqrt(D) / v0 * (std::sqrt(d0) - std::sqrt(d1));
-  };
-  out.poses.resize(path.size());
+  return pl;
+}
+
+// Travel time (s) from arc length 0 to x of the polyline at the speed
+// profile: constant speed, then a uniform deceleration over the last
+// slow_down_distance before a stop.
+double PathAdvector::Impl::travel_time(const Polyline& pl, double x) const {
+  const double D = options.slow_down_distance, v0 = options.speed;
+  const double zone = pl.sigma_stop - D;  // deceleration starts here
+  if (!(D > 0.0) || x <= zone) return x / v0;
+  const double before = std::max(0.0, zone);
+  const double d0 = pl.sigma_stop - before,
+               d1 = std::max(0.0, pl.sigma_stop - x);
+  return before / v0 +
+         2.0 * std::sqrt(D) / v0 * (std::sqrt(d0) - std::sqrt(d1));
+}
+
+// Poses with times, length, duration, curvature and clearance of `out`.
+void PathAdvector::Impl::time_poses(const Trace& tr, const Polyline& pl,
+                                    double start_yaw, AdvectedPath* out) const {
+  const std::vector<Eigen::Vector2d>& path = pl.path;
+  out->poses.resize(path.size());
   for (std::size_t k = 0; k < path.size(); ++k) {
-    Eigen::Vector2d tangent = heading;
+    Eigen::Vector2d tangent = tr.heading;
     if (k + 1 < path.size())
       tangent = path[k + 1] - path[k];
     else if (k > 0)
       tangent = path[k] - path[k - 1];
     Pose2D pose{path[k].x(), path[k].y(), std::atan2(tangent.y(), tangent.x())};
-    if (path.size() == 1) pose.yaw = start.yaw;
-    out.poses[k].time = t_m + travel(sigma[k]);
-    out.poses[k].pose = Pose3D::from_2d(pose);
+    if (path.size() == 1) pose.yaw = start_yaw;
+    out->poses[k].time = tr.t_m + travel_time(pl, pl.sigma[k]);
+    out->poses[k].pose = Pose3D::from_2d(pose);
   }
-  out.length = sigma.back();
-  out.duration = out.poses.back().time - out.poses.front().time;
+  out->length = pl.sigma.back();
+  out->duration = out->poses.back().time - out->poses.front().time;
   for (std::size_t k = 1; k + 1 < path.size(); ++k) {
     const Eigen::Vector2d u = path[k] - path[k - 1], v = path[k + 1] - path[k];
     const double turn = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
-    out.max_curvature = std::max(
-        out.max_curvature, std::abs(turn) / (0.5 * (u.norm() + v.norm())));
+    out->max_curvature = std::max(
+        out->max_curvature, std::abs(turn) / (0.5 * (u.norm() + v.norm())));
   }
-  out.clearance = kInf;
+  out->clearance = kInf;
   for (std::size_t k = 0; k < path.size(); ++k) {
     const Eigen::Vector2d& b = k + 1 < path.size() ? path[k + 1] : path[k];
-    out.clearance = std::min(out.clearance,
-                             obstacles.clearance(path[k], b, kClearanceReach));
+    out->clearance = std::min(out->clearance,
+                              obstacles.clearance(path[k], b, kClearanceReach));
   }
-  out.clearance = std::min(out.clearance, kClearanceReach);
+  out->clearance = std::min(out->clearance, kClearanceReach);
+}
 
-  // ----- events in time order -----
-  const double t_end = out.poses.back().time;
+// The events in time order: the start events, enters_unknown (rule 10 or
+// the disc's cut), and the end event.
+void PathAdvector::Impl::add_events(const Trace& tr, const Polyline& pl,
+                                    const PathEnd& end, const NearPoints& near,
+                                    int unknown_node, int m,
+                                    AdvectedPath* out) const {
+  const std::vector<Eigen::Vector2d>& path = pl.path;
+  const double t_end = out->poses.back().time;
   const Eigen::Vector2d p_end = path.back();
-  std::vector<PathEvent>& ev = out.events.events;
-  for (PathEvent e : start_events) {
-    e.time = t_m;
+  std::vector<PathEvent>& ev = out->events.events;
+  for (PathEvent e : tr.start_events) {
+    e.time = tr.t_m;
     ev.push_back(e);
   }
   if (unknown_node >= 0) {
-    const Eigen::Vector2d target = line[unknown_node].p;
+    const Eigen::Vector2d target = tr.line[unknown_node].p;
     std::size_t best = 0;
     for (std::size_t k = 1; k < path.size(); ++k)
       if ((path[k] - target).norm() < (path[best] - target).norm()) best = k;
     PathEvent e = make_event(PathEventType::kEntersUnknown, path[best], target,
                              "the pathline reaches unknown space " +
-                                 fmt(line[unknown_node].s) + " m ahead at " +
+                                 fmt(tr.line[unknown_node].s) + " m ahead at " +
                                  fmt_point(target));
-    e.time = out.poses[best].time;
+    e.time = out->poses[best].time;
     ev.push_back(e);
   }
-  if (unknown_cut && unknown_node < 0) {
+  if (end.unknown_cut && unknown_node < 0) {
     // The disc, not the centre, meets unknown space: look there (§6).
     PathEvent e = make_event(PathEventType::kEntersUnknown, path.back(),
-                             unknown_point,
+                             end.unknown_point,
                              "the robot disc reaches unknown space at " +
-                                 fmt_point(unknown_point));
-    e.time = out.poses.back().time;
+                                 fmt_point(end.unknown_point));
+    e.time = out->poses.back().time;
     ev.push_back(e);
   }
-  out.unknown_stop = unknown_cut;
+  out->unknown_stop = end.unknown_cut;
   PathEvent last;
-  switch (end_type) {
+  switch (end.type) {
     case PathEventType::kWedgeStop:
       last = make_event(
-          end_type, p_end, wedge.point,
-          "stopped " + fmt(wedge.distance) + " m from the wedge at " +
-              fmt_point(wedge.point) + " (frame " +
-              std::to_string(node_frame[wedge.closest.segment_end]) +
+          end.type, p_end, end.wedge.point,
+          "stopped " + fmt(end.wedge.distance) + " m from the wedge at " +
+              fmt_point(end.wedge.point) + " (frame " +
+              std::to_string(near.node_frame[end.wedge.closest.segment_end]) +
               "): replan");
       break;
     case PathEventType::kTrisectorDock:
       last = make_event(
-          end_type, p_end, dock.point,
-          std::string(docked_at_point ? "docked at" : "stopped next to") +
-              " the trisector at " + fmt_point(dock.point) + " (passed at " +
-              fmt(dock.distance) + " m, frame " +
-              std::to_string(node_frame[dock.closest.segment_end]) +
+          end.type, p_end, end.dock.point,
+          std::string(pl.docked_at_point ? "docked at" : "stopped next to") +
+              " the trisector at " + fmt_point(end.dock.point) +
+              " (passed at " + fmt(end.dock.distance) + " m, frame " +
+              std::to_string(near.node_frame[end.dock.closest.segment_end]) +
               "): choose a branch");
       break;
     case PathEventType::kBlocked:
-      last = make_event(end_type, p_end, blocked_wall, blocked_detail);
+      last = make_event(end.type, p_end, tr.blocked_wall, tr.blocked_detail);
       break;
     default:
       last = make_event(PathEventType::kEnd, p_end, p_end,
-                        "the path covers " + std::to_string(o.sub_steps) +
+                        "the path covers " + std::to_string(options.sub_steps) +
                             " sub-step(s) from frame " + std::to_string(m));
       break;
   }
@@ -792,22 +911,28 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
   std::stable_sort(
       ev.begin(), ev.end(),
       [](const PathEvent& a, const PathEvent& b) { return a.time < b.time; });
+}
 
-  // ----- the executed part: a pose at the end of the first sub-step -----
-  const double t_exec = t_m + sub_step;
-  out.sub_step_end = out.poses.size() - 1;
-  for (std::size_t k = 0; k + 1 < out.poses.size(); ++k) {
-    if (out.poses[k].time == t_exec) {
-      out.sub_step_end = k;
+// The executed part: a pose at the end of the first sub-step (t_m + one
+// sub-step), inserted where the time profile reaches it.
+void PathAdvector::Impl::mark_sub_step_end(const Trace& tr, const Polyline& pl,
+                                           AdvectedPath* out) const {
+  const std::vector<Eigen::Vector2d>& path = pl.path;
+  const std::vector<double>& sigma = pl.sigma;
+  const double t_exec = tr.t_m + sub_step;
+  out->sub_step_end = out->poses.size() - 1;
+  for (std::size_t k = 0; k + 1 < out->poses.size(); ++k) {
+    if (out->poses[k].time == t_exec) {
+      out->sub_step_end = k;
       break;
     }
-    if (!(out.poses[k].time < t_exec && t_exec < out.poses[k + 1].time))
+    if (!(out->poses[k].time < t_exec && t_exec < out->poses[k + 1].time))
       continue;
     // The arc length where the time profile reaches t_exec (monotone).
     double lo = sigma[k], hi = sigma[k + 1];
     for (int it = 0; it < 60; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (t_m + travel(mid) < t_exec ? lo : hi) = mid;
+      (tr.t_m + travel_time(pl, mid) < t_exec ? lo : hi) = mid;
     }
     const double u = (0.5 * (lo + hi) - sigma[k]) / (sigma[k + 1] - sigma[k]);
     const Eigen::Vector2d d = path[k + 1] - path[k];
@@ -815,11 +940,60 @@ AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
     StampedPose at;
     at.time = t_exec;
     at.pose = Pose3D::from_2d({q.x(), q.y(), std::atan2(d.y(), d.x())});
-    out.poses.insert(out.poses.begin() + static_cast<std::ptrdiff_t>(k + 1),
-                     at);
-    out.sub_step_end = k + 1;
+    out->poses.insert(out->poses.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                      at);
+    out->sub_step_end = k + 1;
     break;
   }
+}
+
+// The rules of path_advect.h, stage by stage.
+AdvectedPath PathAdvector::Impl::advect(const Pose2D& start,
+                                        const RoutePlan* route,
+                                        int frame) const {
+  const PathAdvectOptions& o = options;
+  const int m = first_frame(frame);
+  Trace tr;
+  tr.p0 = start.position();
+  Eigen::Vector2d wall_point;
+  const double c0 = check_start(start, &wall_point);
+  tr.blocked_wall = tr.p0;
+  tr.heading = Eigen::Vector2d(std::cos(start.yaw), std::sin(start.yaw));
+  if (route) {
+    if (route->terminate)
+      throw Error("route", "the route plan terminates the exploration (" +
+                               route->reason +
+                               "): there is no branch to "
+                               "follow");
+    if (route->branch < 0)
+      throw Error("route", "the route plan has no branch to follow (" +
+                               route->reason + ")");
+    tr.heading = Eigen::Vector2d(std::cos(route->branch_angle),
+                                 std::sin(route->branch_angle));
+  }
+  tr.t_m = seq.times[static_cast<std::size_t>(m)];
+  tr.S = o.sub_steps * sub_step * o.speed;
+  const double s_probe = std::max(tr.S + o.slow_down_distance,
+                                  std::max(tr.S, o.look_ahead_unknown));
+  tr.line = {{tr.p0, 0.0}};
+
+  retreat_from_wall(tr, c0, wall_point);      // rule 3
+  if (route) leave_along_branch(tr, *route);  // rule 4
+  trace_pathline(tr, s_probe);                // rules 1-2, 5, 8
+  const bool probe_blocked_before_end = tr.blocked;
+  const int unknown_node = first_unknown_node(tr.line);          // rule 10
+  const NearPoints near = points_near(tr);                       // rule 6
+  PathEnd end = choose_end(tr, near, probe_blocked_before_end);  // 7, 9
+  const KnownSpace known(space, o, tr.p0);
+  cut_at_unknown(tr, known, end);  // rule 13
+  const Polyline pl = polyline(tr, end, known);
+
+  AdvectedPath out;
+  out.start_frame = m;
+  out.start_time = tr.t_m;
+  time_poses(tr, pl, start.yaw, &out);
+  add_events(tr, pl, end, near, unknown_node, m, &out);
+  mark_sub_step_end(tr, pl, &out);
   return out;
 }
 
@@ -848,12 +1022,13 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
     options.angular_speed = robot.max_angular_speed;
   }
   if (!std::isnan(files.angular_speed_deg))
-    options.angular_speed = files.angular_speed_deg * 3.14159265358979323846 / 180.0;
+    options.angular_speed =
+        files.angular_speed_deg * 3.14159265358979323846 / 180.0;
   options.validate();
   if (files.skeleton && files.transit)
     throw Error("--skeleton", "and --transit exclude each other");
-  if (files.skeleton && (!files.has_target || files.route.empty() ||
-                         files.topology.empty()))
+  if (files.skeleton &&
+      (!files.has_target || files.route.empty() || files.topology.empty()))
     throw Error("--skeleton",
                 "needs --target x,y, --route route.json and --topology "
                 "topo.json");
@@ -891,8 +1066,8 @@ std::string advect_path_file(const PathAdvectFiles& files, const Pose2D& start,
       const double dt = (seq.times.back() - seq.times.front()) / (frames - 1);
       if (files.skeleton) {
         const SkeletonCorridor corridor =
-            skeleton_corridor(graph, route, files.target,
-                              files.skeleton_weight, files.skeleton_band);
+            skeleton_corridor(graph, route, files.target, files.skeleton_weight,
+                              files.skeleton_band);
         if (corridor.polylines.empty())
           throw Error(files.topology, "the topology graph has no edges");
         path = plan_skeleton_path(map, start, files.target, corridor, t0, dt, m,
