@@ -48,12 +48,8 @@ RoutePlan route_at(GainState& s, const TopologyGraph& graph,
                    const std::vector<Eigen::Vector2d>& harvested,
                    double harvested_radius, const ContactTest& contact,
                    const ReachableSpace& reach) {
-  if (graph.edges.empty()) {
-    RoutePlan none;
-    none.stop_gain = s.route.stop_gain;
-    none.reason = "the topology graph has no edges: nothing to route along";
-    return none;
-  }
+  // A graph without edges goes through plan_route too, so that the step
+  // log's route equals route-plan's (the replay compares them).
   RoutePlanOptions o = s.route;
   o.harvested = harvested;
   o.harvested_radius = harvested_radius;

@@ -944,19 +944,24 @@ std::string simplify_topology_file(const SimplifyFiles& files,
   check_not_input(files.output, {image});
   if (!files.report.empty()) check_not_input(files.report, {image});
   TopologyGraph gains;
+  bool use_gains = false;
   if (!files.gain.empty()) {
     gains = read_topology_json(files.gain);
     bool any = false;
     for (const TopoEdge& e : gains.edges)
       any = any || e.mean_gain >= 0.0 || !e.sample_gain.empty();
-    if (!any)
+    // A graph without edges has nothing to carry gains: the rules run
+    // without gains, as explore does after such a step. Edges without
+    // gains mean info-gain was not run.
+    if (!any && !gains.edges.empty())
       throw Error(files.gain,
                   "the topology graph has no gains (run "
                   "info-gain on it first)");
+    use_gains = any;
   }
   SimplifyResult result =
-      simplify_topology(key, map, files.gain.empty() ? nullptr : &gains,
-                        options, files.input, files.map);
+      simplify_topology(key, map, use_gains ? &gains : nullptr, options,
+                        files.input, files.map);
   result.field.provenance =
       key.provenance.empty() ? provenance : provenance + " | " + key.provenance;
   SimplifyReport& report = result.report;

@@ -76,6 +76,14 @@ expect_error $T 1 "$O" -- "$K" --map "$WORK/far.yaml" -o "$O"
 "$TS_BIN/topo-extract" -q "$K" --map "$M" -o "$WORK/topo.json" >/dev/null || fail "topo-extract"
 expect_error $T 1 "$O" -- "$K" --map "$M" --gain "$WORK/topo.json" -o "$O"
 grep -q "has no gains" "$WORK/stderr.txt" || fail "gain message: $(cat "$WORK/stderr.txt")"
+# A graph without edges carries no gains and is not an error: the rules run
+# without gains, as explore does after such a step (the replay gives it).
+jq '.edges = [] | .nodes = []' "$WORK/topo.json" >"$WORK/edgeless.json" || fail "jq"
+"$TS_BIN/$T" -q "$K" --map "$M" --gain "$WORK/edgeless.json" -o "$WORK/edgeless.tfield" ||
+  fail "topo-simplify --gain with an edgeless graph"
+"$TS_BIN/$T" -q "$K" --map "$M" -o "$WORK/nogain.tfield" || fail "topo-simplify without --gain"
+cmp -s <(grep -av PROVENANCE "$WORK/edgeless.tfield") <(grep -av PROVENANCE "$WORK/nogain.tfield") ||
+  fail "an edgeless --gain graph changed the result"
 expect_error $T 1 "$O" -- "$K" --map "$M" --gain "$WORK/missing.json" -o "$O"
 expect_error $T 1 "$O" -- "$K" --map "$M" --robot no-such-robot -o "$O"
 
