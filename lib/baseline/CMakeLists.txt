@@ -1,7 +1,7 @@
 # Baseline planners for the comparisons of the paper's evaluation (issue 16,
 # design.md §7): the same loop (robot, sensor, OctoMap, camera optimisation,
 # budgets) with only the choice of the robot's path replaced.
-ts_module(baseline PUBLIC ts_core ts_io ts_map ts_plan)
+ts_module(baseline PUBLIC ts_core ts_io ts_map ts_plan PRIVATE ts_field)
 # the planner interface and the factory (explore --planner)
 target_sources(ts_baseline PRIVATE planner.cpp)
 # frontier exploration (Yamauchi 1997; ROS explore_lite)
@@ -10,11 +10,7 @@ target_sources(ts_baseline PRIVATE frontier_planner.cpp)
 target_sources(ts_baseline PRIVATE potential_planner.cpp)
 # receding-horizon next-best-view RRT (Bircher et al. 2016; nbvplanner)
 target_sources(ts_baseline PRIVATE nbv_planner.cpp)
-# harmonic potential exploration (Shade & Newman 2011): Laplace solved by
-# CHOLMOD (SuiteSparse) through Eigen's CholmodSupport, as lib/field's
-# reference solve
+# harmonic potential exploration (Shade & Newman 2011): the Laplace solve
+# (CHOLMOD) is lib/field's solve_laplace_dirichlet, which the gradient
+# field of field-build --kind gradient shares
 target_sources(ts_baseline PRIVATE harmonic_planner.cpp)
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-target_include_directories(ts_baseline PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(ts_baseline PRIVATE ${CHOLMOD_LIBRARY})

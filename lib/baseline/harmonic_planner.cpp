@@ -1,11 +1,9 @@
 #include "baseline/harmonic_planner.h"
 
-#include <Eigen/CholmodSupport>
-#include <Eigen/Sparse>
 #include <cmath>
 #include <limits>
 
-#include "core/error.h"
+#include "field/vector_fields.h"
 
 namespace ts {
 
@@ -33,7 +31,8 @@ bool HarmonicPlanner::solve(const PlannerInput& in,
   phi_.assign(n, 1.0);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i)
-      if (reach.cells().at(i, j)) domain_[static_cast<std::size_t>(j) * w + i] = 1;
+      if (reach.cells().at(i, j))
+        domain_[static_cast<std::size_t>(j) * w + i] = 1;
   // Goal cells: D within goal_radius of a frontier cell.
   const int r = static_cast<int>(std::ceil(o_.goal_radius / grid_.resolution));
   bool any = false;
@@ -46,8 +45,8 @@ bool HarmonicPlanner::solve(const PlannerInput& in,
         for (int i = q.x() - r; i <= q.x() + r; ++i) {
           if (i < 0 || j < 0 || i >= w || j >= h) continue;
           const std::size_t k = static_cast<std::size_t>(j) * w + i;
-          if (domain_[k] && (grid_.cell_center(i, j) - f).norm() <=
-                                o_.goal_radius + 1e-9)
+          if (domain_[k] &&
+              (grid_.cell_center(i, j) - f).norm() <= o_.goal_radius + 1e-9)
             goal_[k] = 1, in_cluster = true;
         }
     }
@@ -59,7 +58,8 @@ bool HarmonicPlanner::solve(const PlannerInput& in,
         if (!domain_[k]) continue;
         const double d = (grid_.cell_center(static_cast<int>(k % w),
                                             static_cast<int>(k / w)) -
-                          c.nearest).norm();
+                          c.nearest)
+                             .norm();
         if (d < best) best = d, pick = k;
       }
       if (pick < n) goal_[pick] = 1, in_cluster = true;
@@ -67,47 +67,13 @@ bool HarmonicPlanner::solve(const PlannerInput& in,
     any = any || in_cluster;
   }
   if (!any) return false;
-  // Unknowns: D \ G, numbered row-major.
-  std::vector<int> index(n, -1);
-  int m = 0;
+  // Rule 3: Laplace on D \ G, 0 on G, 1 elsewhere and beyond the map.
+  std::vector<std::uint8_t> unknown(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
     if (goal_[k]) phi_[k] = 0.0;
-    if (domain_[k] && !goal_[k]) index[k] = m++;
+    unknown[k] = domain_[k] && !goal_[k];
   }
-  if (m == 0) return true;
-  using Sparse = Eigen::SparseMatrix<double>;
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<std::size_t>(m) * 5);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(m);
-  const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
-  for (std::size_t k = 0; k < n; ++k) {
-    const int row = index[k];
-    if (row < 0) continue;
-    const int i = static_cast<int>(k % w), j = static_cast<int>(k / w);
-    t.emplace_back(row, row, 4.0);
-    for (int q = 0; q < 4; ++q) {
-      const int a = i + di[q], c = j + dj[q];
-      if (a < 0 || c < 0 || a >= w || c >= h) {
-        b[row] += 1.0;  // outside the map: an obstacle
-        continue;
-      }
-      const std::size_t nk = static_cast<std::size_t>(c) * w + a;
-      if (index[nk] >= 0)
-        t.emplace_back(row, index[nk], -1.0);
-      else
-        b[row] += phi_[nk];  // Dirichlet: 1 outside D, 0 on G
-    }
-  }
-  Sparse a(m, m);
-  a.setFromTriplets(t.begin(), t.end());
-  Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower> cholesky;
-  cholesky.cholmod().print = 0;
-  cholesky.compute(a);
-  if (cholesky.info() != Eigen::Success)
-    throw Error("harmonic", "CHOLMOD could not factor the Laplacian");
-  const Eigen::VectorXd x = cholesky.solve(b);
-  for (std::size_t k = 0; k < n; ++k)
-    if (index[k] >= 0) phi_[k] = x[index[k]];
+  phi_ = solve_laplace_dirichlet(grid_, unknown, phi_, 1.0, "harmonic");
   return true;
 }
 
@@ -115,7 +81,8 @@ bool HarmonicPlanner::solve(const PlannerInput& in,
 double HarmonicPlanner::phi_at(const Eigen::Vector2d& p) const {
   const double u = (p.x() - grid_.origin.x()) / grid_.resolution - 0.5,
                v = (p.y() - grid_.origin.y()) / grid_.resolution - 0.5;
-  const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+  const int i = static_cast<int>(std::floor(u)),
+            j = static_cast<int>(std::floor(v));
   const double fu = u - i, fv = v - j;
   auto at = [&](int a, int c) {
     if (a < 0 || c < 0 || a >= grid_.width || c >= grid_.height) return 1.0;
@@ -128,7 +95,8 @@ double HarmonicPlanner::phi_at(const Eigen::Vector2d& p) const {
 Eigen::Vector2d HarmonicPlanner::gradient_at(const Eigen::Vector2d& p) const {
   const double u = (p.x() - grid_.origin.x()) / grid_.resolution - 0.5,
                v = (p.y() - grid_.origin.y()) / grid_.resolution - 0.5;
-  const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+  const int i = static_cast<int>(std::floor(u)),
+            j = static_cast<int>(std::floor(v));
   const double fu = u - i, fv = v - j;
   auto at = [&](int a, int c) {
     if (a < 0 || c < 0 || a >= grid_.width || c >= grid_.height) return 1.0;
@@ -215,7 +183,8 @@ PlannerStep HarmonicPlanner::plan(const PlannerInput& in) {
 }
 
 std::vector<std::pair<std::string, int>> HarmonicPlanner::counters() const {
-  return {{"solves", solves_}, {"given_up", static_cast<int>(given_up_.size())}};
+  return {{"solves", solves_},
+          {"given_up", static_cast<int>(given_up_.size())}};
 }
 
 }  // namespace ts

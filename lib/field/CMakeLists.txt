@@ -5,6 +5,10 @@ ts_module(field PUBLIC ts_core ts_io PRIVATE ts_info)
 target_sources(ts_field PRIVATE key_frame.cpp)
 # space-time interpolation (field-interp): DCT and CHOLMOD solves, sampling
 target_sources(ts_field PRIVATE space_time.cpp)
+# the vector fields of the comparison (field-build --kind potential|gradient):
+# the normals' blend and the harmonic potential's Laplace solve (CHOLMOD),
+# shared with the harmonic baseline
+target_sources(ts_field PRIVATE vector_fields.cpp)
 # FFTW 3 (double) for the DCTs of the space-time solve; CHOLMOD (SuiteSparse)
 # for its sparse reference solve through Eigen's CholmodSupport.
 find_package(PkgConfig REQUIRED)

@@ -208,6 +208,30 @@ Json tensor_field_json(const TensorField& field, const std::string& path) {
   return j;
 }
 
+Json vector_field_json(const VectorField& field, const std::string& path) {
+  Range vx, vy, norm;
+  std::size_t zero = 0;
+  for (std::size_t k = 0; k < field.vx.size(); ++k) {
+    const double a = field.vx[k], b = field.vy[k];
+    vx.add(a);
+    vy.add(b);
+    norm.add(std::sqrt(a * a + b * b));
+    zero += a == 0.0 && b == 0.0;
+  }
+  Json j = head(path, FileFormat::kVectorField);
+  j["width"] = field.grid.width;
+  j["height"] = field.grid.height;
+  j["resolution"] = field.grid.resolution;
+  j["origin"] = vec_json(field.grid.origin);
+  j["time"] = field.time;
+  j["vx"] = vx.json();
+  j["vy"] = vy.json();
+  j["norm"] = norm.json();  // |v|
+  j["zero_cells"] = zero;   // exactly (0, 0): no direction
+  j["provenance"] = provenance_json(field.provenance);
+  return j;
+}
+
 Json trajectory_json(const std::vector<StampedPose>& poses,
                      const std::string& path) {
   Json j = head(path, FileFormat::kTrajectory);
@@ -523,6 +547,8 @@ Json artifact_json(const std::string& path) {
     }
     case FileFormat::kTensorField:
       return tensor_field_json(read_tfield(path), path);
+    case FileFormat::kVectorField:
+      return vector_field_json(read_vfield(path), path);
     case FileFormat::kTrajectory:
       return trajectory_json(read_tum(path), path);
     case FileFormat::kJson:
@@ -577,6 +603,11 @@ std::string octree_info(const octomap::OcTree& tree,
                         const std::string& path) {
   return octree_json(tree, provenance, binary, path).dump(kIndent);
 }
+std::string vector_field_info(const VectorField& field,
+                              const std::string& path) {
+  return vector_field_json(field, path).dump(kIndent);
+}
+
 std::string tensor_field_info(const TensorField& field,
                               const std::string& path) {
   return tensor_field_json(field, path).dump(kIndent);

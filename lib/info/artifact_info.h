@@ -12,6 +12,7 @@
 #include "core/mesh.h"
 #include "core/pose.h"
 #include "core/tensor_field.h"
+#include "core/vector_field.h"
 #include "io/depth_image.h"
 #include "io/floor_map.h"
 #include "io/point_cloud.h"
@@ -37,6 +38,11 @@ std::string octree_info(const octomap::OcTree& tree,
 // Tensor field: grid, frame count and times, min / max of t11, t12 and of
 // the anisotropy |T| = sqrt(t11^2 + t12^2) over all frames, provenance.
 std::string tensor_field_info(const TensorField& field,
+                              const std::string& path);
+
+// Vector field (.vfield): grid, time, min / max of vx, vy and |v|, the
+// cells where the field is exactly zero, provenance.
+std::string vector_field_info(const VectorField& field,
                               const std::string& path);
 
 // TUM trajectory: poses, first / last time, duration (last - first), path

@@ -9,6 +9,8 @@ namespace ts {
 const std::vector<FormatEntry>& format_table() {
   static const std::vector<FormatEntry> table = {
       {".tfield", FileFormat::kTensorField, "tensor field, 1..N frames"},
+      {".vfield", FileFormat::kVectorField,
+       "vector field, one frame (potential or gradient field)"},
       {".yaml", FileFormat::kFloorMap, "2D floor map (ROS map_server YAML)"},
       {".yml", FileFormat::kFloorMap, "2D floor map (ROS map_server YAML)"},
       {".ot", FileFormat::kOctree, "OctoMap occupancy tree (full log-odds)"},
@@ -53,6 +55,8 @@ const char* format_name(FileFormat format) {
   switch (format) {
     case FileFormat::kTensorField:
       return "tensor_field";
+    case FileFormat::kVectorField:
+      return "vector_field";
     case FileFormat::kFloorMap:
       return "floor_map";
     case FileFormat::kOctree:

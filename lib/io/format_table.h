@@ -10,6 +10,7 @@ namespace ts {
 enum class FileFormat {
   kUnknown,
   kTensorField,  // .tfield
+  kVectorField,  // .vfield (field-build --kind potential|gradient)
   kFloorMap,     // .yaml / .yml (map_server)
   kOctree,       // .ot / .bt
   kTrajectory,   // .tum / .txt (TUM)
@@ -34,7 +35,7 @@ const std::vector<FormatEntry>& format_table();
 // Folder -> kScanFolder; otherwise by extension; kUnknown if none matches.
 FileFormat format_for_path(const std::string& path);
 
-// A stable snake_case name ("tensor_field", "floor_map", "octree",
+// A stable snake_case name ("tensor_field", "vector_field", "floor_map", "octree",
 // "trajectory", "json", "point_cloud", "depth_image", "scan_folder",
 // "csv", "mesh", "unknown"): the "format" key of the JSON summaries.
 const char* format_name(FileFormat format);

@@ -21,8 +21,23 @@ static_assert(sizeof(float) == 4 && std::numeric_limits<float>::is_iec559,
               ".tfield stores IEEE-754 binary32 floats");
 
 constexpr int kVersion = 1;
-constexpr const char* kMagic = "# TFIELD";
 constexpr const char* kDataLine = "DATA float32_le";
+
+// The two files of this layout: a .tfield (tensor field, channels t11 t12,
+// 1..N frames) and a .vfield (vector field, channels vx vy, one frame).
+// Header and payload are the same; the magic and the channel names differ,
+// so that a reader of one never takes the other for its own.
+struct Layout {
+  const char* magic;        // what line 1 starts with
+  const char* description;  // the rest of line 1
+  const char* extension;    // for messages
+  const char* c0;           // channel names
+  const char* c1;
+};
+constexpr Layout kTensorLayout{"# TFIELD", " tensor field (tensorscan)",
+                               ".tfield", "t11", "t12"};
+constexpr Layout kVectorLayout{"# VFIELD", " vector field (tensorscan)",
+                               ".vfield", "vx", "vy"};
 // A header line longer than this is not a .tfield header (it protects the
 // reader from slurping a whole binary file as one "line"). The TIMES line of
 // 100k frames still fits.
@@ -72,18 +87,18 @@ void check_finite(const std::vector<float>& values, const GridGeometry& grid,
   }
 }
 
-void write_tfield_to(std::ostream& out, const TensorField& field,
-                     const std::string& source) {
+void write_frames(std::ostream& out, const TensorField& field,
+                  const std::string& source, const Layout& layout) {
   field.validate(source);
   if (field.provenance.find_first_of("\r\n") != std::string::npos)
     throw Error(source, "provenance must be a single line");
   for (std::size_t f = 0; f < field.frames.size(); ++f) {
-    check_finite(field.frames[f].t11, field.grid, f, "t11", source);
-    check_finite(field.frames[f].t12, field.grid, f, "t12", source);
+    check_finite(field.frames[f].t11, field.grid, f, layout.c0, source);
+    check_finite(field.frames[f].t12, field.grid, f, layout.c1, source);
   }
 
   const GridGeometry& g = field.grid;
-  out << kMagic << " tensor field (tensorscan)\n"
+  out << layout.magic << layout.description << "\n"
       << "VERSION " << kVersion << "\n"
       << "WIDTH " << g.width << "\n"
       << "HEIGHT " << g.height << "\n"
@@ -94,7 +109,7 @@ void write_tfield_to(std::ostream& out, const TensorField& field,
       << "TIMES";
   for (double t : field.times) out << " " << format_double(t);
   out << "\n"
-      << "CHANNELS t11 t12\n"
+      << "CHANNELS " << layout.c0 << " " << layout.c1 << "\n"
       << "PROVENANCE " << field.provenance << "\n"
       << kDataLine << "\n";
 
@@ -155,32 +170,29 @@ long positive_int(const std::string& text, const std::string& source,
   return v;
 }
 
-}  // namespace
-
-void write_tfield(std::ostream& out, const TensorField& field,
-                  const std::string& source) {
-  write_tfield_to(out, field, source);
-}
-
-void write_tfield(const std::string& path, const TensorField& field) {
-  write_atomic(path,
-               [&](std::ostream& out) { write_tfield_to(out, field, path); });
-}
-
-TensorField read_tfield(std::istream& in, const std::string& source) {
+TensorField read_frames(std::istream& in, const std::string& source,
+                        const Layout& layout) {
   int line_no = 1;
   std::string line;
   if (!read_line(in, line, source, line_no) ||
-      line.compare(0, std::strlen(kMagic), kMagic) != 0)
-    throw Error(source, "not a .tfield file (line 1 must start with '" +
-                            std::string(kMagic) + "')");
+      line.compare(0, std::strlen(layout.magic), layout.magic) != 0) {
+    const Layout& other =
+        &layout == &kTensorLayout ? kVectorLayout : kTensorLayout;
+    if (line.compare(0, std::strlen(other.magic), other.magic) == 0)
+      throw Error(source, std::string("a") + other.description + " (" +
+                              other.extension + "), not a" +
+                              layout.description);
+    throw Error(source, std::string("not a ") + layout.extension +
+                            " file (line 1 must start with '" + layout.magic +
+                            "')");
+  }
 
   const std::string version_text =
       expect_key(in, "VERSION", "<n>", source, line_no);
   const long version = parse_int(version_text, source, "VERSION (line 2)");
   if (version != kVersion)
-    throw Error(source, "unsupported .tfield version " +
-                            std::to_string(version) +
+    throw Error(source, std::string("unsupported ") + layout.extension +
+                            " version " + std::to_string(version) +
                             " (this build reads version " +
                             std::to_string(kVersion) + ")");
 
@@ -226,11 +238,12 @@ TensorField read_tfield(std::istream& in, const std::string& source) {
     field.times.push_back(parse_double(
         t, source, "TIMES (line " + std::to_string(line_no) + ")"));
 
+  const std::string want = std::string(layout.c0) + " " + layout.c1;
   const std::vector<std::string> channels =
-      split_whitespace(expect_key(in, "CHANNELS", "t11 t12", source, line_no));
-  if (channels != std::vector<std::string>{"t11", "t12"})
+      split_whitespace(expect_key(in, "CHANNELS", want, source, line_no));
+  if (channels != std::vector<std::string>{layout.c0, layout.c1})
     throw Error(source, "line " + std::to_string(line_no) +
-                            ": CHANNELS must be exactly 't11 t12'");
+                            ": CHANNELS must be exactly '" + want + "'");
 
   field.provenance = expect_key(in, "PROVENANCE", "<text>", source, line_no);
 
@@ -306,8 +319,8 @@ TensorField read_tfield(std::istream& in, const std::string& source) {
       }
       unpack_le(bytes, *channel);
     }
-    check_finite(frame.t11, g, static_cast<std::size_t>(f), "t11", source);
-    check_finite(frame.t12, g, static_cast<std::size_t>(f), "t12", source);
+    check_finite(frame.t11, g, static_cast<std::size_t>(f), layout.c0, source);
+    check_finite(frame.t12, g, static_cast<std::size_t>(f), layout.c1, source);
   }
   if (in.peek() != std::char_traits<char>::eof())
     throw Error(source, "payload has trailing bytes after the " +
@@ -317,9 +330,68 @@ TensorField read_tfield(std::istream& in, const std::string& source) {
   return field;
 }
 
+// A vector field as the one-frame container of the layout.
+TensorField as_frames(const VectorField& field, const std::string& source) {
+  field.validate(source);
+  TensorField f;
+  f.grid = field.grid;
+  f.times = {field.time};
+  f.frames = {TensorFrame{field.vx, field.vy}};
+  f.provenance = field.provenance;
+  return f;
+}
+
+}  // namespace
+
+void write_tfield(std::ostream& out, const TensorField& field,
+                  const std::string& source) {
+  write_frames(out, field, source, kTensorLayout);
+}
+
+void write_tfield(const std::string& path, const TensorField& field) {
+  write_atomic(path, [&](std::ostream& out) {
+    write_frames(out, field, path, kTensorLayout);
+  });
+}
+
+TensorField read_tfield(std::istream& in, const std::string& source) {
+  return read_frames(in, source, kTensorLayout);
+}
+
 TensorField read_tfield(const std::string& path) {
   std::ifstream in = open_input(path);
   return read_tfield(in, path);
+}
+
+void write_vfield(std::ostream& out, const VectorField& field,
+                  const std::string& source) {
+  write_frames(out, as_frames(field, source), source, kVectorLayout);
+}
+
+void write_vfield(const std::string& path, const VectorField& field) {
+  const TensorField f = as_frames(field, path);
+  write_atomic(path, [&](std::ostream& out) {
+    write_frames(out, f, path, kVectorLayout);
+  });
+}
+
+VectorField read_vfield(std::istream& in, const std::string& source) {
+  TensorField f = read_frames(in, source, kVectorLayout);
+  if (f.frames.size() != 1)
+    throw Error(source, "a .vfield holds exactly one frame, this one has " +
+                            std::to_string(f.frames.size()));
+  VectorField v;
+  v.grid = f.grid;
+  v.time = f.times[0];
+  v.vx = std::move(f.frames[0].t11);
+  v.vy = std::move(f.frames[0].t12);
+  v.provenance = std::move(f.provenance);
+  return v;
+}
+
+VectorField read_vfield(const std::string& path) {
+  std::ifstream in = open_input(path);
+  return read_vfield(in, path);
 }
 
 }  // namespace ts

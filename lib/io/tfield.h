@@ -1,13 +1,16 @@
 #pragma once
 // The .tfield tensor-field format (docs/formats.md): a versioned text header,
 // then the frames as little-endian float32, frame-major, channels t11 then
-// t12, each channel row-major with the lowest grid row first.
+// t12, each channel row-major with the lowest grid row first. The .vfield
+// vector-field format is the same layout with its own magic ("# VFIELD"),
+// channels vx then vy, and exactly one frame.
 
 #include <istream>
 #include <ostream>
 #include <string>
 
 #include "core/tensor_field.h"
+#include "core/vector_field.h"
 
 namespace ts {
 
@@ -24,5 +27,14 @@ void write_tfield(const std::string& path, const TensorField& field);
 // the bytes the header announces (no more, no less).
 TensorField read_tfield(std::istream& in, const std::string& source);
 TensorField read_tfield(const std::string& path);
+
+// The .vfield counterparts (field-build --kind potential|gradient). A
+// .vfield given to read_tfield, or a .tfield to read_vfield, is an error
+// naming what the file is.
+void write_vfield(std::ostream& out, const VectorField& field,
+                  const std::string& source = "vfield output");
+void write_vfield(const std::string& path, const VectorField& field);
+VectorField read_vfield(std::istream& in, const std::string& source);
+VectorField read_vfield(const std::string& path);
 
 }  // namespace ts
