@@ -1,5 +1,6 @@
 // render: draws artifacts into a PNG. The first file is the base layer and
-// defines the picture (a floor map .yaml or a tensor field .tfield; north =
+// defines the picture (a floor map .yaml, a tensor field .tfield or a vector
+// field .vfield, drawn as its line field; north =
 // +y up); later files are drawn over it (tensor fields, topology graphs;
 // later issues add paths). Prints a JSON summary of the picture.
 //

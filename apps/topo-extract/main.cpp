@@ -11,7 +11,9 @@
 #include "common/stage_options.h"
 #include "common/tool.h"
 #include "core/error.h"
+#include "core/parse.h"
 #include "topo/topo_graph.h"
+#include "topo/vector_topology.h"
 
 namespace {
 
@@ -44,7 +46,11 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App& cli = tool.cli();
   cli.option_defaults()->always_capture_default();
-  cli.add_option("input", o.input, "Tensor field (.tfield)")->required();
+  cli.add_option("input", o.input,
+                 "Tensor field (.tfield), or a vector field (.vfield of "
+                 "field-build --kind potential|gradient: its critical points "
+                 "and the separatrices of its saddles)")
+      ->required();
   cli.add_option("--map", o.map,
                  "Floor map .yaml (ROS map_server): free, occupied and "
                  "unknown space")
@@ -61,9 +67,15 @@ int main(int argc, char** argv) {
   return tool.main(
       argc, argv, [&] { o.validate(); },
       [&] {
-        std::cout << ts::extract_topology_file(o.input, o.frame, o.map,
-                                               o.output, o.topo,
-                                               tool.provenance())
-                  << '\n';
+        if (ts::file_extension(o.input) == ".vfield")
+          std::cout << ts::extract_vector_topology_file(o.input, o.map,
+                                                        o.output, o.topo.trace,
+                                                        tool.provenance())
+                    << '\n';
+        else
+          std::cout << ts::extract_topology_file(o.input, o.frame, o.map,
+                                                 o.output, o.topo,
+                                                 tool.provenance())
+                    << '\n';
       });
 }

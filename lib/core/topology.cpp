@@ -15,6 +15,12 @@ const char* to_string(DegenerateType type) {
       return "trisector";
     case DegenerateType::kHigherOrder:
       return "higher_order";
+    case DegenerateType::kSource:
+      return "source";
+    case DegenerateType::kSink:
+      return "sink";
+    case DegenerateType::kSaddle:
+      return "saddle";
   }
   return "?";
 }
@@ -42,8 +48,10 @@ const char* to_string(EdgeEnd end) {
 }
 
 bool parse_degenerate_type(const std::string& name, DegenerateType* type) {
-  for (DegenerateType t : {DegenerateType::kWedge, DegenerateType::kTrisector,
-                           DegenerateType::kHigherOrder}) {
+  for (DegenerateType t :
+       {DegenerateType::kWedge, DegenerateType::kTrisector,
+        DegenerateType::kHigherOrder, DegenerateType::kSource,
+        DegenerateType::kSink, DegenerateType::kSaddle}) {
     if (name == to_string(t)) {
       *type = t;
       return true;

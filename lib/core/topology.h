@@ -18,7 +18,20 @@ enum class DegenerateType {
   kWedge,        // index +1/2 (winding of the doubled angle +2 pi)
   kTrisector,    // index -1/2 (winding -2 pi)
   kHigherOrder,  // |index| >= 1 (winding +-4 pi or more), reported as such
+  // The critical points of a VECTOR field (topo-extract of a .vfield,
+  // topo/vector_topology.h): there `winding` is the winding of the vector
+  // itself in units of 2 pi (the Poincare index), +1 for a source (the
+  // Jacobian's trace > 0) or a sink (trace < 0), -1 for a saddle; a
+  // higher-order point of a vector field has |winding| >= 2.
+  kSource,
+  kSink,
+  kSaddle,
 };
+// True for the three vector-field types.
+inline bool is_vector_critical_point(DegenerateType t) {
+  return t == DegenerateType::kSource || t == DegenerateType::kSink ||
+         t == DegenerateType::kSaddle;
+}
 
 struct DegeneratePoint {
   int id = 0;

@@ -207,7 +207,9 @@ VectorField build_gradient_field(const FloorMap& map,
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       const std::size_t k = grid.index(i, j);
-      if (!domain[k]) continue;
+      // A closed region's phi is 1 up to rounding: its gradient is 0, not
+      // the solver's noise.
+      if (!domain[k] || !open[k]) continue;
       f.vx[k] = static_cast<float>(-(at(i + 1, j) - at(i - 1, j)) * inv);
       f.vy[k] = static_cast<float>(-(at(i, j + 1) - at(i, j - 1)) * inv);
     }

@@ -39,9 +39,10 @@
 //     phi is 0 on the known free cells (solve_laplace_dirichlet, CHOLMOD).
 //  3. v = -grad phi at the free cells (central differences over the cell
 //     centres, the fixed values of the neighbours included; 1/m), zero on
-//     every other cell. A free region that touches no unknown cell has
-//     phi = 1 throughout and v = 0 there (a closed, fully known room has no
-//     gradient to follow: the baseline's stop).
+//     every other cell. A free region that touches no unknown cell (nor the
+//     grid border) has
+//     phi = 1 throughout and v = 0 exactly there (a closed, fully known room
+//     has no gradient to follow: the baseline's stop).
 
 #include <cstdint>
 #include <string>

@@ -55,7 +55,11 @@ void validate_graph(const TopologyGraph& g, const std::string& source) {
     const bool ok =
         (p.type == DegenerateType::kWedge && p.winding == 1) ||
         (p.type == DegenerateType::kTrisector && p.winding == -1) ||
-        (p.type == DegenerateType::kHigherOrder && std::abs(p.winding) >= 2);
+        (p.type == DegenerateType::kHigherOrder && std::abs(p.winding) >= 2) ||
+        ((p.type == DegenerateType::kSource ||
+          p.type == DegenerateType::kSink) &&
+         p.winding == 1) ||
+        (p.type == DegenerateType::kSaddle && p.winding == -1);
     if (!ok)
       throw Error(source, at + ": type " + to_string(p.type) +
                               " does not match winding " +
@@ -175,8 +179,8 @@ DegeneratePoint read_node(const nlohmann::json& v, const std::string& source,
   p.id = f.integer("id");
   if (!parse_degenerate_type(f.string("type"), &p.type))
     throw Error(source, at +
-                            ".type: expected wedge, trisector or "
-                            "higher_order, got " +
+                            ".type: expected wedge, trisector, "
+                            "higher_order, source, sink or saddle, got " +
                             f.at("type").dump());
   p.winding = f.integer("winding");
   const std::vector<double> pos = f.numbers("position", 2);
@@ -369,16 +373,25 @@ std::string topology_info(const TopologyGraph& g, const std::string& path) {
   j["time"] = g.time;
   j["frame"] = g.frame;
   int wedges = 0, trisectors = 0, higher = 0, winding = 0;
+  int sources = 0, sinks = 0, saddles = 0;
   for (const DegeneratePoint& p : g.points) {
     wedges += p.type == DegenerateType::kWedge;
     trisectors += p.type == DegenerateType::kTrisector;
     higher += p.type == DegenerateType::kHigherOrder;
+    sources += p.type == DegenerateType::kSource;
+    sinks += p.type == DegenerateType::kSink;
+    saddles += p.type == DegenerateType::kSaddle;
     winding += p.winding;
   }
   j["nodes"] = g.points.size();
   j["wedges"] = wedges;
   j["trisectors"] = trisectors;
   j["higher_order"] = higher;
+  if (sources + sinks + saddles > 0) {  // a vector field's skeleton
+    j["sources"] = sources;
+    j["sinks"] = sinks;
+    j["saddles"] = saddles;
+  }
   j["winding_sum"] = winding;
   j["excluded_points"] = {{"occupied", g.excluded_occupied},
                           {"unknown", g.excluded_unknown}};

@@ -257,10 +257,31 @@ void draw_tensor_field(Canvas& canvas, const TensorField& field,
     }
 }
 
+TensorField line_field(const VectorField& field) {
+  field.validate("");
+  TensorField t;
+  t.grid = field.grid;
+  t.times = {field.time};
+  t.provenance = field.provenance;
+  TensorFrame f;
+  f.t11.resize(field.vx.size());
+  f.t12.resize(field.vx.size());
+  for (std::size_t k = 0; k < field.vx.size(); ++k) {
+    // |v| (cos 2a, sin 2a) with a = atan2(vy, vx), without the angle.
+    const double x = field.vx[k], y = field.vy[k];
+    const double n = std::hypot(x, y);
+    f.t11[k] = n > 0.0 ? static_cast<float>((x * x - y * y) / n) : 0.0f;
+    f.t12[k] = n > 0.0 ? static_cast<float>(2.0 * x * y / n) : 0.0f;
+  }
+  t.frames = {std::move(f)};
+  return t;
+}
+
 const std::vector<LayerKind>& render_layers() {
   static const std::vector<LayerKind> layers = {
       {FileFormat::kFloorMap, "floor map", true},
       {FileFormat::kTensorField, "tensor field", true, true},
+      {FileFormat::kVectorField, "vector field", true, true},
       {FileFormat::kJson, "topology", false, true},  // topo.json
   };
   return layers;
@@ -317,6 +338,11 @@ Canvas render_files(const std::vector<std::string>& inputs,
     return map;
   };
   auto read_field = [&](const std::string& path) {
+    if (format_for_path(path) == FileFormat::kVectorField) {
+      // One frame, whatever --frame says: drawn as its line field.
+      if (files_read) files_read->push_back(path);
+      return line_field(read_vfield(path));
+    }
     TensorField field = read_tfield(path);
     if (files_read) files_read->push_back(path);
     if (static_cast<std::size_t>(options.frame) >= field.frames.size())
@@ -332,6 +358,10 @@ Canvas render_files(const std::vector<std::string>& inputs,
     return Canvas(grid, scale, background);
   };
   const auto frame = static_cast<std::size_t>(options.frame);
+  auto frame_of = [&](const std::string& path) {
+    return format_for_path(path) == FileFormat::kVectorField ? std::size_t{0}
+                                                             : frame;
+  };
   std::optional<Canvas> canvas;
   if (map_base) {
     const FloorMap base = read_map(inputs[0]);
@@ -339,7 +369,7 @@ Canvas render_files(const std::vector<std::string>& inputs,
       throw Error(inputs[0], "the floor map is empty");
     canvas.emplace(make_canvas(base.cells.geometry(), kUnknownColour));
     draw_floor_map(*canvas, base);
-  } else {  // a tensor field
+  } else {  // a tensor or vector field
     const TensorField field = read_field(inputs[0]);
     if (options.map.empty()) {
       canvas.emplace(make_canvas(field.grid, kFreeColour));
@@ -348,7 +378,7 @@ Canvas render_files(const std::vector<std::string>& inputs,
       canvas.emplace(make_canvas(field.grid, kUnknownColour));
       draw_floor_map_resampled(*canvas, under);
     }
-    draw_tensor_field(*canvas, field, frame);
+    draw_tensor_field(*canvas, field, frame_of(inputs[0]));
   }
   for (std::size_t k = 1; k < inputs.size(); ++k) {  // overlays
     if (layer_for(inputs[k]).format == FileFormat::kJson) {
@@ -356,7 +386,7 @@ Canvas render_files(const std::vector<std::string>& inputs,
       if (files_read) files_read->push_back(inputs[k]);
       continue;
     }
-    draw_tensor_field(*canvas, read_field(inputs[k]), frame);
+    draw_tensor_field(*canvas, read_field(inputs[k]), frame_of(inputs[k]));
   }
   return std::move(*canvas);
 }
@@ -408,6 +438,7 @@ std::string render_to_png(const std::vector<std::string>& inputs,
     nlohmann::ordered_json entry = {{"path", in}, {"layer", layer.name}};
     if (layer.format == FileFormat::kTensorField)
       entry["frame"] = options.frame;
+    if (layer.format == FileFormat::kVectorField) entry["frame"] = 0;
     j["layers"].push_back(entry);
   }
   return j.dump(2);

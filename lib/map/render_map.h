@@ -18,6 +18,7 @@
 #include "core/grid2d.h"
 #include "core/tensor_field.h"
 #include "core/topology.h"
+#include "core/vector_field.h"
 #include "io/floor_map.h"
 #include "io/format_table.h"
 
@@ -117,6 +118,13 @@ void draw_floor_map_resampled(Canvas& canvas, const FloorMap& map);
 // Throws ts::Error("--frame", ...) when `frame` is out of range.
 void draw_tensor_field(Canvas& canvas, const TensorField& field,
                        std::size_t frame);
+// A vector field (.vfield) as the line field the LIC draws: per cell
+// |v| (cos 2a, sin 2a) with a the vector's angle, so the streaks follow v
+// and the tint shows |v| (red where the field vanishes: its critical
+// points). The arrow is not drawn; the skeleton's sources, sinks and
+// saddles (topo-extract of the .vfield) tell the flow's sense.
+TensorField line_field(const VectorField& field);
+
 // Streak half-length (pixels) of the LIC: the picture's long side / 40,
 // clamped to [6, 30].
 int lic_half_length(const RgbImage& image);
@@ -137,6 +145,11 @@ constexpr Rgb kWedgeColour{40, 190, 40};
 constexpr Rgb kTrisectorColour{230, 30, 160};
 constexpr Rgb kHigherOrderColour{250, 220, 0};
 constexpr Rgb kMedialAxisColour{90, 90, 255};
+// The critical points of a vector field's skeleton (topo-extract of a
+// .vfield): sources and sinks as discs, saddles as squares.
+constexpr Rgb kSourceColour{255, 140, 0};
+constexpr Rgb kSinkColour{220, 0, 0};
+constexpr Rgb kSaddleColour{40, 190, 40};
 void draw_topology(Canvas& canvas, const TopologyGraph& graph);
 
 // One entry of the layer table.

@@ -119,9 +119,18 @@ void draw_topology(Canvas& canvas, const TopologyGraph& graph) {
       cv::fillConvexPoly(img, tri, bgr(kTrisectorColour), cv::LINE_AA, kShift);
       cv::polylines(img, tri, true, cv::Scalar(0, 0, 0), 1, cv::LINE_AA,
                     kShift);
+    } else if (p.type == DegenerateType::kSaddle) {
+      const int r = static_cast<int>(std::lround(marker * (1 << kShift)));
+      const cv::Point centre = fixed(canvas, p.position);
+      const cv::Rect box(centre.x - r, centre.y - r, 2 * r, 2 * r);
+      cv::rectangle(img, box, bgr(kSaddleColour), cv::FILLED, cv::LINE_AA,
+                    kShift);
+      cv::rectangle(img, box, cv::Scalar(0, 0, 0), 1, cv::LINE_AA, kShift);
     } else {
-      const Rgb& fill =
-          p.type == DegenerateType::kWedge ? kWedgeColour : kHigherOrderColour;
+      const Rgb& fill = p.type == DegenerateType::kWedge    ? kWedgeColour
+                        : p.type == DegenerateType::kSource ? kSourceColour
+                        : p.type == DegenerateType::kSink   ? kSinkColour
+                                                          : kHigherOrderColour;
       const cv::Point centre = fixed(canvas, p.position);
       const int r = static_cast<int>(std::lround(marker * (1 << kShift)));
       cv::circle(img, centre, r, bgr(fill), cv::FILLED, cv::LINE_AA, kShift);

@@ -3,6 +3,8 @@
 ts_module(topo PUBLIC ts_core ts_io ts_field)
 # topo-extract: detection, separatrix tracing, graph, repair, lfs
 target_sources(ts_topo PRIVATE degenerate.cpp separatrix.cpp topo_graph.cpp)
+# topo-extract of a .vfield: critical points and saddle separatrices
+target_sources(ts_topo PRIVATE vector_topology.cpp)
 # topo-extract: free space of the floor map (distance, shortest paths,
 # medial axis by OpenCV's distance transform and ximgproc thinning)
 target_sources(ts_topo PRIVATE free_space.cpp)
