@@ -9,6 +9,10 @@ target_sources(ts_eval PRIVATE observable.cpp)
 target_link_libraries(ts_eval PRIVATE ts_sim ts_plan)
 # path metrics: travel, time, mean absolute angular acceleration
 target_sources(ts_eval PRIVATE path_metrics.cpp)
+# topological conformity: pruned medial axis, skeleton path similarity
+# (Bai & Latecki 2008), Hungarian assignment (topo-conformity)
+target_sources(ts_eval PRIVATE skeleton_similarity.cpp)
+target_link_libraries(ts_eval PRIVATE ts_topo)
 # mesh accuracy / completeness (nanoflann k-d tree, exact triangle distance)
 target_sources(ts_eval PRIVATE mesh_metrics.cpp)
 find_package(nanoflann REQUIRED)

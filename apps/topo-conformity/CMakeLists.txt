@@ -1,0 +1,1 @@
+ts_tool(topo-conformity ts_eval)
