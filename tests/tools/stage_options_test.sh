@@ -7,8 +7,9 @@
 source "$TS_LIB_SH"
 # key=value lines of a --print-config (comments and blank lines dropped).
 config() { "$@" | grep -v '^#' | grep '=' ; }
-# Options that are the tool's own (files, logging), not a stage's.
-own='^(input|output|map|gain|robot|report|constraints|frame|time|medial-axis|verbose|quiet|print-config)='
+# Options that are the tool's own (files, logging, field-build's --kind), not a
+# stage's.
+own='^(input|output|map|gain|robot|report|constraints|kind|frame|time|medial-axis|verbose|quiet|print-config)='
 config "$TS_BIN/explore" --print-config -o "$WORK/r" >"$WORK/explore_default.cfg" ||
   fail "explore --print-config"
 config "$TS_BIN/explore" --print-config -o "$WORK/r" --ds 0.35 --sigma 0.9 \
