@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "baseline/planner.h"
+#include "camera/blind_zone.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -23,7 +24,6 @@
 #include "explore/explore_stages.h"
 #include "explore/run_folder.h"
 #include "explore/step_log.h"
-#include "camera/blind_zone.h"
 #include "io/camera_intrinsics.h"
 #include "io/camera_profile.h"
 #include "io/mesh.h"
@@ -285,6 +285,18 @@ class Explorer {
   }
   void initial_turn();
   bool time_step(int t);  // false: stop (reason set)
+  // time_step's stages (see each definition).
+  struct StepFields {
+    KeyFrame key_frame;   // the raw key frame (the step log's key_raw)
+    TensorField key;      // after topological control
+    TensorField seq;      // frames 0..K, T^{t-1} -> T^t
+    TopologyGraph graph;  // of frame K, without gains
+  };
+  StepFields build_fields(int t, double tau_next, StepFiles* files);
+  bool aim_safety_net(int t, int s);
+  void start_routing(int t, int s, const TopologyGraph& graph,
+                     const RoutePlan& route, bool too_near);
+  bool stop_checks(bool terminate);
   void refresh_measures();
   void write_outputs();
 
@@ -359,7 +371,7 @@ class Explorer {
   // Targets a travel arrived at (within arrive_distance): their remaining
   // gain is harvested (route-plan --harvested, radius arrive_distance).
   std::vector<Eigen::Vector2d> harvested_;
-  bool frontier_left_ = false;            // the stop rule fired with frontier
+  bool frontier_left_ = false;  // the stop rule fired with frontier
   // Frontier targets given up: the robot stood within arrive_distance of
   // one for kFrontierPatience sub-steps and it still bordered unknown space
   // (floor its camera cannot see from there). Unknown cells within
@@ -439,8 +451,8 @@ const ReachableSpace& Explorer::reachable() const {
   // the set is that cell's component, the same from any of its cells).
   if (!reach_ || !reach_whole_ || !reach_->reachable(pose_.position())) {
     Part part(parts_, &StepParts::contact_ms);
-    reach_ = std::make_unique<ReachableSpace>(floor_, *contact_,
-                                              pose_.position());
+    reach_ =
+        std::make_unique<ReachableSpace>(floor_, *contact_, pose_.position());
     reach_whole_ = reach_->reachable(pose_.position());
   }
   return *reach_;
@@ -547,7 +559,7 @@ bool Explorer::inside_scene(const Eigen::Vector2d& p) const {
          p.x() <= mesh_max_.x() && p.y() <= mesh_max_.y();
 }
 
-constexpr int kFrontierPatience = 5;          // sub-steps
+constexpr int kFrontierPatience = 5;           // sub-steps
 constexpr double kFrontierGiveUpRadius = 0.5;  // m
 
 FrontierReport Explorer::frontier(bool skip_given_up) const {
@@ -689,7 +701,9 @@ bool Explorer::plan_baseline(int t, int s, const TensorField& seq, double dt,
   in.epsilon = projection_.epsilon;
   in.robot_height = projection_.robot_height;
   in.pose = pose_;
-  in.inside_scene = [this](const Eigen::Vector2d& p) { return inside_scene(p); };
+  in.inside_scene = [this](const Eigen::Vector2d& p) {
+    return inside_scene(p);
+  };
   in.step = t;
   in.sub_step = s;
   in.first_sub_step = s == o_.effective_start_frame();
@@ -722,8 +736,8 @@ bool Explorer::plan_baseline(int t, int s, const TensorField& seq, double dt,
 // (transit and frontier net). False (and the travel ended) when there is no
 // path or it has no length: the field leads again.
 bool Explorer::plan_travel(int t, int s, const TopologyGraph& graph,
-                           const TensorField& seq, double dt,
-                           SubStepFiles* sub, SubPlan* plan) {
+                           const TensorField& seq, double dt, SubStepFiles* sub,
+                           SubPlan* plan) {
   Part part(parts_, &StepParts::motion_ms);
   const double t0 = seq.times[static_cast<std::size_t>(s)];
   AdvectedPath a;
@@ -835,8 +849,8 @@ void Explorer::plan_field(int t, int s, const PathAdvector& advector,
   if (plan->mode != MotionMode::kWait && p.size() > 1) {
     std::size_t k = 0;
     while (k + 1 < p.size() && p[k + 1].time <= t_end + 1e-9) ++k;
-    const bool still = (p[k].pose.translation - p[0].pose.translation).norm() <
-                       1e-6;
+    const bool still =
+        (p[k].pose.translation - p[0].pose.translation).norm() < 1e-6;
     const Pose2D end = p[k].pose.to_2d();
     const Pose2D last = p.back().pose.to_2d();
     if (still && k + 1 < p.size() &&
@@ -901,7 +915,8 @@ void Explorer::execute(const SubPlan& plan, double t_end, SubStepFiles* sub,
     std::size_t k = 0;  // the executed end
     while (k + 1 < q.size() && q[k + 1].time <= t_end + 1e-9) ++k;
     auto direction = [&](std::size_t a) {
-      const Eigen::Vector3d d = q[a + 1].pose.translation - q[a].pose.translation;
+      const Eigen::Vector3d d =
+          q[a + 1].pose.translation - q[a].pose.translation;
       return std::atan2(d.y(), d.x());
     };
     auto moves = [&](std::size_t a) {
@@ -961,6 +976,7 @@ void Explorer::prepare() {
   interp_ = o_.interp;
   interp_.sub_steps = o_.sub_steps;
   interp_.time_step = o_.time_step;
+  advect_ = o_.advect;
   advect_.speed = o_.robot_speed;
   advect_.robot_radius = robot_.base_radius;
   advect_.step = advect_step_length(o_);
@@ -974,13 +990,14 @@ void Explorer::prepare() {
   transit_.angular_speed = robot_.max_angular_speed;
   transit_.unknown_blocks = o_.unknown_blocks;
   start_zone_.center = scene_.start.position();
-  start_zone_.radius =
-      o_.start_zone >= 0.0 ? o_.start_zone
-      : fixed_camera_      ? floor_blind_radius(robot_.mount, intrinsics_)
+  start_zone_.radius = o_.start_zone >= 0.0 ? o_.start_zone
+                       : fixed_camera_
+                           ? floor_blind_radius(robot_.mount, intrinsics_)
                            : 0.0;
   if (!std::isfinite(start_zone_.radius))
-    throw Error(o_.robot, "the fixed camera sees no floor (it looks above "
-                          "the horizon); give --start-zone R");
+    throw Error(o_.robot,
+                "the fixed camera sees no floor (it looks above "
+                "the horizon); give --start-zone R");
   advect_.start_zone = start_zone_;
   transit_.start_zone = start_zone_;
   advect_.validate();
@@ -990,8 +1007,7 @@ void Explorer::prepare() {
   stages_.intrinsics = intrinsics_;
   stages_.stop_gain = o_.stop_gain;
   stages_.gain = make_gain_state(robot_, o_.stop_gain);
-  stages_.cam = make_camera_state(robot_, fixed_camera_, o_.smoothing,
-                                  o_.traj_samples, o_.traj_candidates);
+  stages_.cam = make_camera_state(robot_, fixed_camera_, o_.smoothing, o_.traj);
   stages_.measure =
       make_measure_state(scene_.mesh, scene_.start, o_.octree.resolution,
                          projection_.epsilon, robot_.height, o_.tsdf);
@@ -1012,7 +1028,8 @@ void Explorer::prepare() {
   // The mesh's extent in the floor plane (frontier.h rule 2 without a
   // floor map).
   if (!scene_.mesh.vertices.empty()) {
-    mesh_min_ = mesh_max_ = scene_.mesh.vertices.front().head<2>().cast<double>();
+    mesh_min_ = mesh_max_ =
+        scene_.mesh.vertices.front().head<2>().cast<double>();
     for (const Eigen::Vector3f& v : scene_.mesh.vertices) {
       mesh_min_ = mesh_min_.cwiseMin(v.head<2>().cast<double>());
       mesh_max_ = mesh_max_.cwiseMax(v.head<2>().cast<double>());
@@ -1094,6 +1111,214 @@ void Explorer::initial_turn() {
   if (log_) log_->initial_scan(base, camera, frames, duration);
 }
 
+// The §4.2 rule fired at sub-step s of step t: aims the safety nets
+// (explore.h, 2.; not in the paper) at the nearest reachable frontier, else
+// at a view target. Returns false when neither is left or the nets are off
+// (the run ends; frontier_left_ / frontier_unobservable_ say why).
+bool Explorer::aim_safety_net(int t, int s) {
+  FrontierReport fr = frontier(true);
+  if (fr.has_nearest && o_.frontier_net && give_up_frontier(fr.nearest))
+    fr = frontier(true);
+  Eigen::Vector2d view = Eigen::Vector2d::Zero();
+  const bool has_view = !fr.has_nearest && o_.frontier_net && o_.view_net &&
+                        view_target(t, &view);
+  if (has_view) {
+    ++summary_.view_fires;
+    fr.nearest = view;
+  }
+  if ((!fr.has_nearest && !has_view) || !o_.frontier_net) {
+    frontier_left_ = fr.has_nearest;
+    frontier_unobservable_ = !fr.has_nearest && !frontier_given_up_.empty() &&
+                             frontier(false).has_nearest;
+    return false;
+  }
+  if (!has_view) ++summary_.frontier_fires;
+  view_travel_ = has_view;
+  if (!travelling_ || travel_mode_ != MotionMode::kFrontier)
+    log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+              ": the stop rule fired with " +
+              std::to_string(fr.frontier_cells) +
+              " reachable frontier cells left" +
+              (has_view ? std::string(", a view target") : "") + ": to (" +
+              format_double(fr.nearest.x()) + ", " +
+              format_double(fr.nearest.y()) + ")");
+  travelling_ = true;
+  travel_mode_ = MotionMode::kFrontier;
+  travel_target_ = fr.nearest;
+  travel_started_step_ = t;
+  return true;
+}
+
+// The routing triggers (explore.h, 2.) at sub-step s of step t, with the
+// route at the robot's pose: (a) the map's entropy stalled, (b) local
+// exhaustion, (c) too near a wall, (d) a wedge stop far from the target,
+// (e) no progress. One that fires starts a travel (skeleton routing or
+// geodesic transit, o_.transit) to the route's target or the best target
+// elsewhere; a target already seen with nothing else left is harvested.
+void Explorer::start_routing(int t, int s, const TopologyGraph& graph,
+                             const RoutePlan& route, bool too_near) {
+  const int m = o_.effective_start_frame();
+  // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
+  // (c) too near a wall, (d) a wedge stop far from the target, (e) no
+  // progress.
+  const bool wedge_stop =
+      !moved_ && last_end_ == PathEventType::kWedgeStop &&
+      (route.target - pose_.position()).norm() > o_.transit_radius;
+  const bool stall = !too_near && s == m && entropy_stalled(t);
+  const bool no_progress = !too_near && s == m && no_progress_at(t);
+  const char* why = too_near      ? "too near a wall"
+                    : stall       ? "the map's entropy stalled"
+                    : wedge_stop  ? "a wedge stop far from the target"
+                    : no_progress ? "no progress"
+                                  : "nothing to gain nearby";
+  if (too_near || stall || wedge_stop || no_progress ||
+      locally_exhausted(graph)) {
+    bool found = false;
+    int edge = route.target_edge;
+    if (o_.transit == "skeleton") {
+      // The route's target, unless the robot is near it already or a
+      // travel ended near it before (it was there and the gain stayed:
+      // what is left cannot be seen from there); then the target
+      // point of the best accessible edge elsewhere (transit_goal).
+      travel_mode_ = MotionMode::kSkeleton;
+      travel_target_ = route.target;
+      bool seen =
+          (travel_target_ - pose_.position()).norm() <= o_.transit_radius;
+      for (const Eigen::Vector2d& v : visited_)
+        if ((v - travel_target_).norm() <= o_.transit_visited_radius)
+          seen = true;
+      found = !seen || transit_goal(graph, &edge, &travel_target_);
+    } else {
+      travel_mode_ = MotionMode::kGeodesic;
+      found = transit_goal(graph, &edge, &travel_target_);
+    }
+    if (!found && !too_near && o_.transit == "skeleton") {
+      // The best edge's target was seen (the robot was near it, or a
+      // travel ended near it) and no other target is left: its gain
+      // stayed while the robot was there, so it cannot be scanned from
+      // the skeleton (§4.3's round trip that gains nothing). It is
+      // harvested, as a target arrived at is; without this the field
+      // circles for good while that gain keeps the stop rule off.
+      bool known = false;
+      for (const Eigen::Vector2d& h : harvested_)
+        if ((h - route.target).norm() <= 1e-9) known = true;
+      if (!known) {
+        harvested_.push_back(route.target);
+        ++summary_.seen_harvests;
+        log_debug("step " + std::to_string(t) + " sub-step " +
+                  std::to_string(s) + ": " + why +
+                  ", nowhere new to go: the gain at (" +
+                  format_double(route.target.x()) + ", " +
+                  format_double(route.target.y()) + ") is harvested");
+      }
+    }
+    if (!found && too_near) {
+      // Nowhere new to go: just get clear of the wall, by the routing
+      // in use, to the robot's own position (the drivable point nearest
+      // to it, transit.h rule 5).
+      travel_target_ = pose_.position();
+      found = true;
+    }
+    if (found) {
+      travelling_ = true;
+      travel_started_step_ = t;
+      if (travel_mode_ == MotionMode::kSkeleton)
+        ++summary_.skeleton_routes;
+      else
+        ++summary_.geodesic_transits;
+      log_debug("step " + std::to_string(t) + " sub-step " + std::to_string(s) +
+                ": " + why + ": " + to_string(travel_mode_) + " to edge " +
+                std::to_string(edge) + " at (" +
+                format_double(travel_target_.x()) + ", " +
+                format_double(travel_target_.y()) + ")");
+    }
+  }
+}
+
+// After a step: the stop reason when the step ended the run (`terminate`:
+// the stop rule fired with no safety-net target left), or "stuck" when the
+// robot stayed within stuck_distance of where it was stuck_steps steps ago.
+// Returns false to stop.
+bool Explorer::stop_checks(bool terminate) {
+  if (terminate) {
+    if (frontier_left_) {
+      summary_.stop_reason = "stop rule with frontier left";
+    } else if (frontier_unobservable_) {
+      summary_.stop_reason = "stop rule with unobservable frontier left";
+    } else {
+      summary_.stop_reason = "terminated";
+      summary_.terminated = true;
+    }
+    return false;
+  }
+  // Stuck: over the last stuck_steps steps the robot stayed within
+  // stuck_distance of where it was (it may jitter on the spot).
+  step_positions_.push_back(pose_.position());
+  if (o_.stuck_steps > 0 &&
+      static_cast<int>(step_positions_.size()) > o_.stuck_steps) {
+    const Eigen::Vector2d from =
+        step_positions_[step_positions_.size() - 1 - o_.stuck_steps];
+    double farthest = 0.0;
+    for (std::size_t k = step_positions_.size() - o_.stuck_steps;
+         k < step_positions_.size(); ++k)
+      farthest = std::max(farthest, (step_positions_[k] - from).norm());
+    if (farthest < o_.stuck_distance) {
+      summary_.stop_reason = "stuck";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The field stage of step t: floor projection, the step's contact test,
+// key frame, topological control, the sequence T^{t-1} -> T^t and the
+// topology of frame K (map-project .. topo-extract). Sets floor_ and
+// contact_, resets reach_; files gets the key frame's times.
+Explorer::StepFields Explorer::build_fields(int t, double tau_next,
+                                            StepFiles* files) {
+  const int K = o_.sub_steps, m = o_.effective_start_frame();
+  const double dt = o_.time_step / K;
+  {
+    Part part(parts_, &StepParts::floor_ms);
+    floor_ = project_floor(*tree_, projection_);
+  }
+  {
+    Part part(parts_, &StepParts::contact_ms);
+    contact_ = std::make_unique<ContactTest>(floor_, robot_.base_radius);
+  }
+  reach_.reset();
+  std::optional<Part> key_part;
+  key_part.emplace(parts_, &StepParts::key_ms);
+  KeyFrameOptions key_options = o_.key;
+  key_options.time = tau_next - m * dt;
+  files->key_time = key_options.time;
+  StepFields f;
+  f.key_frame = build_key_frame(floor_, key_options, provenance_,
+                                "the map of step " + std::to_string(t));
+  f.key = f.key_frame.field;
+  if (o_.topo_control) {
+    SimplifyResult simplified = simplify_topology(
+        f.key_frame.field, floor_, has_gains_ ? &gains_ : nullptr, simplify_);
+    f.key = std::move(simplified.field);
+    f.key.provenance = provenance_;
+  }
+  TensorField prev = has_prev_key_ ? prev_key_ : f.key;
+  if (!has_prev_key_) {
+    prev.times[0] = tau_ - m * dt;
+    files->first_prev_time = prev.times[0];
+  }
+  f.seq = interpolate_key_frames(prev, f.key, interp_);
+  f.seq.provenance = provenance_;
+  key_part.reset();
+  std::optional<Part> topology_part;
+  topology_part.emplace(parts_, &StepParts::topology_ms);
+  f.graph = extract_topology(f.seq, K, &floor_, o_.topology);
+  topology_part.reset();
+  f.graph.provenance = provenance_;
+  f.graph = json_round_trip(f.graph);
+  return f;
+}
+
 bool Explorer::time_step(int t) {
   const int K = o_.sub_steps, m = o_.effective_start_frame();
   const double dt = o_.time_step / K;
@@ -1117,43 +1342,11 @@ bool Explorer::time_step(int t) {
   // Field: floor projection, key frame, topological control, sequence,
   // topology (DESIGN.md §1, map-project .. topo-extract).
   auto start = Clock::now();
-  {
-    Part part(parts_, &StepParts::floor_ms);
-    floor_ = project_floor(*tree_, projection_);
-  }
-  {
-    Part part(parts_, &StepParts::contact_ms);
-    contact_ = std::make_unique<ContactTest>(floor_, robot_.base_radius);
-  }
-  reach_.reset();
-  std::optional<Part> key_part;
-  key_part.emplace(parts_, &StepParts::key_ms);
-  KeyFrameOptions key_options = o_.key;
-  key_options.time = tau_next - m * dt;
-  files.key_time = key_options.time;
-  KeyFrame key_frame = build_key_frame(floor_, key_options, provenance_,
-                                       "the map of step " + std::to_string(t));
-  TensorField key = key_frame.field;
-  if (o_.topo_control) {
-    SimplifyResult simplified = simplify_topology(
-        key_frame.field, floor_, has_gains_ ? &gains_ : nullptr, simplify_);
-    key = std::move(simplified.field);
-    key.provenance = provenance_;
-  }
-  TensorField prev = has_prev_key_ ? prev_key_ : key;
-  if (!has_prev_key_) {
-    prev.times[0] = tau_ - m * dt;
-    files.first_prev_time = prev.times[0];
-  }
-  TensorField seq = interpolate_key_frames(prev, key, interp_);
-  seq.provenance = provenance_;
-  key_part.reset();
-  std::optional<Part> topology_part;
-  topology_part.emplace(parts_, &StepParts::topology_ms);
-  TopologyGraph graph = extract_topology(seq, K, &floor_, o_.topology);
-  topology_part.reset();
-  graph.provenance = provenance_;
-  graph = json_round_trip(graph);
+  StepFields fields = build_fields(t, tau_next, &files);
+  KeyFrame& key_frame = fields.key_frame;
+  TensorField& key = fields.key;
+  const TensorField& seq = fields.seq;
+  TopologyGraph& graph = fields.graph;
   row.field_ms = ms_since(start);
 
   // Path: gains of the graph's edges, then for every sub-step s = m..K-1
@@ -1175,7 +1368,7 @@ bool Explorer::time_step(int t) {
   advector_part.emplace(parts_, &StepParts::motion_ms);
   PathAdvector advector(seq, floor_, advect_);
   advector_part.reset();
-  std::vector<StampedPose> base;  // the executed path of the step
+  std::vector<StampedPose> base;          // the executed path of the step
   std::vector<StampedPose> base_written;  // as planned (path.tum's lines)
   std::vector<MotionMode> base_modes;
   PathEvents events;  // the events of the executed parts
@@ -1213,40 +1406,11 @@ bool Explorer::time_step(int t) {
     // when no reachable floor borders unknown space; else the frontier net
     // (re-aimed at the nearest frontier every sub-step).
     if (sub.route.terminate) {
-      FrontierReport fr = frontier(true);
-      if (fr.has_nearest && o_.frontier_net && give_up_frontier(fr.nearest))
-        fr = frontier(true);
-      Eigen::Vector2d view = Eigen::Vector2d::Zero();
-      const bool has_view = !fr.has_nearest && o_.frontier_net &&
-                            o_.view_net && view_target(t, &view);
-      if (has_view) {
-        ++summary_.view_fires;
-        fr.nearest = view;
-      }
-      if ((!fr.has_nearest && !has_view) || !o_.frontier_net) {
+      if (!aim_safety_net(t, s)) {
         terminate = true;
-        frontier_left_ = fr.has_nearest;
-        frontier_unobservable_ =
-            !fr.has_nearest && !frontier_given_up_.empty() &&
-            frontier(false).has_nearest;
         subs.push_back(std::move(sub));
         break;
       }
-      if (!has_view) ++summary_.frontier_fires;
-      view_travel_ = has_view;
-      if (!travelling_ || travel_mode_ != MotionMode::kFrontier)
-        log_debug("step " + std::to_string(t) + " sub-step " +
-                  std::to_string(s) + ": the stop rule fired with " +
-                  std::to_string(fr.frontier_cells) +
-                  " reachable frontier cells left" +
-                  (has_view ? std::string(", a view target") : "") +
-                  ": to (" +
-                  format_double(fr.nearest.x()) + ", " +
-                  format_double(fr.nearest.y()) + ")");
-      travelling_ = true;
-      travel_mode_ = MotionMode::kFrontier;
-      travel_target_ = fr.nearest;
-      travel_started_step_ = t;
     } else if (travelling_ && travel_mode_ == MotionMode::kFrontier) {
       end_travel(t);  // the graph has gain again: the paper's loop leads
     }
@@ -1257,89 +1421,10 @@ bool Explorer::time_step(int t) {
       end_travel(t);
     // Nearer than its radius to a wall the newest scans revealed, the robot
     // admits no pathline (path_advect.h): routing takes it out.
-    const bool too_near =
-        routing &&
-        contact_->touches(pose_.position());
+    const bool too_near = routing && contact_->touches(pose_.position());
     if (!travelling_ && routing && sub.route.target_edge >= 0 &&
-        (too_near || t - travel_ended_step_ > o_.transit_cooldown)) {
-      // The triggers (explore.h, 2.): (a) stall, (b) local exhaustion,
-      // (c) too near a wall, (d) a wedge stop far from the target, (e) no
-      // progress.
-      const bool wedge_stop =
-          !moved_ && last_end_ == PathEventType::kWedgeStop &&
-          (sub.route.target - pose_.position()).norm() > o_.transit_radius;
-      const bool stall = !too_near && s == m && entropy_stalled(t);
-      const bool no_progress = !too_near && s == m && no_progress_at(t);
-      const char* why = too_near      ? "too near a wall"
-                        : stall       ? "the map's entropy stalled"
-                        : wedge_stop  ? "a wedge stop far from the target"
-                        : no_progress ? "no progress"
-                                      : "nothing to gain nearby";
-      if (too_near || stall || wedge_stop || no_progress ||
-          locally_exhausted(graph)) {
-        bool found = false;
-        int edge = sub.route.target_edge;
-        if (o_.transit == "skeleton") {
-          // The route's target, unless the robot is near it already or a
-          // travel ended near it before (it was there and the gain stayed:
-          // what is left cannot be seen from there); then the target
-          // point of the best accessible edge elsewhere (transit_goal).
-          travel_mode_ = MotionMode::kSkeleton;
-          travel_target_ = sub.route.target;
-          bool seen = (travel_target_ - pose_.position()).norm() <=
-                      o_.transit_radius;
-          for (const Eigen::Vector2d& v : visited_)
-            if ((v - travel_target_).norm() <= o_.transit_visited_radius)
-              seen = true;
-          found = !seen || transit_goal(graph, &edge, &travel_target_);
-        } else {
-          travel_mode_ = MotionMode::kGeodesic;
-          found = transit_goal(graph, &edge, &travel_target_);
-        }
-        if (!found && !too_near && o_.transit == "skeleton") {
-          // The best edge's target was seen (the robot was near it, or a
-          // travel ended near it) and no other target is left: its gain
-          // stayed while the robot was there, so it cannot be scanned from
-          // the skeleton (§4.3's round trip that gains nothing). It is
-          // harvested, as a target arrived at is; without this the field
-          // circles for good while that gain keeps the stop rule off.
-          bool known = false;
-          for (const Eigen::Vector2d& h : harvested_)
-            if ((h - sub.route.target).norm() <= 1e-9) known = true;
-          if (!known) {
-            harvested_.push_back(sub.route.target);
-            ++summary_.seen_harvests;
-            log_debug("step " + std::to_string(t) + " sub-step " +
-                      std::to_string(s) + ": " + why +
-                      ", nowhere new to go: the gain at (" +
-                      format_double(sub.route.target.x()) + ", " +
-                      format_double(sub.route.target.y()) +
-                      ") is harvested");
-          }
-        }
-        if (!found && too_near) {
-          // Nowhere new to go: just get clear of the wall, by the routing
-          // in use, to the robot's own position (the drivable point nearest
-          // to it, transit.h rule 5).
-          travel_target_ = pose_.position();
-          found = true;
-        }
-        if (found) {
-          travelling_ = true;
-          travel_started_step_ = t;
-          if (travel_mode_ == MotionMode::kSkeleton)
-            ++summary_.skeleton_routes;
-          else
-            ++summary_.geodesic_transits;
-          log_debug("step " + std::to_string(t) + " sub-step " +
-                    std::to_string(s) + ": " + why + ": " +
-                    to_string(travel_mode_) + " to edge " +
-                    std::to_string(edge) + " at (" +
-                    format_double(travel_target_.x()) + ", " +
-                    format_double(travel_target_.y()) + ")");
-        }
-      }
-    }
+        (too_near || t - travel_ended_step_ > o_.transit_cooldown))
+      start_routing(t, s, graph, sub.route, too_near);
     SubPlan plan;
     if (!(travelling_ && plan_travel(t, s, graph, seq, dt, &sub, &plan))) {
       plan_field(t, s, advector, seq, too_near, &sub, &plan);
@@ -1435,34 +1520,7 @@ bool Explorer::time_step(int t) {
   last_key_ = prev_key_;
   last_graph_ = std::move(graph);
   summary_.steps = t + 1;
-  if (terminate) {
-    if (frontier_left_) {
-      summary_.stop_reason = "stop rule with frontier left";
-    } else if (frontier_unobservable_) {
-      summary_.stop_reason = "stop rule with unobservable frontier left";
-    } else {
-      summary_.stop_reason = "terminated";
-      summary_.terminated = true;
-    }
-    return false;
-  }
-  // Stuck: over the last stuck_steps steps the robot stayed within
-  // stuck_distance of where it was (it may jitter on the spot).
-  step_positions_.push_back(pose_.position());
-  if (o_.stuck_steps > 0 &&
-      static_cast<int>(step_positions_.size()) > o_.stuck_steps) {
-    const Eigen::Vector2d from =
-        step_positions_[step_positions_.size() - 1 - o_.stuck_steps];
-    double farthest = 0.0;
-    for (std::size_t k = step_positions_.size() - o_.stuck_steps;
-         k < step_positions_.size(); ++k)
-      farthest = std::max(farthest, (step_positions_[k] - from).norm());
-    if (farthest < o_.stuck_distance) {
-      summary_.stop_reason = "stuck";
-      return false;
-    }
-  }
-  return true;
+  return stop_checks(terminate);
 }
 
 // The entropy volumes of the next step's planning and the measures of the
@@ -1577,9 +1635,10 @@ void Explorer::write_outputs() {
     p.arrive_distance = o_.arrive_distance;
     p.fixed_camera = fixed_camera_;
     p.smoothing = o_.smoothing;
-    p.traj_samples = o_.traj_samples;
-    p.traj_candidates = o_.traj_candidates;
+    p.traj_samples = o_.traj.samples;
+    p.traj_candidates = o_.traj.candidates;
     p.interrupted = summary_.stop_reason == "interrupted";
+    p.replay_flags = o_.replay_flags;
     log_->commit(p);
   }
   run_->commit();
@@ -1679,15 +1738,15 @@ void ExploreOptions::validate() const {
   require(std::isfinite(max_wall) && max_wall >= 0, "--max-wall",
           "must be >= 0 seconds (0: no limit)");
   require(fuse_every >= 1, "--fuse-every", "must be >= 1");
-  require(traj_samples >= 2 && traj_samples <= 1000, "--traj-samples",
+  require(traj.samples >= 2 && traj.samples <= 1000, "--traj-samples",
           "must lie in [2, 1000]");
-  require(traj_candidates >= 1 && traj_candidates <= 1000, "--traj-candidates",
+  require(traj.candidates >= 1 && traj.candidates <= 1000, "--traj-candidates",
           "must lie in [1, 1000]");
   tsdf.validate();
   require(std::isfinite(transit_radius) && transit_radius >= 0,
           "--transit-radius", "must be >= 0 metres");
-  require(start_zone == -1.0 || (std::isfinite(start_zone) &&
-                                 start_zone >= 0 && start_zone <= 100),
+  require(start_zone == -1.0 || (std::isfinite(start_zone) && start_zone >= 0 &&
+                                 start_zone <= 100),
           "--start-zone", "must lie in [0, 100] metres (or -1: automatic)");
   require(std::isfinite(arrive_distance) && arrive_distance >= 0,
           "--arrive-distance", "must be >= 0 metres");
@@ -1703,8 +1762,8 @@ void ExploreOptions::validate() const {
           "must be skeleton, geodesic or none, got '" + transit + "'");
   require(std::isfinite(skeleton_weight) && skeleton_weight >= 0,
           "--skeleton-weight", "must be >= 0 per metre");
-  require(std::isfinite(skeleton_band) && skeleton_band >= 0,
-          "--skeleton-band", "must be >= 0 metres");
+  require(std::isfinite(skeleton_band) && skeleton_band >= 0, "--skeleton-band",
+          "must be >= 0 metres");
   {
     PlannerKind kind;
     std::string names;
@@ -1771,9 +1830,9 @@ std::string ExploreSummary::to_json() const {
   nlohmann::json modes = nlohmann::json::object();
   const int subs = motion.sub_steps();
   const double metres = motion.metres();
-  for (MotionMode m : {MotionMode::kField, MotionMode::kRouted,
-                       MotionMode::kSkeleton, MotionMode::kGeodesic,
-                       MotionMode::kFrontier, MotionMode::kWait}) {
+  for (MotionMode m :
+       {MotionMode::kField, MotionMode::kRouted, MotionMode::kSkeleton,
+        MotionMode::kGeodesic, MotionMode::kFrontier, MotionMode::kWait}) {
     const MotionShare& share = motion[m];
     modes[to_string(m)] = {
         {"sub_steps", share.sub_steps},
