@@ -101,9 +101,12 @@ Critical locate(const Sampler& s, const GridGeometry& g, int i, int j,
 
 DegenerateType classify(const Critical& c) {
   if (c.winding == -1) return DegenerateType::kSaddle;
-  if (c.winding == 1)
-    return c.jacobian.trace() > 0.0 ? DegenerateType::kSource
+  if (c.winding == 1) {
+    // A centre (trace 0 up to rounding) is reported as a sink (header).
+    const double tie = 1e-12 * c.jacobian.norm();
+    return c.jacobian.trace() > tie ? DegenerateType::kSource
                                     : DegenerateType::kSink;
+  }
   return DegenerateType::kHigherOrder;
 }
 

@@ -298,5 +298,148 @@ TEST(Tfield, EmptyProvenanceRoundTrips) {
   EXPECT_EQ(back.frames[0].t11[0], 0.75f);
 }
 
+// ---- .vfield: the vector-field files of field-build --kind
+// potential|gradient.
+
+// A 6 x 4 vector field with pseudo-random values (fixed seed) and the same
+// awkward floats and doubles as sample_field.
+VectorField sample_vector_field() {
+  VectorField f;
+  f.grid.width = 6;
+  f.grid.height = 4;
+  f.grid.resolution = 0.1 + 0.2;
+  f.grid.origin = Eigen::Vector2d(-1.0 / 3.0, 2.0e-7 + 12345.678);
+  f.time = 4.0 / 3.0;
+  f.provenance = "field-build 0.1.0 kind=\"gradient\" laplace=5point";
+  std::mt19937 rng(20171127);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  f.vx.resize(24);
+  f.vy.resize(24);
+  for (float& v : f.vx) v = u(rng);
+  for (float& v : f.vy) v = u(rng) * 1e3f;
+  f.vx[0] = -0.0f;
+  f.vx[1] = FLT_MIN;
+  f.vy[2] = FLT_MAX;
+  f.vy[23] = 1e-40f;  // subnormal
+  return f;
+}
+
+std::string to_vfield_bytes(const VectorField& f) {
+  std::ostringstream out;
+  write_vfield(out, f);
+  return out.str();
+}
+
+VectorField read_vfield_string(const std::string& bytes) {
+  std::istringstream in(bytes);
+  return read_vfield(in, "mem");
+}
+
+TEST(Vfield, RoundTripIsBitExact) {
+  TempDir dir;
+  const std::string path = dir.file("pf.vfield");
+  const VectorField f = sample_vector_field();
+  write_vfield(path, f);
+  EXPECT_EQ(testing::list_dir(dir.path()),
+            std::vector<std::string>{"pf.vfield"});  // no temp file left
+  const VectorField back = read_vfield(path);
+  EXPECT_EQ(back.grid.width, 6);
+  EXPECT_EQ(back.grid.height, 4);
+  EXPECT_EQ(back.grid.resolution, f.grid.resolution);  // exact doubles
+  EXPECT_EQ(back.grid.origin.x(), f.grid.origin.x());
+  EXPECT_EQ(back.grid.origin.y(), f.grid.origin.y());
+  EXPECT_EQ(back.time, f.time);
+  EXPECT_EQ(back.provenance, f.provenance);
+  expect_same_bits(f.vx, back.vx);
+  expect_same_bits(f.vy, back.vy);
+  EXPECT_TRUE(std::signbit(back.vx[0]));  // -0 stays -0
+
+  // The header, then vx then vy, 4 bytes each: 6*4 cells * 2 * 4 = 192.
+  const std::string bytes = testing::read_file(path);
+  EXPECT_EQ(bytes, to_vfield_bytes(f));
+  EXPECT_EQ(bytes, to_vfield_bytes(back));  // a rewrite is byte-identical
+  EXPECT_EQ(bytes.size(), header_size(bytes) + 192u);
+  EXPECT_EQ(bytes.substr(0, bytes.find('\n') + 1),
+            "# VFIELD vector field (tensorscan)\n");
+  EXPECT_NE(bytes.find("\nFRAMES 1\nTIMES 1.3333333333333333\n"
+                       "CHANNELS vx vy\n"),
+            std::string::npos);
+  // vx[0] = -0 is the first payload float: 00 00 00 80 little-endian.
+  const std::string first = bytes.substr(header_size(bytes), 4);
+  EXPECT_EQ(first, std::string("\x00\x00\x00\x80", 4));
+}
+
+TEST(Vfield, TensorAndVectorReadersRefuseEachOther) {
+  TempDir dir;
+  const std::string vpath = dir.file("gf.vfield");
+  const std::string tpath = dir.file("key.tfield");
+  write_vfield(vpath, sample_vector_field());
+  write_tfield(tpath, sample_field());
+  const std::string vmsg =
+      expect_error([&] { read_tfield(vpath); }, vpath,
+                   "a vector field (tensorscan) (.vfield), not a tensor "
+                   "field (tensorscan)");
+  const std::string tmsg =
+      expect_error([&] { read_vfield(tpath); }, tpath,
+                   "a tensor field (tensorscan) (.tfield), not a vector "
+                   "field (tensorscan)");
+  EXPECT_EQ(vmsg.find('\n'), std::string::npos);
+  EXPECT_EQ(tmsg.find('\n'), std::string::npos);
+  // Other files are "not a .vfield file".
+  expect_error([&] { read_vfield_string("P5\n2 2\n255\n"); }, "mem",
+               "not a .vfield file (line 1 must start with '# VFIELD')");
+}
+
+TEST(Vfield, TruncatedAndMalformedFilesAreRefused) {
+  const std::string bytes = to_vfield_bytes(sample_vector_field());
+  const std::string cut = bytes.substr(0, bytes.size() - 5);
+  expect_error([&] { read_vfield_string(cut); }, "mem",
+               "payload truncated: expected 192 bytes");
+  expect_error([&] { read_vfield_string(cut); }, "mem", "found 187");
+  {
+    PipeBuf buf(cut);  // unseekable: the chunked reader notices too
+    std::istream in(&buf);
+    expect_error([&] { read_vfield(in, "pipe"); }, "pipe", "found 187");
+  }
+  // Cut inside the header.
+  expect_error(
+      [&] { read_vfield_string(bytes.substr(0, bytes.find("CHANNELS"))); },
+      "mem", "header ends early, expected 'CHANNELS vx vy'");
+  expect_error([&] { read_vfield_string(bytes + "z"); }, "mem",
+               "1 trailing bytes");
+
+  TempDir dir;
+  testing::write_file(dir.file("cut.vfield"), cut);
+  expect_error([&] { read_vfield(dir.file("cut.vfield")); },
+               dir.file("cut.vfield"), "payload truncated");
+
+  // The tensor channel names or two frames in a VFIELD header.
+  std::string swapped = bytes;
+  swapped.replace(swapped.find("CHANNELS vx vy"), 14, "CHANNELS t11 t12");
+  expect_error([&] { read_vfield_string(swapped); }, "mem",
+               "CHANNELS must be exactly 'vx vy'");
+  std::string two = bytes;
+  const std::string one_frame = "FRAMES 1\nTIMES 1.3333333333333333";
+  two.replace(two.find(one_frame), one_frame.size(),
+              "FRAMES 2\nTIMES 0 1.3333333333333333");
+  two += std::string(192, '\0');  // a second frame of zeros
+  expect_error([&] { read_vfield_string(two); }, "mem",
+               "a .vfield holds exactly one frame, this one has 2");
+}
+
+TEST(Vfield, WriterValidatesTheField) {
+  TempDir dir;
+  const std::string path = dir.file("x.vfield");
+  VectorField f = sample_vector_field();
+  f.vy.pop_back();
+  expect_error([&] { write_vfield(path, f); }, path,
+               "channels do not match the grid size");
+  f = sample_vector_field();
+  f.vx[7] = NAN;
+  expect_error([&] { write_vfield(path, f); }, path,
+               "frame 0 channel vx cell (1, 1) is not a finite number");
+  EXPECT_TRUE(testing::list_dir(dir.path()).empty());  // nothing written
+}
+
 }  // namespace
 }  // namespace ts
