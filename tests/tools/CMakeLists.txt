@@ -39,3 +39,5 @@ ts_shell_test(tools topo_extract_cli_test.sh)
 ts_shell_test(tools write_failure_test.sh)
 # Byte-identical outputs with 1 and 2 threads (OpenMP, TBB, Embree).
 ts_shell_test(tools threads_test.sh)
+# The vector fields end to end: field-build --kind, info, topo-extract, render.
+ts_shell_test(tools vector_field_cli_test.sh)
