@@ -15,7 +15,11 @@
 //     does not converge), and the Jacobian J of the interpolant there
 //     (1/m times the field's unit). Type: winding +1 with trace J > 0 a
 //     source, < 0 a sink (|trace| <= 1e-12 |J|: a centre, reported as a
-//     sink), winding -1 a saddle, |winding| >= 2 higher order.
+//     sink), winding -1 a saddle, |winding| >= 2 higher order. Four
+//     samples with each side's turn in (-pi, pi] wind twice only when every
+//     side turns by exactly pi, so a zero of index +-2 of the sampled field
+//     (e.g. z^2) shows up as two index +-1 points in neighbouring squares
+//     (tests/topo/vector_topology_test.cpp).
 //  3. Nodes: the points in known free space of the floor map (others only
 //     counted, as topo-extract does). lfs: the distance to the nearest
 //     occupied cell centre.

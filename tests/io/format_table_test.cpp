@@ -13,6 +13,7 @@ namespace {
 TEST(FormatTable, EveryExtensionMapsToItsFormat) {
   const std::vector<std::pair<std::string, FileFormat>> cases = {
       {"key.tfield", FileFormat::kTensorField},
+      {"gf.vfield", FileFormat::kVectorField},
       {"floor.yaml", FileFormat::kFloorMap},
       {"floor.yml", FileFormat::kFloorMap},
       {"map.ot", FileFormat::kOctree},
@@ -46,11 +47,11 @@ TEST(FormatTable, EveryExtensionMapsToItsFormat) {
     EXPECT_NE(std::string(e.description), "");
   }
   EXPECT_EQ(extensions,
-            (std::set<std::string>{".tfield", ".yaml", ".yml", ".ot", ".bt",
-                                   ".tum", ".txt", ".json", ".pcd", ".ply",
-                                   ".png", ".tif", ".tiff", ".csv", ".obj",
-                                   ".stl", ".off", ".dae", ".gltf", ".glb",
-                                   ".3ds", ".fbx"}));
+            (std::set<std::string>{
+                ".tfield", ".vfield", ".yaml", ".yml", ".ot",  ".bt",
+                ".tum",    ".txt",    ".json", ".pcd", ".ply", ".png",
+                ".tif",    ".tiff",   ".csv",  ".obj", ".stl", ".off",
+                ".dae",    ".gltf",   ".glb",  ".3ds", ".fbx"}));
 }
 
 TEST(FormatTable, FoldersAreScanLogs) {

@@ -172,8 +172,11 @@ TEST(TopologyJson, ReaderChecksNameTheKey) {
   expect_error([](nlohmann::json& d) { d.erase("edges"); }, "edges");
   expect_error([](nlohmann::json& d) { d["nodes"][1]["id"] = 5; },
                "nodes[1].id");
-  expect_error([](nlohmann::json& d) { d["nodes"][0]["type"] = "saddle"; },
+  expect_error([](nlohmann::json& d) { d["nodes"][0]["type"] = "vortex"; },
                "nodes[0].type");
+  // A vector field's type is a known name, but not for a wedge's winding.
+  expect_error([](nlohmann::json& d) { d["nodes"][0]["type"] = "saddle"; },
+               "nodes[0]: type saddle does not match winding 1");
   expect_error([](nlohmann::json& d) { d["nodes"][0]["winding"] = -1; },
                "does not match winding");
   expect_error([](nlohmann::json& d) { d["nodes"][0]["position"] = {1.0}; },
