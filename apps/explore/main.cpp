@@ -63,6 +63,12 @@ struct Options {
       run.has_start = true;
     }
     ts::app::apply_interp_words(interp, solver, solve, run.interp);
+    // A baseline planner drives without path advection (lib/baseline), so
+    // advection flags would be parsed and ignored: a usage error.
+    if (run.planner != "tensor" && !advect.first_given().empty())
+      throw ts::Error(advect.first_given(),
+                      "only applies to --planner tensor (the baseline '" +
+                          run.planner + "' does not advect paths)");
     ts::ExploreOptions::ReplayFlags& f = run.replay_flags;
     f.map_build = octree.given();
     f.field_build = key.given();

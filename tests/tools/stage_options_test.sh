@@ -111,4 +111,8 @@ config "$TS_BIN/map-build" --print-config S -o o.ot --octree-prob-hit 0.8 --prob
 [ $? -eq 2 ] && grep -q 'interp-alpha' "$WORK/err" || fail "explore --interp linear --interp-alpha: $(cat "$WORK/err")"
 "$TS_BIN/field-interp" a b -o c --interp linear --omega-s 2 2>"$WORK/err"
 [ $? -eq 2 ] && grep -q 'omega-s' "$WORK/err" || fail "field-interp --interp linear --omega-s: $(cat "$WORK/err")"
+# Advection flags with a baseline planner would be ignored: a usage error.
+"$TS_BIN/explore" -o "$WORK/r" --planner frontier --advect-dock-distance 0.6 2>"$WORK/err"
+[ $? -eq 2 ] && grep -q 'advect-dock-distance: only applies to --planner tensor' "$WORK/err" ||
+  fail "explore --planner frontier --advect-dock-distance: $(cat "$WORK/err")"
 finish
