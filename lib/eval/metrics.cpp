@@ -236,6 +236,16 @@ std::string evaluate_run(const EvalOptions& o) {
     co["robot"] = robot_name;
     co["base_positions"] = seen->base_positions;
     co["camera_centres"] = seen->camera_centres;
+    // The observable voxels the strict rate misses, by the map's state of
+    // the voxel: what the explorer could have seen and did not.
+    std::size_t by_state[4] = {0, 0, 0, 0};
+    for (std::size_t q = 0; q < states.size() && q < seen->observable.size();
+         ++q)
+      if (seen->observable[q]) ++by_state[static_cast<int>(states[q])];
+    Json& om = co["missed"];
+    om["normal_only_voxels"] = by_state[int(VoxelState::kNormalOnly)];
+    om["free_voxels"] = by_state[int(VoxelState::kMissedFree)];
+    om["unknown_voxels"] = by_state[int(VoxelState::kMissedUnknown)];
   } else {
     j["coverage_observable"] = nullptr;
   }

@@ -241,6 +241,15 @@ TEST(EvalTool, MetricsOfTheRun) {
   EXPECT_GE(co["observed_voxels"].get<double>(),
             0.99 * n["coverage"]["observed_voxels"].get<double>());
   EXPECT_GT(co["base_positions"].get<int>(), 10);
+  // The observable voxels the strict rate misses, by state, add up; most
+  // of them after one turn on the spot were never reached by a ray.
+  const nlohmann::json& om = co["missed"];
+  const std::size_t om_unknown = om["unknown_voxels"];
+  EXPECT_EQ(om["normal_only_voxels"].get<std::size_t>() +
+                om["free_voxels"].get<std::size_t>() + om_unknown,
+            observable - co["observed_voxels"].get<std::size_t>());
+  EXPECT_LE(om_unknown, missed_unknown);
+  EXPECT_GT(om_unknown, 0u);
   const testing::CommandResult quick =
       run_tool("eval", "--scene " + quote(f.scene) + " --run " + quote(f.run) +
                            " --no-icp --no-observable --sample-spacing 0.04 "
