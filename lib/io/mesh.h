@@ -1,6 +1,8 @@
 #pragma once
-// Triangle meshes on disk. Reading goes through assimp (OBJ, PLY, STL, glTF,
-// ... anything it reads; lib/io/mesh_assimp.cpp); writing is our own
+// Triangle meshes on disk. Reading goes through assimp (OBJ, STL, glTF, ...
+// anything it reads; lib/io/mesh_assimp.cpp), except PLY, which our own
+// parser reads (lib/io/ply_mesh.h: assimp misreads some valid binary PLY
+// files); writing is our own
 // Wavefront OBJ and binary PLY (lib/io/mesh_write.cpp), deterministic
 // byte for byte.
 

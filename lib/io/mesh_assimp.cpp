@@ -26,7 +26,7 @@
 #include "io/mesh.h"
 #include "io/mesh_check.h"
 #include "io/open_input.h"
-#include "io/ply_check.h"
+#include "io/ply_mesh.h"
 
 namespace ts {
 
@@ -94,10 +94,11 @@ std::string lower_extension(const std::string& extension) {
 }
 
 // assimp's PLY loader is not safe on malformed files (it reads past its
-// buffer on a header without end_header, among others): a PLY is walked
-// with our own parser first (io/ply_check.h). assimp takes the PLY loader
-// for the extension (hint) "ply" in any case, whatever the content, and
-// for content starting with "ply" in any case; so do we.
+// buffer on a header without end_header, among others) and misreads some
+// valid binary ones, so PLY is read by our own parser (io/ply_mesh.h).
+// What counts as PLY is what assimp would give its PLY loader: the
+// extension (hint) "ply" whatever the content, or content starting with
+// "ply".
 bool looks_ply(const std::string& ext, const std::string& bytes) {
   if (ext == "ply") return true;
   return bytes.size() >= 3 && std::tolower(bytes[0]) == 'p' &&
@@ -183,10 +184,7 @@ void check_off_counts(const char* bytes, std::size_t size,
 bool check_before_assimp(const std::string& extension, const std::string& bytes,
                          const std::string& source) {
   const std::string ext = lower_extension(extension);
-  if (looks_ply(ext, bytes)) {
-    std::istringstream ply(bytes);
-    check_ply_structure(ply, source);
-  } else if (looks_off(ext, bytes)) {
+  if (looks_off(ext, bytes)) {
     check_off_counts(bytes.data(), bytes.size(), source);
   } else if (ext == "obj") {
     check_obj_structure(bytes, source);
@@ -328,6 +326,11 @@ TriangleMesh read_mesh(const std::string& path) {
     const std::string bytes((std::istreambuf_iterator<char>(in)),
                             std::istreambuf_iterator<char>());
     if (in.bad()) throw Error(path, "read error");
+    // PLY never reaches assimp (io/ply_mesh.h).
+    if (looks_ply(lower_extension(file_extension(path)), bytes)) {
+      std::istringstream ply(bytes);
+      return read_ply_mesh(ply, path);
+    }
     checked = check_before_assimp(file_extension(path), bytes, path);
   }
   const Import import = [&](Assimp::Importer& importer) {
@@ -342,6 +345,10 @@ TriangleMesh read_mesh(std::istream& in, const std::string& hint,
                           std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(source, "read error");
   if (bytes.empty()) throw Error(source, "empty mesh file");
+  if (looks_ply(lower_extension(hint), bytes)) {
+    std::istringstream ply(bytes);
+    return read_ply_mesh(ply, source);
+  }
   const bool checked = check_before_assimp(hint, bytes, source);
   const Import import = [&](Assimp::Importer& importer) {
     return importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags,

@@ -1,6 +1,6 @@
 #pragma once
 // Structural checks of OBJ and STL files for the mesh reader
-// (mesh_assimp.cpp), in the spirit of io/ply_check.h: assimp 5.2 leaks the
+// (mesh_assimp.cpp), in the spirit of io/ply_mesh.h: assimp 5.2 leaks the
 // meshes it is building when an OBJ face names a vertex that does not exist
 // or an ASCII STL facet has other than three corners (found by fuzzing,
 // fuzz/), and its binary STL test computes 84 + 50 n in 32 bits. read_mesh

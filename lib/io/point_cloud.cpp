@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/parse.h"
 #include "io/open_input.h"
-#include "io/ply_check.h"
+#include "io/ply_mesh.h"
 
 // Binary PCD is written in the host byte order and binary PLY here is
 // little-endian; both are read and written with memcpy, which is only right
@@ -379,20 +379,48 @@ long load_integer(const char* bytes, int size, bool is_signed) {
 
 }  // namespace
 
-void check_ply_structure(std::istream& in, const std::string& source) {
+TriangleMesh read_ply_mesh(std::istream& in, const std::string& source) {
   bool binary = false;
   const std::vector<PlyElement> elements = read_ply_header(in, source, binary);
   long vertices = -1;
   for (const PlyElement& e : elements)
     if (e.name == "vertex") vertices = e.count;
+  TriangleMesh mesh;
   for (const PlyElement& e : elements) {
     if (e.properties.empty()) continue;  // holds no bytes
     const bool face = e.name == "face";
+    const bool vertex = e.name == "vertex";
+    // Which property is which coordinate of a vertex.
+    std::vector<int> axis_of(e.properties.size(), -1);
+    int found[3] = {-1, -1, -1};
+    for (std::size_t k = 0; vertex && k < e.properties.size(); ++k) {
+      const PlyProperty& p = e.properties[k];
+      const int a = p.name == "x" ? 0 : p.name == "y" ? 1 : p.name == "z" ? 2 : -1;
+      if (a < 0) continue;
+      if (p.list || !p.value.floating)
+        throw Error(source, "PLY vertex property '" + p.name +
+                                "' must be a float or double");
+      axis_of[k] = a;
+      found[a] = static_cast<int>(k);
+    }
+    if (vertex)
+      for (int a = 0; a < 3; ++a)
+        if (found[a] < 0)
+          throw Error(source, std::string("the PLY vertex element has no "
+                                          "property '") +
+                                  "xyz"[a] + "'");
+    // The counts are claims until the data holds the records.
+    if (vertex)
+      mesh.vertices.reserve(
+          static_cast<std::size_t>(std::min<long>(e.count, 1L << 20)));
     char buf[8];
+    std::vector<int> corners;
     for (long i = 0; i < e.count; ++i) {
       const std::string what =
           e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
-      for (const PlyProperty& p : e.properties) {
+      double xyz[3] = {0, 0, 0};
+      for (std::size_t k = 0; k < e.properties.size(); ++k) {
+        const PlyProperty& p = e.properties[k];
         // The corner indices of a face must name vertices of the file.
         const bool indices = face && p.list &&
                              (p.name == "vertex_indices" ||
@@ -410,21 +438,23 @@ void check_ply_structure(std::istream& in, const std::string& source) {
             items = parse_int(t, source, what + " list length");
           }
           if (items < 0) throw Error(source, what + ": negative list length");
-          // assimp's triangulation aborts (an assertion) on empty faces.
           if (indices && items == 0)
             throw Error(source, what + ": a face without corners");
         }
+        if (indices) corners.clear();
         for (long m = 0; m < items; ++m) {
           long index = 0;
+          double real = 0.0;
           if (binary) {
             read_exact(in, buf, p.value.size, source, what);
             if (indices) index = load_integer(buf, p.value.size, true);
+            if (axis_of[k] >= 0) real = load_real(buf, p.value.size);
           } else {
             if (!(in >> t))
               throw Error(source, "truncated: the data ends inside " + what);
             if (p.value.floating) {
               char* end = nullptr;
-              std::strtod(t.c_str(), &end);
+              real = std::strtod(t.c_str(), &end);
               if (end != t.c_str() + t.size())
                 throw Error(source, what + ": expected a number for " +
                                         p.name + ", got '" + t + "'");
@@ -432,14 +462,28 @@ void check_ply_structure(std::istream& in, const std::string& source) {
               index = parse_int(t, source, what + " " + p.name);
             }
           }
-          if (indices && (index < 0 || index >= vertices))
-            throw Error(source, what + ": vertex index " +
-                                    std::to_string(index) + " outside 0.." +
-                                    std::to_string(vertices - 1));
+          if (axis_of[k] >= 0) xyz[axis_of[k]] = real;
+          if (indices) {
+            if (index < 0 || index >= vertices)
+              throw Error(source, what + ": vertex index " +
+                                      std::to_string(index) + " outside 0.." +
+                                      std::to_string(vertices - 1));
+            corners.push_back(static_cast<int>(index));
+          }
         }
+        if (indices)
+          for (std::size_t c = 1; c + 1 < corners.size(); ++c)
+            mesh.triangles.emplace_back(corners[0], corners[c], corners[c + 1]);
       }
+      if (vertex)
+        mesh.vertices.emplace_back(static_cast<float>(xyz[0]),
+                                   static_cast<float>(xyz[1]),
+                                   static_cast<float>(xyz[2]));
     }
   }
+  if (vertices < 0) throw Error(source, "the PLY file has no vertex element");
+  if (mesh.triangles.empty()) throw Error(source, "the mesh has no triangles");
+  return mesh;
 }
 
 namespace {

@@ -1,4 +1,5 @@
-// Reading meshes through assimp: OBJ (quads and polygons triangulated), PLY,
+// Reading meshes through assimp: OBJ (quads and polygons triangulated), PLY
+// (our own reader),
 // a COLLADA scene whose node transforms must be applied, the stream
 // overload, round trips through our OBJ and PLY writers, and the errors
 // (missing file, folder, empty file, no triangles, garbage).
@@ -12,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 
 #include "core/error.h"
@@ -71,6 +73,67 @@ TEST(ReadMesh, ObjQuadsAndPolygonsAreTriangulated) {
   const TriangleMesh s = read_mesh(in, "obj", "memory");
   EXPECT_EQ(s.triangle_count(), 6u);
   EXPECT_NEAR(area(s), area(m), 1e-6);
+}
+
+// PLY is read by our own parser (io/ply_mesh.h). A binary PLY whose data
+// starts with a whitespace byte (here the first x, a float whose lowest
+// byte is 0x0a, then 0x20, 0x09, 0x0d) reads back exactly; assimp 5.2
+// skipped that byte and refused the file (explore's TSDF meshes hit it).
+TEST(ReadMesh, BinaryPlyStartingWithAWhitespaceByte) {
+  for (const std::uint32_t bits :
+       {0x3f80000au, 0x3f800020u, 0x3f800009u, 0x3f80000du}) {
+    float x;
+    std::memcpy(&x, &bits, 4);
+    TriangleMesh m;
+    m.vertices = {{x, 0.25f, 0.5f}, {2.0f, 0.0f, 0.0f}, {2.0f, 3.0f, 0.0f},
+                  {0.0f, 3.0f, 1.0f}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    TempDir dir;
+    write_mesh(dir.file("w.ply"), m);
+    const TriangleMesh r = read_mesh(dir.file("w.ply"));
+    ASSERT_EQ(r.vertices.size(), 4u) << bits;
+    for (std::size_t k = 0; k < 4; ++k)
+      EXPECT_EQ(r.vertices[k], m.vertices[k]) << bits << " vertex " << k;
+    ASSERT_EQ(r.triangles.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k)
+      EXPECT_EQ(r.triangles[k], m.triangles[k]) << bits;
+  }
+}
+
+// Polygons become fans (0, k, k + 1) with their winding; faces of one or
+// two corners are skipped; double coordinates and extra properties and
+// elements are read past; identical vertices stay apart.
+TEST(ReadMesh, PlyPolygonsFansAndExtras) {
+  std::istringstream in(
+      "ply\nformat ascii 1.0\ncomment c\nelement vertex 6\n"
+      "property double x\nproperty float y\nproperty uchar red\n"
+      "property float z\nelement face 4\n"
+      "property list uchar int vertex_indices\nproperty float q\n"
+      "element edge 1\nproperty int a\nproperty int b\nend_header\n"
+      "0 0 7 0\n1 0 7 0\n1 1 7 0\n0 1 7 0\n0.5 1.5 7 0\n0 0 7 0\n"
+      "5 0 1 2 4 3 0.5\n2 0 1 0.5\n1 5 0.5\n3 1 2 5 0.5\n0 1\n");
+  const TriangleMesh m = read_mesh(in, "ply", "memory");
+  ASSERT_EQ(m.vertices.size(), 6u);
+  EXPECT_EQ(m.vertices[4], Eigen::Vector3f(0.5f, 1.5f, 0.0f));
+  EXPECT_EQ(m.vertices[5], m.vertices[0]);
+  ASSERT_EQ(m.triangles.size(), 4u);
+  EXPECT_EQ(m.triangles[0], Eigen::Vector3i(0, 1, 2));
+  EXPECT_EQ(m.triangles[1], Eigen::Vector3i(0, 2, 4));
+  EXPECT_EQ(m.triangles[2], Eigen::Vector3i(0, 4, 3));
+  EXPECT_EQ(m.triangles[3], Eigen::Vector3i(1, 2, 5));
+  // Points and lines only: no triangles, an error naming the source.
+  std::istringstream lines(
+      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n2 0 1\n");
+  try {
+    read_mesh(lines, "ply", "memory");
+    ADD_FAILURE() << "a mesh of lines was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "memory");
+    EXPECT_NE(std::string(e.what()).find("no triangles"), std::string::npos);
+  }
 }
 
 TEST(ReadMesh, AsciiPly) {
