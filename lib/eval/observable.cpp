@@ -28,22 +28,7 @@ std::vector<Eigen::Vector2d> base_positions(const FloorMap& floor,
   const ContactTest contact(floor, radius);
   if (contact.touches(start))
     throw Error("", "the robot disc cannot stand at the start");
-  const ReachableSpace reach(floor, contact, start);
-  const Grid2D<std::uint8_t>& cells = reach.cells();
-  const double res = cells.resolution();
-  const long k = std::max(1L, std::lround(spacing / res));
-  auto on_lattice = [&](double c) {
-    const long w = static_cast<long>(std::floor(c / res));
-    return ((w % k) + k) % k == 0;
-  };
-  std::vector<Eigen::Vector2d> out;
-  for (int j = 0; j < cells.height(); ++j)
-    for (int i = 0; i < cells.width(); ++i) {
-      if (!cells.at(i, j)) continue;
-      const Eigen::Vector2d p = cells.cell_center(i, j);
-      if (on_lattice(p.x()) && on_lattice(p.y())) out.push_back(p);
-    }
-  return out;
+  return ReachableSpace(floor, contact, start).lattice_points(spacing);
 }
 
 }  // namespace

@@ -607,23 +607,10 @@ bool Explorer::view_target(int t, Eigen::Vector2d* target) {
   if (view_step_ != t) {
     view_step_ = t;
     view_points_.clear();
-    const ReachableSpace& reach = reachable();
-    const Grid2D<std::uint8_t>& cells = reach.cells();
-    // Every k-th cell of the world lattice (not of the map's grid, whose
-    // origin moves as the map grows), so that the candidates stay put.
-    const int k = std::max(
-        1, static_cast<int>(std::lround(o_.view_spacing / cells.resolution())));
-    auto on_lattice = [&](double c) {
-      const long w = static_cast<long>(std::floor(c / cells.resolution()));
-      return ((w % k) + k) % k == 0;
-    };
-    for (int j = 0; j < cells.height(); ++j)
-      for (int i = 0; i < cells.width(); ++i) {
-        if (!cells.at(i, j)) continue;
-        const Eigen::Vector2d p = cells.cell_center(i, j);
-        if (on_lattice(p.x()) && on_lattice(p.y()) && inside_scene(p))
-          view_points_.push_back(p);
-      }
+    // The world lattice (not the map's grid, whose origin moves as the
+    // map grows), so that the candidates stay put.
+    for (const Eigen::Vector2d& p : reachable().lattice_points(o_.view_spacing))
+      if (inside_scene(p)) view_points_.push_back(p);
     view_gains_ = view_gains(*stages_.gain, intrinsics_, view_points_);
   }
   if (has_view_target_ && view_arrived_step_ >= 0 && t > view_arrived_step_) {

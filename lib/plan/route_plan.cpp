@@ -393,6 +393,24 @@ bool ReachableSpace::reachable(const Eigen::Vector2d& p) const {
   return g.inside(c.x(), c.y()) && reach_.at(c.x(), c.y()) != 0;
 }
 
+std::vector<Eigen::Vector2d> ReachableSpace::lattice_points(
+    double spacing) const {
+  const double res = reach_.resolution();
+  const long k = std::max(1L, std::lround(spacing / res));
+  auto on_lattice = [&](double c) {
+    const long w = static_cast<long>(std::floor(c / res));
+    return ((w % k) + k) % k == 0;
+  };
+  std::vector<Eigen::Vector2d> out;
+  for (int j = 0; j < reach_.height(); ++j)
+    for (int i = 0; i < reach_.width(); ++i) {
+      if (!reach_.at(i, j)) continue;
+      const Eigen::Vector2d p = reach_.cell_center(i, j);
+      if (on_lattice(p.x()) && on_lattice(p.y())) out.push_back(p);
+    }
+  return out;
+}
+
 bool ReachableSpace::accessible(const TopoEdge& edge) const {
   const std::vector<Eigen::Vector2d>& points =
       edge.samples.empty() ? edge.polyline : edge.samples;

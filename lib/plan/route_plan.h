@@ -156,6 +156,12 @@ class ReachableSpace {
   std::size_t reachable_cells() const { return cells_; }
   // Per map cell: 1 = reachable (the map's grid).
   const Grid2D<std::uint8_t>& cells() const { return reach_; }
+  // The centres (metres) of the reachable cells on the world lattice of
+  // `spacing` metres: cells whose world indices floor(c / resolution) are
+  // both multiples of k = max(1, round(spacing / resolution)), so the
+  // points stay put while the map's grid grows; row by row from the
+  // grid's first row, as the grid is stored. spacing > 0.
+  std::vector<Eigen::Vector2d> lattice_points(double spacing) const;
 
  private:
   Grid2D<std::uint8_t> reach_;  // 1 = reachable, on the map's grid

@@ -368,6 +368,42 @@ TEST(ReachableSpace, SeedsFromAStartNearAWall) {
   EXPECT_EQ(none.reachable_cells(), 0u);
 }
 
+// The lattice points of the reachable space: every reachable cell centre
+// whose world indices are multiples of spacing / resolution, wherever the
+// map's origin lies (the view net's and the observability's candidates).
+TEST(ReachableSpace, LatticePointsStayOnTheWorldLattice) {
+  FloorMap map = free_map();
+  occupy_box(&map, 0.0, 0.0, 10.0, 1.0);
+  const ContactTest fetch(map, 0.28);
+  const ReachableSpace reach(map, fetch, {5.0, 5.0});
+  const std::vector<Eigen::Vector2d> pts = reach.lattice_points(0.25);
+  // Cells 0, 5, 10, ... of 200 per axis: 40 columns; rows from the first
+  // multiple of 5 whose centre lies at >= 1.0 + 0.28 m, to the top.
+  std::size_t expected = 0;
+  for (int j = 0; j < 200; j += 5)
+    for (int i = 0; i < 200; i += 5)
+      if (reach.reachable(map.cells.geometry().cell_center(i, j))) ++expected;
+  EXPECT_EQ(pts.size(), expected);
+  EXPECT_GT(expected, 1000u);
+  for (const Eigen::Vector2d& p : pts) {
+    EXPECT_TRUE(reach.reachable(p));
+    const double u = std::floor(p.x() / 0.05) / 5.0, v = std::floor(p.y() / 0.05) / 5.0;
+    EXPECT_EQ(u, std::round(u)) << p.transpose();
+    EXPECT_EQ(v, std::round(v)) << p.transpose();
+  }
+  // A map whose origin is shifted by 3 cells: the same world lattice.
+  FloorMap shifted = free_map();
+  GridGeometry g = shifted.cells.geometry();
+  g.origin = Eigen::Vector2d(-0.15, -0.15);
+  shifted = make_floor_map(g, kCellFree);
+  const ContactTest c2(shifted, 0.28);
+  for (const Eigen::Vector2d& p :
+       ReachableSpace(shifted, c2, {5.0, 5.0}).lattice_points(0.25)) {
+    const double u = std::floor(p.x() / 0.05) / 5.0;
+    EXPECT_EQ(u, std::round(u)) << p.transpose();
+  }
+}
+
 TEST(RoutePlan, RootsAtTheTrisectorWithinTheRadiusElseTheNearestNode) {
   const GraphBuilder b = three_corridors();
   const FloorMap map = free_map();
