@@ -15,8 +15,14 @@ Bootstrap: 2000 resamples of the runs with replacement (numpy, fixed seed
 zero-width interval. Times to 90 / 99 % are averaged over the runs that
 reached them ("n/N reached").
 
+With --conformity conformity.csv (bench/conformity.sh rows, concatenated
+by the workflow) results.md also gets Fig. 13's bottom row: the
+topological conformity of TF, PF and GF to the ground-truth medial axis per
+completeness level, means with the same bootstrap intervals over the
+tensor runs, and the claim that TF conforms best at every level.
+
 usage: report.py results.csv METRICS.json... --set NAME -o results.md
-                 --figures DIR
+                 --figures DIR [--conformity conformity.csv]
 """
 
 import argparse
@@ -108,6 +114,54 @@ def claim(lines, text, ok, detail, a=None, b=None):
         text, "reproduces" if ok else "does not reproduce", detail, sig))
 
 
+KINDS = [("tensor", "TF"), ("potential", "PF"), ("gradient", "GF")]
+
+
+def conformity_section(path, lines):
+    """Fig. 13 (bottom row): a table of conformity per level and field kind
+    over the tensor runs, and one claim line per level (appended to
+    `lines`)."""
+    try:
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        fail(path, str(e))
+    if not rows:
+        fail(path, "no conformity rows")
+    levels = sorted({float(r["level"]) for r in rows})
+    md = ["\n## Topological conformity of TF, PF and GF (Fig. 13, bottom "
+          "row)\n",
+          "Skeleton path similarity (Bai & Latecki 2008; 1 = identical) of "
+          "each field's topology to the medial axis of the ground-truth "
+          "floor, on the partial floor maps of the tensor runs "
+          "(bench/conformity.sh: the first map after the strict coverage "
+          "reached the level x the run's final coverage). Means with 95 % "
+          "bootstrap intervals over the runs; `coverage` is the strict "
+          "coverage of the maps actually used.\n",
+          "| level | runs | coverage % | TF | PF | GF |",
+          "|---|---|---|---|---|---|"]
+    for lv in levels:
+        at = [r for r in rows if float(r["level"]) == lv]
+        stats = {k: boot(float(r["similarity"]) for r in at if r["kind"] == k)
+                 for k, _ in KINDS}
+        cov = boot(float(r["coverage"]) for r in at if r["kind"] == "tensor")
+        runs = sum(1 for r in at if r["kind"] == "tensor")
+        md.append("| %g %% | %d | %s | %s | %s | %s |" % (
+            100 * lv, runs, fmt(cov, 100, 1),
+            *(fmt(stats[k], 1, 3) for k, _ in KINDS)))
+        t = stats["tensor"]
+        for k, name in KINDS[1:]:
+            o = stats[k]
+            if t is None or o is None:
+                continue
+            # One run has no interval to compare.
+            claim(lines, "TF skeletons conform to the medial axis better "
+                  "than %s at %g %% completeness (Fig. 13)" % (name, 100 * lv),
+                  t[0] > o[0], "%.3f vs %.3f" % (t[0], o[0]),
+                  t if runs > 1 else None, o if runs > 1 else None)
+    return md
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results")
@@ -115,6 +169,7 @@ def main():
     ap.add_argument("--set", default="?")
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--figures", required=True)
+    ap.add_argument("--conformity")
     a = ap.parse_args()
     rows = read_rows(a.results)
     groups = by_variant(rows)
@@ -176,6 +231,9 @@ def main():
         "%s: %s" % (v, ", ".join(sorted(
             "%s %s" % (r["scene"], r["stop_reason"]) for r in groups[v])))
         for v in planners + ablations) + ".")
+    conformity_claims = []
+    if a.conformity:
+        md += conformity_section(a.conformity, conformity_claims)
     # Claims: compared by the means (and said so with the numbers).
     md.append("\n## The paper's claims on these runs\n")
     lines = []
@@ -229,6 +287,7 @@ def main():
                 claim(lines, text, mt >= mv, "%.1f vs %.1f %%" %
                       (100 * mt, 100 * mv), ci("tensor", "coverage"),
                       ci(v, "coverage"))
+    lines += conformity_claims
     md += lines or ["- (no tensor runs in this set)"]
     md.append("\nFigures: `figures/coverage_vs_time.png`, `figures/bars.png`.")
 

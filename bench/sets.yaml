@@ -5,6 +5,9 @@
 #   map-<name>          scene-gen --floor-map of the repository's map <name>
 #                       (bench/Snakefile MAPS: willow = tests/data/real/willow)
 # `presets` expands to <preset>-<seed> for every listed preset and seed.
+# conformity: the completeness levels of the Fig. 13 sweep (fractions of
+# a tensor run's final strict coverage, bench/conformity.sh); the set's
+# tensor runs then log their steps.
 # Variants: every planner (explore --planner) and, for the tensor planner,
 # every ablation (explore's switch of that name; interp-linear is
 # --interp linear). Seeds are explore's depth-noise seeds.
@@ -18,6 +21,17 @@ quick:
   ablations: []
   seeds: [0]
 
+fig13:
+  # The Fig. 13 conformity sweep alone (bench/conformity.sh): tensor runs
+  # with step logs on 3 small and 1 medium scene, one seed; TF, PF and GF
+  # of the same partial maps at 30, 60 and 100 % of each run's final
+  # coverage. About 25 CPU-minutes here.
+  scenes: [small-1, small-2, small-3, medium-7]
+  planners: [tensor]
+  ablations: []
+  seeds: [0]
+  conformity: [0.3, 0.6, 1.0]
+
 standard:
   # What fits in about an hour with -j2 here while the machine is shared
   # with other builds (load 12-16 on 2 cores: a small-scene run took 5-7
@@ -30,6 +44,7 @@ standard:
   ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
               no-smoothing]
   seeds: [0]
+  conformity: [0.3, 0.6, 1.0]
 
 full:
   # For a cluster (scripts/bench full --slurm): >= 100 scenes, procedural
@@ -49,3 +64,4 @@ full:
   ablations: [no-global-routing, no-topo-control, interp-linear, fixed-camera,
               no-smoothing]
   seeds: [0, 1, 2]
+  conformity: [0.3, 0.6, 1.0]

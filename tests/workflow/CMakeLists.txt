@@ -10,3 +10,5 @@ foreach(t quick slurm)
     ENVIRONMENT "TS_BIN=${PROJECT_BINARY_DIR}/bin;TS_SOURCE=${PROJECT_SOURCE_DIR};TS_LIB_SH=${PROJECT_SOURCE_DIR}/tests/e2e/lib.sh"
     LABELS "loop;workflow" TIMEOUT 2400 SKIP_RETURN_CODE 77)
 endforeach()
+# bench/conformity.sh (Fig. 13's sweep) on a 3-step logged run, in CI.
+ts_shell_test(workflow conformity_test.sh)
