@@ -633,9 +633,6 @@ int PathAdvector::Impl::first_unknown_node(
     const std::vector<Node>& line) const {
   for (std::size_t n = 0; n < line.size(); ++n) {
     if (line[n].s > options.look_ahead_unknown + 1e-12) break;
-    // The floor under the robot's own base (the start disc) is unseen, not
-    // ahead: the camera cannot look there (rule 13 exempts it too).
-    if ((line[n].p - line[0].p).norm() < options.robot_radius) continue;
     const SpaceClass c = space.classify(line[n].p);
     if (c != SpaceClass::kFree && c != SpaceClass::kOccupied)
       return static_cast<int>(n);

@@ -89,10 +89,7 @@
 //     look_ahead_unknown of arc length enters a cell that is not known
 //     (unknown, or outside the map), event enters_unknown: target = the
 //     first such pathline point, position / time = the path pose nearest
-//     to it (the camera looks there first). Points within robot_radius of
-//     the start do not count: that floor is under the robot's own base,
-//     which the camera never sees, not space ahead (at the run's start
-//     every sub-step would otherwise aim the camera at the robot itself).
+//     to it (the camera looks there first).
 // 11. Ends. The earliest of wedge stop, docking and blocking ends the path;
 //     otherwise it ends at S with an end event. Events are in time order.
 // 12. Turn rate (when angular_speed > 0): the timestamps are then re-timed

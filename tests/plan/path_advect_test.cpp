@@ -437,33 +437,6 @@ TEST(PathAdvect, UnknownSpaceAheadIsFlagged) {
   EXPECT_EQ(count(r, PathEventType::kEntersUnknown), 1) << describe(r);
 }
 
-// Rule 10 ignores the unseen floor under the robot's own base: a corridor
-// known everywhere but in a disc around the start gives no enters_unknown
-// event (it gave one 0 m ahead, the robot's own position), and with an
-// unknown patch 1.2-1.4 m ahead the event targets that patch.
-TEST(PathAdvect, UnknownFloorUnderTheBaseIsNotAhead) {
-  const Eigen::Vector2d start(0.0, 0.0);
-  const FloorMap map = corridor_with_unknown(
-      [&](const Eigen::Vector2d& c) { return (c - start).norm() < 0.25; });
-  const TensorField seq = constant_sequence(key_frame_of(map));
-  PathAdvectOptions o;
-  o.angular_speed = 0.0;
-  const AdvectedPath p = advect_path(seq, map, {0.0, 0.0, 0.0}, nullptr, o);
-  EXPECT_EQ(count(p, PathEventType::kEntersUnknown), 0) << describe(p);
-  const FloorMap patch = corridor_with_unknown([&](const Eigen::Vector2d& c) {
-    return (c - start).norm() < 0.25 || (c.x() > 1.2 && c.x() < 1.4);
-  });
-  const AdvectedPath q = advect_path(constant_sequence(key_frame_of(patch)),
-                                     patch, {0.0, 0.0, 0.0}, nullptr, o);
-  SCOPED_TRACE(describe(q));
-  ASSERT_EQ(count(q, PathEventType::kEntersUnknown), 1);
-  for (const PathEvent& e : q.events.events)
-    if (e.type == PathEventType::kEntersUnknown) {
-      EXPECT_GT(e.target.x(), 1.2);
-      EXPECT_LE(e.target.x(), 1.25 + 1e-9);
-    }
-}
-
 // Rule 13: the disc stays in known space. The corridor is known up to x =
 // 1 only: a path that would carry the disc over the unknown cells is cut
 // where the disc would touch them, and ends with a blocked event whose
