@@ -57,14 +57,21 @@ def fail(path, what):
     sys.exit(1)
 
 
-def read_rows(path):
+def read_csv(path, what):
+    """The rows of a CSV file as dicts; fails (one line) when it cannot be
+    read or holds no `what`."""
     try:
         with open(path) as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
         fail(path, str(e))
     if not rows:
-        fail(path, "no runs")
+        fail(path, "no " + what)
+    return rows
+
+
+def read_rows(path):
+    rows = read_csv(path, "runs")
     for r in rows:
         for c in NUMERIC:
             r[c] = float(r[c]) if r.get(c, "") != "" else None
@@ -121,13 +128,7 @@ def conformity_section(path, lines):
     """Fig. 13 (bottom row): a table of conformity per level and field kind
     over the tensor runs, and one claim line per level (appended to
     `lines`)."""
-    try:
-        with open(path) as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        fail(path, str(e))
-    if not rows:
-        fail(path, "no conformity rows")
+    rows = read_csv(path, "conformity rows")
     levels = sorted({float(r["level"]) for r in rows})
     md = ["\n## Topological conformity of TF, PF and GF (Fig. 13, bottom "
           "row)\n",
