@@ -377,6 +377,31 @@ long load_integer(const char* bytes, int size, bool is_signed) {
   return load_count(bytes, size);
 }
 
+// Which coordinate (0, 1, 2 for x, y, z; -1: none) each property of a PLY
+// element holds: all -1 unless it is the vertex element, which must have x,
+// y and z as float or double scalars (else ts::Error(source, ...)).
+std::vector<int> vertex_axes(const PlyElement& e, const std::string& source) {
+  std::vector<int> axis_of(e.properties.size(), -1);
+  if (e.name != "vertex") return axis_of;
+  int found[3] = {-1, -1, -1};
+  for (std::size_t k = 0; k < e.properties.size(); ++k) {
+    const PlyProperty& p = e.properties[k];
+    const int a = p.name == "x" ? 0 : p.name == "y" ? 1 : p.name == "z" ? 2 : -1;
+    if (a < 0) continue;
+    if (p.list || !p.value.floating)
+      throw Error(source, "PLY vertex property '" + p.name +
+                              "' must be a float or double");
+    axis_of[k] = a;
+    found[a] = static_cast<int>(k);
+  }
+  for (int a = 0; a < 3; ++a)
+    if (found[a] < 0)
+      throw Error(source,
+                  std::string("the PLY vertex element has no property '") +
+                      "xyz"[a] + "'");
+  return axis_of;
+}
+
 }  // namespace
 
 TriangleMesh read_ply_mesh(std::istream& in, const std::string& source) {
@@ -390,25 +415,7 @@ TriangleMesh read_ply_mesh(std::istream& in, const std::string& source) {
     if (e.properties.empty()) continue;  // holds no bytes
     const bool face = e.name == "face";
     const bool vertex = e.name == "vertex";
-    // Which property is which coordinate of a vertex.
-    std::vector<int> axis_of(e.properties.size(), -1);
-    int found[3] = {-1, -1, -1};
-    for (std::size_t k = 0; vertex && k < e.properties.size(); ++k) {
-      const PlyProperty& p = e.properties[k];
-      const int a = p.name == "x" ? 0 : p.name == "y" ? 1 : p.name == "z" ? 2 : -1;
-      if (a < 0) continue;
-      if (p.list || !p.value.floating)
-        throw Error(source, "PLY vertex property '" + p.name +
-                                "' must be a float or double");
-      axis_of[k] = a;
-      found[a] = static_cast<int>(k);
-    }
-    if (vertex)
-      for (int a = 0; a < 3; ++a)
-        if (found[a] < 0)
-          throw Error(source, std::string("the PLY vertex element has no "
-                                          "property '") +
-                                  "xyz"[a] + "'");
+    const std::vector<int> axis_of = vertex_axes(e, source);
     // The counts are claims until the data holds the records.
     if (vertex)
       mesh.vertices.reserve(
@@ -495,31 +502,10 @@ PointList read_ply_points(std::istream& in, const std::string& source) {
   PointList points;
   for (const PlyElement& e : elements) {
     const bool is_vertex = e.name == "vertex";
-    int axis_of[64];
-    int found[3] = {-1, -1, -1};
     if (e.properties.size() > 64)
       throw Error(source,
                   "PLY element '" + e.name + "' has more than 64 properties");
-    for (std::size_t k = 0; k < e.properties.size(); ++k) {
-      const std::string& n = e.properties[k].name;
-      axis_of[k] = !is_vertex ? -1
-                   : n == "x" ? 0
-                   : n == "y" ? 1
-                   : n == "z" ? 2
-                              : -1;
-      if (axis_of[k] >= 0) {
-        if (e.properties[k].list || !e.properties[k].value.floating)
-          throw Error(source, "PLY vertex property '" + n +
-                                  "' must be a float or double");
-        found[axis_of[k]] = static_cast<int>(k);
-      }
-    }
-    if (is_vertex)
-      for (int a = 0; a < 3; ++a)
-        if (found[a] < 0)
-          throw Error(source, std::string("the PLY vertex element has no "
-                                          "property '") +
-                                  "xyz"[a] + "'");
+    const std::vector<int> axis_of = vertex_axes(e, source);
     // An element without properties holds no bytes: nothing to read (its
     // count, however large, must not spin the loop below).
     if (!is_vertex && e.properties.empty()) continue;
